@@ -1,0 +1,1 @@
+"""PettingZoo environments over SUMO and their helpers (rendering)."""

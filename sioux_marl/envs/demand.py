@@ -1,0 +1,86 @@
+"""Time-varying demand (SPEC "Demand"): departures from fluctuation profiles, seeded.
+
+Per OD, the flow in period p is ``ratio[p] * peak_flow * demand_scale`` (veh/h). ``even``
+departures place the k-th vehicle where the cumulative expected count reaches k - 1/2, so a
+period's fractional vehicle carries over to the next; ``poisson`` draws a Poisson count per period
+with uniform departure times. Compliance (§5.3) is drawn per vehicle from its own stream, so the
+same seed gives the same departures whatever the compliance rate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from sioux_marl.errors import ConfigError
+from sioux_marl.scenario.model import Scenario
+
+DEPARTURE_MODES = ("even", "poisson")
+
+
+@dataclass(frozen=True)
+class Departure:
+    vehicle: str
+    od: int
+    depart: float
+    compliant: bool
+
+
+def route_id(od: int, route: int) -> str:
+    return f"od{od}_r{route}"
+
+
+def _even_times(rates: np.ndarray, period_s: float) -> np.ndarray:
+    """Times where the cumulative expected count of a piecewise-constant rate reaches k - 1/2."""
+    per_period = rates * period_s / 3600.0
+    cumulative = np.concatenate(([0.0], np.cumsum(per_period)))
+    targets = np.arange(0.5, cumulative[-1], 1.0)
+    edges = np.arange(len(cumulative)) * period_s
+    return np.interp(targets, cumulative, edges)  # monotone: zero-rate periods are skipped over
+
+
+def _poisson_times(rates: np.ndarray, period_s: float, rng: np.random.Generator) -> np.ndarray:
+    counts = rng.poisson(rates * period_s / 3600.0)
+    return np.concatenate([np.sort(rng.uniform(p * period_s, (p + 1) * period_s, n)) for p, n in enumerate(counts)])
+
+
+def departures(scenario: Scenario, seed: int, *, demand_scale: float = 1.0, mode: str = "even", compliance: float = 1.0) -> list[Departure]:
+    """All departures of one episode, sorted by time then vehicle id."""
+    if mode not in DEPARTURE_MODES:
+        raise ConfigError("departures", mode, f"one of {DEPARTURE_MODES}")
+    if not demand_scale >= 0:
+        raise ConfigError("demand_scale", demand_scale, "a number >= 0")
+    if not 0.0 <= compliance <= 1.0:
+        raise ConfigError("compliance", compliance, "a number in [0, 1]")
+    demand_rng, compliance_rng = np.random.default_rng(seed).spawn(2)
+    out = []
+    for od in scenario.ods:
+        rates = np.asarray(scenario.profiles[od.profile]) * od.peak_flow * demand_scale
+        times = _even_times(rates, scenario.period_s) if mode == "even" else _poisson_times(rates, scenario.period_s, demand_rng)
+        out += [Departure(f"{od.index}.{k}", od.index, round(float(t), 2), False) for k, t in enumerate(times)]
+    out.sort(key=lambda d: (d.depart, d.od, d.vehicle))
+    draws = compliance_rng.random(len(out))
+    return [Departure(d.vehicle, d.od, d.depart, bool(u < compliance)) for d, u in zip(out, draws)]
+
+
+def write_routes(scenario: Scenario, deps: list[Departure], path: Path) -> Path:
+    """A SUMO route file: the vehicle type, every OD's routes, and the vehicles on the
+    pre-defined route (route agents change it at run time)."""
+    v = scenario.vehicle
+    lines = [
+        "<routes>",
+        f'  <vType id="car" length="{v.length_m:g}" accel="{v.accel_m_s2:g}" decel="{v.decel_m_s2:g}" maxSpeed="{v.max_speed_m_s:g}"/>',
+    ]
+    for od in scenario.ods:
+        lines += [f'  <route id="{route_id(od.index, r.index)}" edges="{" ".join(r.edges)}"/>' for r in od.routes]
+    lines += [
+        f'  <vehicle id={quoteattr(d.vehicle)} type="car" route="{route_id(d.od, 0)}" depart="{d.depart:.2f}" departLane="best" departSpeed="max"/>'
+        for d in deps
+    ]
+    lines.append("</routes>")
+    path = Path(path)
+    path.write_text("\n".join(lines) + "\n")
+    return path

@@ -1,0 +1,44 @@
+"""Typed errors. Each says what was given and what is allowed, so a user can fix the input."""
+
+from __future__ import annotations
+
+
+class SiouxMarlError(Exception):
+    """Base class of every error this package raises on purpose."""
+
+
+class ScenarioError(SiouxMarlError, ValueError):
+    """A scenario file is malformed: names the file, the row (1-based data row) and the field."""
+
+    def __init__(self, file: str, message: str, *, row: int | None = None, field: str | None = None):
+        self.file = str(file)
+        self.row = row
+        self.field = field
+        where = self.file
+        if row is not None:
+            where += f", row {row}"
+        if field is not None:
+            where += f", field '{field}'"
+        super().__init__(f"{where}: {message}")
+
+
+class UnknownScenarioError(SiouxMarlError, ValueError):
+    """A scenario name or path that does not exist."""
+
+
+class ConfigError(SiouxMarlError, ValueError):
+    """A configuration field outside its allowed values."""
+
+    def __init__(self, field: str, value: object, allowed: str):
+        self.field = field
+        self.value = value
+        self.allowed = allowed
+        super().__init__(f"config field '{field}' = {value!r} is invalid; allowed: {allowed}")
+
+
+class SumoNotFoundError(SiouxMarlError, RuntimeError):
+    """SUMO (its binaries or the libsumo/traci bindings) cannot be found."""
+
+
+class SimulationInUseError(SiouxMarlError, RuntimeError):
+    """A second libsumo simulation was requested in a process that already runs one."""

@@ -1,0 +1,156 @@
+"""The scenario data model: frozen, validated at load, ids sorted once (see :mod:`.loader`)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+
+def natural_key(s: str) -> tuple:
+    """Sort key that puts '4' before '10' and numbers before names."""
+    return (0, int(s), "") if s.isdigit() else (1, 0, s)
+
+
+def signal_agent_id(junction: str) -> str:
+    return f"signal_{junction}"
+
+
+def route_agent_id(k: int) -> str:
+    return f"route_{k}"
+
+
+@dataclass(frozen=True)
+class Edge:
+    id: str
+    src: str
+    dst: str
+    length: float
+    lanes: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Phase:
+    name: str
+    state: str
+    green_s: float
+
+
+@dataclass(frozen=True)
+class Signal:
+    """A signalized junction: its phase set (Eq. 2) and approach lanes L_i (Eq. 1)."""
+
+    junction: str
+    phases: tuple[Phase, ...]
+    link_lanes: tuple[str, ...]  # incoming lane of each controlled link, by SUMO link index
+
+    @property
+    def agent_id(self) -> str:
+        return signal_agent_id(self.junction)
+
+    @cached_property
+    def approach_lanes(self) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(self.link_lanes))
+
+
+@dataclass(frozen=True)
+class Route:
+    index: int  # 0-based within its OD; 0 is the pre-defined route
+    nodes: tuple[str, ...]
+    edges: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class OD:
+    index: int
+    origin: str
+    destination: str
+    peak_flow: float  # veh/h
+    profile: int
+    routes: tuple[Route, ...]
+
+    @property
+    def predefined(self) -> Route:
+        return self.routes[0]
+
+
+@dataclass(frozen=True)
+class RouteAgent:
+    """An RA (SPEC "Agents"): on the edge entering a fork of one OD's route set."""
+
+    k: int
+    od: int
+    fork: str
+    upstream: str
+    fork_position: int  # index, in each of its routes' edges, of the first edge after the fork
+    routes: tuple[int, ...]  # actions: route indices (within the OD) still possible here
+    downstream: tuple[tuple[str, int], ...]  # (edge, d(RA, edge)), sorted by distance then order
+    signals: tuple[tuple[str, int], ...]  # (junction, d(RA, SA)) of signalized nodes from the fork on
+
+    @property
+    def agent_id(self) -> str:
+        return route_agent_id(self.k)
+
+
+@dataclass(frozen=True)
+class Relevance:
+    """Relevant agents (Table 1) with distances; every list sorted by agent order."""
+
+    signal_signal: Mapping[str, tuple[str, ...]]
+    signal_route: Mapping[str, tuple[tuple[str, int], ...]]
+    route_route: Mapping[str, tuple[str, ...]]
+    route_signal: Mapping[str, tuple[tuple[str, int], ...]]
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    length_m: float = 5.0
+    accel_m_s2: float = 5.0
+    decel_m_s2: float = 10.0
+    max_speed_m_s: float = 20.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    root: Path
+    description: str
+    net_file: Path
+    horizon_s: int
+    period_s: int
+    fixed_yellow_s: float
+    vehicle: Vehicle
+    nodes: Mapping[str, tuple[float, float]]  # junction id -> (x, y)
+    edges: Mapping[str, Edge]
+    signals: tuple[Signal, ...]
+    ods: tuple[OD, ...]
+    profiles: Mapping[int, tuple[float, ...]]
+    edge_between: Mapping[tuple[str, str], str] = field(repr=False)
+
+    @cached_property
+    def route_agents(self) -> tuple[RouteAgent, ...]:
+        from sioux_marl.scenario.route_agents import derive_route_agents
+
+        return derive_route_agents(self.ods, {s.junction for s in self.signals})
+
+    @cached_property
+    def relevance(self) -> Relevance:
+        from sioux_marl.scenario.relevance import relevance_graph
+
+        return relevance_graph(self.signals, self.edges.values(), self.route_agents)
+
+    @property
+    def signal_ids(self) -> tuple[str, ...]:
+        return tuple(s.agent_id for s in self.signals)
+
+    @property
+    def route_ids(self) -> tuple[str, ...]:
+        return tuple(r.agent_id for r in self.route_agents)
+
+    @property
+    def n_periods(self) -> int:
+        return self.horizon_s // self.period_s
+
+    def od(self, index: int) -> OD:
+        return {o.index: o for o in self.ods}[index]

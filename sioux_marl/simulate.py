@@ -1,0 +1,49 @@
+"""A first live run: one episode with the scenario's fixed-time plan and pre-defined routes."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+from sioux_marl.envs.demand import departures, write_routes
+from sioux_marl.envs.metrics import EpisodeMetrics
+from sioux_marl.scenario.model import Scenario
+from sioux_marl.scenario.phases import fixed_time_program
+from sioux_marl.sim import Simulation
+
+FIXED_PROGRAM = "sioux_marl_fixed"
+
+
+def install_fixed_time(sim: Simulation, scenario: Scenario) -> None:
+    """Run every signal on the plan of signals.csv (green_s per phase, then the transition)."""
+    for sig in scenario.signals:
+        plan = fixed_time_program([(p.state, p.green_s) for p in sig.phases], scenario.fixed_yellow_s)
+        sim.install_program(sig.junction, FIXED_PROGRAM, plan)
+
+
+def simulate_fixed_time(scenario: Scenario, *, seed: int = 0, demand_scale: float = 1.0, mode: str = "even",
+                        backend: str = "auto", progress: bool = True, sumo_options: tuple[str, ...] = ()) -> dict[str, float]:
+    """Run ``scenario.horizon_s`` seconds and return the episode metrics (see :mod:`.envs.metrics`)."""
+    from tqdm.auto import tqdm
+
+    lanes = tuple(lane for sig in scenario.signals for lane in sig.approach_lanes)
+    metrics = EpisodeMetrics()
+    sim = Simulation(backend)
+    with tempfile.TemporaryDirectory(prefix="sioux_marl_") as tmp:
+        routes = write_routes(scenario, departures(scenario, seed, demand_scale=demand_scale, mode=mode), Path(tmp) / "routes.rou.xml")
+        sim.start(scenario.net_file, routes, seed=seed, options=sumo_options)
+        try:
+            install_fixed_time(sim, scenario)
+            sim.watch_lanes(lanes)
+            bar = tqdm(total=scenario.horizon_s, desc=f"{scenario.name} fixed-time", unit="s", disable=not progress)
+            for _ in range(scenario.horizon_s):
+                stats = sim.step()
+                halting, _ = sim.lane_counts()
+                metrics.add_second(stats, float(halting.sum()), len(lanes), sim.time)
+                bar.update(1)
+                if bar.n % 60 == 0:
+                    bar.set_postfix(arrived=metrics.arrived, running=stats.running, refresh=False)
+            bar.close()
+        finally:
+            sim.close()
+    return metrics.summary()

@@ -1,0 +1,49 @@
+"""Locating SUMO's binaries (``sumo``, ``sumo-gui``, ``netconvert``) without starting anything.
+
+The ``eclipse-sumo`` wheel ships the binaries and sets ``SUMO_HOME`` when imported; a system
+install on ``PATH`` works as well.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+from sioux_marl.errors import SumoNotFoundError
+
+_INSTALL_HINT = "install it with `pip install eclipse-sumo libsumo sumolib` or set SUMO_HOME"
+
+
+def sumo_home() -> Path | None:
+    """SUMO_HOME from the environment, else from the ``eclipse-sumo`` wheel, else None."""
+    home = os.environ.get("SUMO_HOME")
+    if home:
+        return Path(home)
+    try:
+        import sumo  # the eclipse-sumo wheel; it exports SUMO_HOME
+    except ImportError:
+        return None
+    home = getattr(sumo, "SUMO_HOME", None) or os.environ.get("SUMO_HOME")
+    return Path(home) if home else None
+
+
+def find_binary(name: str) -> str:
+    """Full path of a SUMO binary such as ``sumo`` or ``netconvert``; SumoNotFoundError if absent."""
+    candidates = []
+    home = sumo_home()
+    if home is not None:
+        candidates.append(home / "bin" / name)
+    try:
+        import sumo
+
+        candidates.append(Path(sumo.__file__).parent / "bin" / name)
+    except ImportError:
+        pass
+    for path in candidates:
+        if path.is_file() and os.access(path, os.X_OK):
+            return str(path)
+    found = shutil.which(name)
+    if found:
+        return found
+    raise SumoNotFoundError(f"SUMO binary '{name}' not found (looked in {[str(c) for c in candidates]} and PATH); {_INSTALL_HINT}")
