@@ -1,7 +1,8 @@
 """sioux_marl: joint traffic-signal control and vehicle routing with multi-agent deep RL over SUMO."""
 
+from sioux_marl.envs.sioux_env import SiouxParallelEnv, env, parallel_env, raw_env
 from sioux_marl.scenario import available_scenarios, load_scenario
 
 __version__ = "0.1.0"
 
-__all__ = ["__version__", "available_scenarios", "load_scenario"]
+__all__ = ["SiouxParallelEnv", "__version__", "available_scenarios", "env", "load_scenario", "parallel_env", "raw_env"]

@@ -42,3 +42,11 @@ class SumoNotFoundError(SiouxMarlError, RuntimeError):
 
 class SimulationInUseError(SiouxMarlError, RuntimeError):
     """A second libsumo simulation was requested in a process that already runs one."""
+
+
+class InvalidActionError(SiouxMarlError, ValueError):
+    """An action dict with an unknown or missing agent, or an action of the wrong type or range."""
+
+
+class EpisodeEndedError(SiouxMarlError, RuntimeError):
+    """``step`` was called after the episode ended (or before ``reset``)."""

@@ -7,12 +7,14 @@ libsumo when the process has no live libsumo simulation and otherwise falls back
 Two envs never share one simulation.
 
 Each :meth:`Simulation.step` advances one simulated second and returns that second's network
-counters (:class:`SecondStats`); lane counters of watched lanes are read with one subscription call.
+counters (:class:`SecondStats`); trip averages come from SUMO's tripinfo statistics
+(tripinfo devices on every vehicle, output discarded), so they equal tripinfo output.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
 import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -27,23 +29,25 @@ _libsumo_owner: weakref.ref | None = None
 _labels = itertools.count()
 
 
-def _traci_constants():
-    try:
-        from traci import constants
-    except ImportError as exc:
-        raise SumoNotFoundError("the 'traci' package is missing; `pip install traci`") from exc
-    return constants
-
-
 @dataclass(frozen=True)
 class SecondStats:
     departed: int
-    arrived: int
-    arrived_time_loss: float  # summed over this second's arrivals, from their last reading
     arrived_ids: tuple[str, ...]
     running: int
-    speed_sum: float
     teleports: int
+
+    @property
+    def arrived(self) -> int:
+        return len(self.arrived_ids)
+
+
+@dataclass(frozen=True)
+class TripStats:
+    """SUMO's own averages over completed trips (the numbers tripinfo output would give)."""
+
+    count: int
+    time_loss_mean: float
+    route_length_mean: float
 
 
 class Simulation:
@@ -55,8 +59,6 @@ class Simulation:
         self.requested_backend = backend
         self.backend: str | None = None
         self.api = None
-        self._lanes: tuple[str, ...] = ()
-        self._time_loss: dict[str, float] = {}
 
     @property
     def running(self) -> bool:
@@ -83,6 +85,8 @@ class Simulation:
         cmd = [binary, "-n", str(net_file), "-r", str(route_file), "--seed", str(int(seed)), "--step-length", "1",
                "--time-to-teleport", f"{time_to_teleport:g}", "--no-step-log", "true", "--no-warnings", "true",
                "--duration-log.disable", "true", "--collision.action", "warn", *options]
+        if "--tripinfo-output" not in options:  # tripinfo devices feed trip_stats(); the file is not needed
+            cmd += ["--tripinfo-output", os.devnull]
         if additional:
             cmd += ["-a", ",".join(str(a) for a in additional)]
         if gui:
@@ -101,8 +105,6 @@ class Simulation:
             label = f"sioux_marl_{next(_labels)}"
             traci.start(cmd, label=label)
             self.api, self.backend = traci.getConnection(label), "traci"
-        self._lanes = ()
-        self._time_loss = {}
 
     def close(self) -> None:
         """Idempotent: closing a closed simulation does nothing."""
@@ -121,38 +123,65 @@ class Simulation:
     def time(self) -> float:
         return self.api.simulation.getTime()
 
-    def watch_lanes(self, lanes: Iterable[str]) -> None:
-        """Subscribe these lanes' halting and vehicle counts, read back by :meth:`lane_counts`."""
-        tc = _traci_constants()
-        self._lanes = tuple(lanes)
-        for lane in self._lanes:
-            self.api.lane.subscribe(lane, (tc.LAST_STEP_VEHICLE_HALTING_NUMBER, tc.LAST_STEP_VEHICLE_NUMBER))
-
-    def lane_counts(self) -> tuple[np.ndarray, np.ndarray]:
-        """(halting, vehicles) per watched lane, in watch order."""
-        tc = _traci_constants()
-        res = self.api.lane.getAllSubscriptionResults()
-        halting = np.fromiter((res[lane][tc.LAST_STEP_VEHICLE_HALTING_NUMBER] for lane in self._lanes), float, len(self._lanes))
-        vehicles = np.fromiter((res[lane][tc.LAST_STEP_VEHICLE_NUMBER] for lane in self._lanes), float, len(self._lanes))
-        return halting, vehicles
-
     def step(self) -> SecondStats:
-        """Advance one second; departed vehicles are subscribed to speed and time loss."""
-        tc = _traci_constants()
+        """Advance one second and return its network counters."""
         api = self.api
         api.simulationStep()
         sim = api.simulation
-        departed = sim.getDepartedIDList()
-        for v in departed:
-            api.vehicle.subscribe(v, (tc.VAR_SPEED, tc.VAR_TIMELOSS))
-        arrived = sim.getArrivedIDList()
-        loss = sum(self._time_loss.pop(v, 0.0) for v in arrived)
-        res = api.vehicle.getAllSubscriptionResults()
-        speed_sum = 0.0
-        for v, vals in res.items():
-            speed_sum += vals[tc.VAR_SPEED]
-            self._time_loss[v] = vals[tc.VAR_TIMELOSS]
-        return SecondStats(len(departed), len(arrived), loss, tuple(arrived), len(res), speed_sum, sim.getStartingTeleportNumber())
+        return SecondStats(sim.getDepartedNumber(), sim.getArrivedIDList(), api.vehicle.getIDCount(), sim.getStartingTeleportNumber())
+
+    # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
+    # dict-of-dicts that getAllSubscriptionResults builds every second.
+    def lane_halting(self, lanes: Sequence[str]) -> np.ndarray:
+        get = self.api.lane.getLastStepHaltingNumber
+        return np.fromiter((get(lane) for lane in lanes), float, len(lanes))
+
+    def edge_counts(self, edges: Sequence[str]) -> np.ndarray:
+        get = self.api.edge.getLastStepVehicleNumber
+        return np.fromiter((get(e) for e in edges), float, len(edges))
+
+    def edge_halting(self, edges: Sequence[str]) -> np.ndarray:
+        get = self.api.edge.getLastStepHaltingNumber
+        return np.fromiter((get(e) for e in edges), float, len(edges))
+
+    def edge_vehicles(self, edge: str) -> tuple[str, ...]:
+        return self.api.edge.getLastStepVehicleIDs(edge)
+
+    def detector_counts(self, detectors: Sequence[str]) -> np.ndarray:
+        get = self.api.lanearea.getLastStepVehicleNumber
+        return np.fromiter((get(d) for d in detectors), float, len(detectors))
+
+    def lead_waiting_times(self, lanes: Sequence[str], halting: np.ndarray) -> np.ndarray:
+        """Waiting time (since it stopped) of each lane's front vehicle; 0 where nothing halts."""
+        out = np.zeros(len(lanes))
+        ids, wait = self.api.lane.getLastStepVehicleIDs, self.api.vehicle.getWaitingTime
+        for i in np.flatnonzero(halting):
+            vehicles = ids(lanes[i])
+            if vehicles:
+                out[i] = wait(vehicles[-1])  # SUMO lists a lane's vehicles back to front
+        return out
+
+    def set_route(self, vehicle: str, edges: Sequence[str]) -> None:
+        self.api.vehicle.setRoute(vehicle, list(edges))
+
+    def route_of(self, vehicle: str) -> tuple[str, ...]:
+        return tuple(self.api.vehicle.getRoute(vehicle))
+
+    def trip_stats(self) -> TripStats:
+        p = self.api.simulation.getParameter
+        count = int(float(p("", "device.tripinfo.count")))
+        if count == 0:
+            return TripStats(0, 0.0, 0.0)
+        return TripStats(count, float(p("", "device.tripinfo.timeLoss")), float(p("", "device.tripinfo.routeLength")))
+
+    def running_distance(self) -> float:
+        """Metres driven so far by the vehicles still in the network."""
+        get = self.api.vehicle.getDistance
+        return float(sum(get(v) for v in self.api.vehicle.getIDList()))
+
+    def signal_states(self, junctions: Sequence[str]) -> dict[str, str]:
+        get = self.api.trafficlight.getRedYellowGreenState
+        return {j: get(j) for j in junctions}
 
     def install_program(self, junction: str, program_id: str, phases: Sequence[tuple[float, str]]) -> None:
         """Install and switch to a static program of (duration, state) phases."""

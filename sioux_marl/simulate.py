@@ -6,7 +6,7 @@ import tempfile
 from pathlib import Path
 
 from sioux_marl.envs.demand import departures, write_routes
-from sioux_marl.envs.metrics import EpisodeMetrics
+from sioux_marl.envs.metrics import EpisodeMetrics, summarise
 from sioux_marl.scenario.model import Scenario
 from sioux_marl.scenario.phases import fixed_time_program
 from sioux_marl.sim import Simulation
@@ -34,16 +34,15 @@ def simulate_fixed_time(scenario: Scenario, *, seed: int = 0, demand_scale: floa
         sim.start(scenario.net_file, routes, seed=seed, options=sumo_options)
         try:
             install_fixed_time(sim, scenario)
-            sim.watch_lanes(lanes)
             bar = tqdm(total=scenario.horizon_s, desc=f"{scenario.name} fixed-time", unit="s", disable=not progress)
             for _ in range(scenario.horizon_s):
-                stats = sim.step()
-                halting, _ = sim.lane_counts()
-                metrics.add_second(stats, float(halting.sum()), len(lanes), sim.time)
+                st = sim.step()
+                metrics.add_second(st.departed, st.arrived, st.running, st.teleports, float(sim.lane_halting(lanes).sum()), len(lanes), sim.time)
                 bar.update(1)
                 if bar.n % 60 == 0:
-                    bar.set_postfix(arrived=metrics.arrived, running=stats.running, refresh=False)
+                    bar.set_postfix(arrived=metrics.arrived, running=st.running, refresh=False)
             bar.close()
+            result = summarise(metrics, sim)
         finally:
             sim.close()
-    return metrics.summary()
+    return result

@@ -18,8 +18,6 @@ METRIC_KEYS = ("departed", "arrived", "completion_rate", "average_delay_s", "ave
 class EpisodeMetrics:
     departed: int = 0
     arrived: int = 0
-    time_loss_sum: float = 0.0
-    speed_sum: float = 0.0
     vehicle_seconds: int = 0
     halting_sum: float = 0.0
     lane_seconds: int = 0
@@ -27,28 +25,37 @@ class EpisodeMetrics:
     running: int = 0
     sim_time_s: float = 0.0
 
-    def add_second(self, stats, halting_total: float, n_lanes: int, sim_time: float) -> None:
-        self.departed += stats.departed
-        self.arrived += stats.arrived
-        self.time_loss_sum += stats.arrived_time_loss
-        self.speed_sum += stats.speed_sum
-        self.vehicle_seconds += stats.running
+    def add_second(self, departed: int, arrived: int, running: int, teleports: int, halting_total: float, n_lanes: int, sim_time: float) -> None:
+        self.departed += departed
+        self.arrived += arrived
+        self.vehicle_seconds += running
+        self.teleports += teleports
         self.halting_sum += halting_total
         self.lane_seconds += n_lanes
-        self.teleports += stats.teleports
-        self.running = stats.running
+        self.running = running
         self.sim_time_s = sim_time
 
-    def summary(self) -> dict[str, float]:
-        """Stable numeric keys (METRIC_KEYS); 0.0 where nothing was measured yet."""
+    def summary(self, time_loss_mean: float, arrived_distance: float, running_distance: float) -> dict[str, float]:
+        """Stable numeric keys (METRIC_KEYS); 0.0 where nothing was measured yet.
+
+        ``time_loss_mean`` is SUMO's mean time loss of arrived trips; speed is distance driven by all
+        vehicles (arrived trips' route lengths plus running vehicles' distance so far) over
+        vehicle-seconds, which equals the mean of speeds over running vehicles and seconds.
+        """
         return {
             "departed": float(self.departed),
             "arrived": float(self.arrived),
             "completion_rate": self.arrived / self.departed if self.departed else 0.0,
-            "average_delay_s": self.time_loss_sum / self.arrived if self.arrived else 0.0,
-            "average_speed_m_s": self.speed_sum / self.vehicle_seconds if self.vehicle_seconds else 0.0,
+            "average_delay_s": float(time_loss_mean) if self.arrived else 0.0,
+            "average_speed_m_s": (arrived_distance + running_distance) / self.vehicle_seconds if self.vehicle_seconds else 0.0,
             "average_queue_veh": self.halting_sum / self.lane_seconds if self.lane_seconds else 0.0,
             "teleports": float(self.teleports),
             "running": float(self.running),
             "sim_time_s": float(self.sim_time_s),
         }
+
+
+def summarise(metrics: EpisodeMetrics, sim) -> dict[str, float]:
+    """:meth:`EpisodeMetrics.summary` with the trip averages read from a running simulation."""
+    trips = sim.trip_stats()
+    return metrics.summary(trips.time_loss_mean, trips.count * trips.route_length_mean, sim.running_distance())

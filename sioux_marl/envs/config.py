@@ -1,0 +1,118 @@
+"""The environment's frozen, validated configuration (defaults: the paper's §5.1 and Table B.3)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, fields
+
+from sioux_marl.envs.cooperation import Coefficients
+from sioux_marl.envs.demand import DEPARTURE_MODES
+from sioux_marl.errors import ConfigError
+from sioux_marl.sim import BACKENDS
+
+MODES = ("joint", "signal", "routing")
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Every field is documented in :mod:`sioux_marl.envs.sioux_env` (the env's user doc)."""
+
+    mode: str = "joint"
+    control_step_s: int = 5
+    transition_s: int = 5
+    horizon_s: int = 3600
+    demand_scale: float = 1.0
+    compliance: float = 1.0
+    departures: str = "even"
+    seed: int = 0
+    time_to_teleport_s: float = 300.0
+    wave_range_m: float = 50.0
+    alpha1: float = 1.0
+    alpha2: float = 1000.0
+    beta_ss: float = 0.3
+    beta_sr: float = 0.3
+    beta_rs: float = 0.1
+    delta: float = 0.5
+    sigma: float = 0.5
+    wave_norm: float = 2.0
+    wait_norm: float = 8.0
+    arrival_norm: float = 16.0
+    down_norm: float = 7.0
+    state_clip: tuple[float, float] = (0.0, 2.0)
+    signal_reward_norm: float = 400.0
+    route_reward_norm: float = 100.0
+    reward_clip: tuple[float, float] = (-6.0, 6.0)
+    backend: str = "auto"
+    sumo_options: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        def need(name: str, ok: bool, allowed: str) -> None:
+            if not ok:
+                raise ConfigError(name, getattr(self, name), allowed)
+
+        def integer(name: str, lo: int) -> None:
+            v = getattr(self, name)
+            need(name, isinstance(v, int) and not isinstance(v, bool) and v >= lo, f"an integer >= {lo}")
+
+        def real(name: str, lo: float, hi: float = math.inf, open_lo: bool = False) -> None:
+            v = getattr(self, name)
+            ok = isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and (v > lo if open_lo else v >= lo) and v <= hi
+            need(name, ok, f"a number in {'(' if open_lo else '['}{lo}, {hi}]")
+
+        need("mode", self.mode in MODES, f"one of {MODES}")
+        need("departures", self.departures in DEPARTURE_MODES, f"one of {DEPARTURE_MODES}")
+        need("backend", self.backend in BACKENDS, f"one of {BACKENDS}")
+        integer("control_step_s", 1)
+        integer("transition_s", 0)
+        integer("horizon_s", 1)
+        integer("seed", 0)
+        need("transition_s", self.transition_s <= self.control_step_s, f"an integer in [0, control_step_s={self.control_step_s}]")
+        need("horizon_s", self.horizon_s % self.control_step_s == 0, f"a multiple of control_step_s={self.control_step_s}")
+        real("demand_scale", 0.0)
+        real("compliance", 0.0, 1.0)
+        real("time_to_teleport_s", 0.0)
+        real("wave_range_m", 0.0, open_lo=True)
+        for name in ("alpha1", "alpha2"):
+            real(name, 0.0)
+        for name in ("beta_ss", "beta_sr", "beta_rs", "delta", "sigma"):
+            real(name, 0.0, 1.0)
+        for name in ("wave_norm", "wait_norm", "arrival_norm", "down_norm", "signal_reward_norm", "route_reward_norm"):
+            real(name, 0.0, open_lo=True)
+        for name in ("state_clip", "reward_clip"):
+            v = getattr(self, name)
+            need(name, isinstance(v, tuple) and len(v) == 2 and all(isinstance(x, (int, float)) for x in v) and v[0] < v[1], "a pair (low, high) with low < high")
+        need("sumo_options", isinstance(self.sumo_options, tuple) and all(isinstance(o, str) for o in self.sumo_options), "a tuple of strings")
+
+    @classmethod
+    def from_kwargs(cls, **kwargs) -> EnvConfig:
+        """Like ``EnvConfig(**kwargs)`` but an unknown field is a ConfigError listing the known ones;
+        lists for the tuple fields are accepted."""
+        known = {f.name for f in fields(cls)}
+        for key in kwargs:
+            if key not in known:
+                raise ConfigError(key, kwargs[key], f"a field of EnvConfig: {sorted(known)}")
+        for key in ("state_clip", "reward_clip", "sumo_options"):
+            if isinstance(kwargs.get(key), list):
+                kwargs[key] = tuple(kwargs[key])
+        return cls(**kwargs)
+
+    def replace(self, **changes) -> EnvConfig:
+        return dataclasses.replace(self, **changes)
+
+    @property
+    def num_steps(self) -> int:
+        """Control steps per episode (720 with the defaults)."""
+        return self.horizon_s // self.control_step_s
+
+    @property
+    def controls_signals(self) -> bool:
+        return self.mode in ("joint", "signal")
+
+    @property
+    def controls_routes(self) -> bool:
+        return self.mode in ("joint", "routing")
+
+    @property
+    def coefficients(self) -> Coefficients:
+        return Coefficients(**{f.name: getattr(self, f.name) for f in fields(Coefficients)})

@@ -1,0 +1,76 @@
+"""Signal agents' phase machine (Eq. 2 and SPEC "Agents") and their lane measurements (Eqs. 1, 3).
+
+Choosing the phase already shown keeps it green. Choosing another runs the transition first:
+movements losing green show yellow, movements gaining green stay red, for ``transition_s``; the
+rest of the control step is the new green (none with the defaults 5 s / 5 s, so the new green
+starts with the next control step). A transition always starts from the state on display, so an
+interrupted transition never flashes green.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from sioux_marl.scenario.model import Signal
+from sioux_marl.scenario.phases import transition_state
+
+
+class SignalBank:
+    """All controlled signals: ``plan`` turns one control step's actions into per-second changes."""
+
+    def __init__(self, signals: Sequence[Signal], control_step_s: int, transition_s: int):
+        self.signals = tuple(signals)
+        self.control_step_s = control_step_s
+        self.transition_s = transition_s
+        self._greens = [tuple(p.state for p in s.phases) for s in self.signals]
+        self.phase = np.zeros(len(self.signals), dtype=np.int64)
+        self.shown = [g[0] for g in self._greens]
+
+    def reset(self) -> list[tuple[str, str]]:
+        """Every signal on its first phase; returns the (junction, state) settings to apply."""
+        self.phase[:] = 0
+        self.shown = [g[0] for g in self._greens]
+        return [(s.junction, st) for s, st in zip(self.signals, self.shown)]
+
+    def plan(self, actions: Sequence[int]) -> list[list[tuple[str, str]]]:
+        """For each second of the control step, the (junction, state) settings due at its start."""
+        schedule: list[list[tuple[str, str]]] = [[] for _ in range(self.control_step_s)]
+        for i, (sig, a) in enumerate(zip(self.signals, actions)):
+            green = self._greens[i][a]
+            if a == self.phase[i] or self.transition_s == 0:
+                if self.shown[i] != green:
+                    schedule[0].append((sig.junction, green))
+                    self.shown[i] = green
+            else:
+                between = transition_state(self.shown[i], green)
+                schedule[0].append((sig.junction, between))
+                self.shown[i] = between
+                if self.transition_s < self.control_step_s:
+                    schedule[self.transition_s].append((sig.junction, green))
+                    self.shown[i] = green
+            self.phase[i] = a
+        return schedule
+
+
+class LaneWatch:
+    """Approach lanes of the watched signals, flattened once; per-agent slices into the arrays."""
+
+    def __init__(self, signals: Sequence[Signal]):
+        self.lanes: tuple[str, ...] = tuple(lane for s in signals for lane in s.approach_lanes)
+        bounds = np.cumsum([0, *(len(s.approach_lanes) for s in signals)])
+        self.slices = {s.agent_id: slice(int(a), int(b)) for s, a, b in zip(signals, bounds[:-1], bounds[1:])}
+
+    def split(self, values: np.ndarray) -> dict[str, np.ndarray]:
+        return {agent: values[sl] for agent, sl in self.slices.items()}
+
+
+def detector_xml(lanes: Sequence[str], lane_lengths: Sequence[float], range_m: float) -> tuple[list[str], str]:
+    """Lane-area detectors covering the last ``range_m`` before each stop line (the *wave* range)."""
+    ids = [f"wave_{lane}" for lane in lanes]
+    rows = [
+        f'  <laneAreaDetector id="{d}" lane="{lane}" pos="{max(0.0, length - range_m):.2f}" endPos="{length:.2f}" period="3600" file="NUL"/>'
+        for d, lane, length in zip(ids, lanes, lane_lengths)
+    ]
+    return ids, "<additional>\n" + "\n".join(rows) + "\n</additional>\n"

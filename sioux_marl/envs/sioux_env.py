@@ -1,0 +1,308 @@
+"""Joint traffic-signal control and vehicle routing: a PettingZoo ``ParallelEnv`` over SUMO.
+
+Usage::
+
+    import sioux_marl
+    env = sioux_marl.parallel_env()                  # scenario="sioux_falls", mode="joint"
+    obs, infos = env.reset(seed=0)
+    while env.agents:
+        obs, rewards, terms, truncs, infos = env.step({a: env.action_space(a).sample() for a in env.agents})
+
+Agents
+    ``signal_<junction>`` (SAs, one per signalized intersection, 17 on Sioux Falls) and
+    ``route_<k>`` (RAs, one per fork of an OD's route set, 12 on Sioux Falls, k as in Table B.2).
+    ``mode="joint"`` has both, ``"signal"`` only SAs (vehicles keep their pre-defined routes),
+    ``"routing"`` only RAs (signals run the scenario's fixed-time plan). ``possible_agents`` lists
+    SAs in junction order, then RAs by k.
+
+Actions
+    ``Discrete``. SA: index of a phase of its set (``scenario.signals[i].phases``); a new phase first
+    shows the transition (losing green yellow, gaining green red) for ``transition_s``. RA: index
+    into its routes (``scenario.route_agents[i].routes``): every compliant vehicle of its OD on its
+    upstream edge is rerouted onto that route's remaining edges.
+
+Observations (Eqs. 7-8)
+    ``Box(0, max(state_clip[1], 1))`` float32, blocks in a fixed order, each normalised by its factor
+    and clipped: SA ``wave`` (own approach lanes, then relevant SAs'), ``wait``, ``arrival`` of
+    relevant RAs, ``fingerprint``; RA ``arrival`` (own, then relevant RAs'), ``down``, ``wave`` of
+    relevant SAs, ``fingerprint``. ``env.observation_layout[agent]`` maps block name -> slice, so a
+    trainer can feed each state type to its own layer. wave = vehicles within ``wave_range_m`` of the
+    stop line; wait = halting vehicles summed over the control step's seconds; arrival = compliant
+    vehicles of the RA's OD on its upstream edge; down = sigma**d * vehicles on each downstream edge.
+    Fingerprints are the relevant agents' action probabilities at t-1: a trainer passes them with
+    :meth:`SiouxParallelEnv.set_fingerprints` before ``step``; otherwise the one-hot of the last
+    actions is used (uniform after reset). Relevance is restricted to the agents of the mode.
+    ``state()`` concatenates every agent's own normalised blocks (for centralised critics).
+
+Rewards (Eqs. 3, 6, 9-12)
+    SA local = -sum over lanes (wait + alpha1 * first-vehicle waiting time); RA local = alpha2 *
+    vehicles of its OD arrived in the step. Each local reward is divided by its factor, relevant
+    agents' shares are added (beta_ss; beta_sr * delta**d; beta_rs * delta**d) and the sum clipped to
+    ``reward_clip``. ``infos[agent]["local_reward"]`` holds the raw local reward (Eq. 17's terms).
+
+Episode end
+    After ``horizon_s / control_step_s`` steps (720) every agent is *truncated*; nothing terminates.
+    Jams are resolved by SUMO's teleports (``time_to_teleport_s``), counted in the metrics.
+
+Infos
+    Per agent: ``local_reward`` plus the episode-so-far metrics ``departed``, ``arrived``,
+    ``completion_rate``, ``average_delay_s``, ``average_speed_m_s``, ``average_queue_veh``,
+    ``teleports``, ``running``, ``sim_time_s`` (all floats); ``env.episode_metrics()`` gives them too.
+
+Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None, **config)``)
+    scenario: bundled name, folder or :class:`~sioux_marl.scenario.Scenario`.
+    mode: ``joint`` | ``signal`` | ``routing``.
+    render_mode: ``None`` | ``"human"`` (sumo-gui if a display exists) | ``"rgb_array"``.
+    control_step_s=5, transition_s=5, horizon_s=3600: timing (s); 720 control steps.
+    demand_scale=1.0: multiplies every OD flow (Fig. 12). compliance=1.0: share of vehicles that
+    follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: used when
+    ``reset`` gets none; ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
+    time_to_teleport_s=300: SUMO's jam teleport. wave_range_m=50: detection range of wave.
+    alpha1=1, alpha2=1000, beta_ss=0.3, beta_sr=0.3, beta_rs=0.1, delta=0.5, sigma=0.5: Table B.3
+    coefficients. wave_norm=2, wait_norm=8, arrival_norm=16, down_norm=7, state_clip=(0, 2),
+    signal_reward_norm=400, route_reward_norm=100, reward_clip=(-6, 6): normalisation and clips.
+    backend="auto" | "libsumo" | "traci": libsumo runs one simulation per process; "auto" falls back
+    to TraCI for a second live env, "libsumo" raises instead. sumo_options=(): extra SUMO arguments.
+
+Version history
+    v0 (0.1.0): first release.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import warnings
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrapper
+
+from sioux_marl.envs.config import EnvConfig
+from sioux_marl.envs.cooperation import Cooperation, route_local_reward, signal_local_reward
+from sioux_marl.envs.demand import departures, write_routes
+from sioux_marl.envs.metrics import EpisodeMetrics, summarise
+from sioux_marl.envs.routing import RouteBank
+from sioux_marl.envs.signals import LaneWatch, SignalBank, detector_xml
+from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
+from sioux_marl.scenario.loader import load_scenario
+from sioux_marl.scenario.model import Scenario
+from sioux_marl.sim import Simulation
+from sioux_marl.simulate import install_fixed_time
+
+RENDER_MODES = ("human", "rgb_array")
+
+
+class SiouxParallelEnv(ParallelEnv):
+    metadata = {"name": "sioux_marl_v0", "render_modes": list(RENDER_MODES), "render_fps": 5, "is_parallelizable": True}
+
+    def __init__(self, scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config):
+        if render_mode is not None and render_mode not in RENDER_MODES:
+            raise ConfigError("render_mode", render_mode, f"None or one of {RENDER_MODES}")
+        self.config = cfg = EnvConfig.from_kwargs(mode=mode, **config)
+        self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+        if cfg.horizon_s > self.scenario.horizon_s:
+            raise ConfigError("horizon_s", cfg.horizon_s, f"at most the scenario's horizon {self.scenario.horizon_s}")
+        self.render_mode = render_mode
+        sc = self.scenario
+        self.possible_agents = [*(sc.signal_ids if cfg.controls_signals else ()), *(sc.route_ids if cfg.controls_routes else ())]
+        self.cooperation = Cooperation(sc.relevance, sc.signals, sc.route_agents, self.possible_agents, cfg.coefficients)
+        self.observation_layout = self.cooperation.layout
+        high = max(cfg.state_clip[1], 1.0)
+        self.observation_spaces = {a: spaces.Box(0.0, high, (self.cooperation.obs_size[a],), np.float32) for a in self.possible_agents}
+        self.action_spaces = {a: spaces.Discrete(self.cooperation.n_actions[a]) for a in self.possible_agents}
+        self._own_blocks = {a: (("wave", "wait") if a.startswith("signal_") else ("arrival", "down")) for a in self.possible_agents}
+        n_state = sum(self._own_size(a) for a in self.possible_agents)
+        self.state_space = spaces.Box(cfg.state_clip[0], cfg.state_clip[1], (n_state,), np.float32)
+        self._signal_ids = [a for a in self.possible_agents if a.startswith("signal_")]
+        self._route_ids = [a for a in self.possible_agents if a.startswith("route_")]
+        self._signals = SignalBank(sc.signals if cfg.controls_signals else (), cfg.control_step_s, cfg.transition_s)
+        self._routes = RouteBank(sc.route_agents if cfg.controls_routes else (), sc.ods)
+        self._watch = LaneWatch(sc.signals)
+        self._tmp = tempfile.TemporaryDirectory(prefix="sioux_marl_")
+        lengths = {lane: e.length for e in sc.edges.values() for lane in e.lanes}
+        self._detectors, xml = detector_xml(self._watch.lanes, [lengths[lane] for lane in self._watch.lanes], cfg.wave_range_m)
+        self._detector_file = Path(self._tmp.name) / "detectors.add.xml"
+        self._detector_file.write_text(xml)
+        self._sim = Simulation(cfg.backend)
+        self._renderer = None
+        self.agents: list[str] = []
+        self._fingerprints: dict[str, np.ndarray] | None = None
+        self._last_obs: dict[str, np.ndarray] = {}
+
+    def _own_size(self, agent: str) -> int:
+        lay = self.observation_layout[agent]
+        first, second = self._own_blocks[agent]
+        own_first = len(self.scenario.signals[self.scenario.signal_ids.index(agent)].approach_lanes) if first == "wave" else 1
+        return own_first + (lay[second].stop - lay[second].start)
+
+    def observation_space(self, agent):
+        return self.observation_spaces[self._known(agent)]
+
+    def action_space(self, agent):
+        return self.action_spaces[self._known(agent)]
+
+    def _known(self, agent) -> str:
+        if agent not in self.observation_spaces:
+            raise InvalidActionError(f"unknown agent {agent!r}; agents of mode {self.config.mode!r}: {self.possible_agents}")
+        return agent
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        cfg, sc = self.config, self.scenario
+        seed = cfg.seed if seed is None else int(seed)
+        if seed < 0:
+            raise ConfigError("seed", seed, "an integer >= 0")
+        deps = [d for d in departures(sc, seed, demand_scale=cfg.demand_scale, mode=cfg.departures, compliance=cfg.compliance) if d.depart < cfg.horizon_s]
+        routes = write_routes(sc, deps, Path(self._tmp.name) / "routes.rou.xml")
+        gui = self.render_mode == "human" and bool(os.environ.get("DISPLAY"))
+        if self.render_mode == "human" and not gui:
+            warnings.warn("render_mode='human' but no display (DISPLAY unset): running without sumo-gui", stacklevel=2)
+        self._sim.start(sc.net_file, routes, seed=seed, additional=[str(self._detector_file)], time_to_teleport=cfg.time_to_teleport_s,
+                        gui=gui, options=cfg.sumo_options)
+        if cfg.controls_signals:
+            for junction, state in self._signals.reset():
+                self._sim.set_signal_state(junction, state)
+        else:
+            install_fixed_time(self._sim, sc)
+        self._routes.reset(d.vehicle for d in deps if not d.compliant)
+        self._metrics = EpisodeMetrics()
+        self._t = 0
+        self.agents = list(self.possible_agents)
+        self._fingerprints = None
+        n = self.cooperation.n_actions
+        probs = {a: np.full(n[a], 1.0 / n[a]) for a in self.agents}
+        zeros = np.zeros(len(self._watch.lanes))
+        obs = self._observe(zeros, probs)
+        self._last_obs = obs
+        summary = summarise(self._metrics, self._sim)
+        return obs, {a: {"local_reward": 0.0, **summary} for a in self.agents}
+
+    def _observe(self, wait: np.ndarray, fingerprints: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+        wave = self._watch.split(self._sim.detector_counts(self._detectors))
+        arrival = self._routes.arrival(self._sim)
+        down = self._routes.down(self._sim, self.config.sigma)
+        return self.cooperation.observe(wave, self._watch.split(wait), arrival, down, fingerprints)
+
+    def set_fingerprints(self, probabilities: Mapping[str, np.ndarray]) -> None:
+        """Action probabilities of this step's policies, shown as fingerprints in the next observation.
+
+        Call before :meth:`step`; agents left out fall back to the one-hot of their action.
+        """
+        checked = {}
+        for agent, p in probabilities.items():
+            n = self.action_space(agent).n
+            p = np.asarray(p, dtype=np.float64)
+            if p.shape != (n,) or not np.all(np.isfinite(p)) or np.any(p < 0) or np.any(p > 1):
+                raise InvalidActionError(f"fingerprint of {agent!r} must be {n} probabilities in [0, 1], got {p!r}")
+            checked[agent] = p
+        self._fingerprints = checked
+
+    def _actions(self, actions) -> np.ndarray:
+        if not self.agents:
+            raise EpisodeEndedError("the episode has ended (or reset() was never called); call reset()")
+        if not isinstance(actions, Mapping):
+            raise InvalidActionError(f"actions must be a dict agent -> int, got {type(actions).__name__}")
+        unknown = sorted(set(actions) - set(self.agents), key=str)
+        if unknown:
+            raise InvalidActionError(f"unknown agent(s) {unknown}; live agents: {self.agents}")
+        missing = [a for a in self.agents if a not in actions]
+        if missing:
+            raise InvalidActionError(f"no action for agent(s) {missing}; every live agent must act")
+        out = np.empty(len(self.agents), dtype=np.int64)
+        for i, a in enumerate(self.agents):
+            v, n = actions[a], self.action_spaces[a].n
+            if isinstance(v, np.ndarray) and v.shape == ():
+                v = v.item()
+            if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
+                raise InvalidActionError(f"action of {a!r} must be an integer in [0, {n - 1}], got {v!r} ({type(v).__name__})")
+            if not 0 <= v < n:
+                raise InvalidActionError(f"action of {a!r} is {v}, outside [0, {n - 1}]")
+            out[i] = v
+        return out
+
+    def step(self, actions):
+        act = self._actions(actions)
+        cfg, sim, n_sig = self.config, self._sim, len(self._signal_ids)
+        schedule = self._signals.plan(act[:n_sig]) if cfg.controls_signals else [[] for _ in range(cfg.control_step_s)]
+        if cfg.controls_routes:
+            self._routes.apply(sim, act[n_sig:])
+        lanes = self._watch.lanes
+        wait = np.zeros(len(lanes))
+        arrived: list[str] = []
+        for second in schedule:
+            for junction, state in second:
+                sim.set_signal_state(junction, state)
+            st = sim.step()
+            halting = sim.lane_halting(lanes)
+            wait += halting
+            arrived.extend(st.arrived_ids)
+            self._metrics.add_second(st.departed, st.arrived, st.running, st.teleports, float(halting.sum()), len(lanes), sim.time)
+        first_wait = self._watch.split(sim.lead_waiting_times(lanes, halting))
+        waits = self._watch.split(wait)
+        local = {a: signal_local_reward(waits[a], first_wait[a], cfg.alpha1) for a in self._signal_ids}
+        local |= {a: route_local_reward(n, cfg.alpha2) for a, n in self._routes.arrivals_by_agent(arrived).items()}
+        rewards = self.cooperation.rewards(local)
+        probs = {a: np.eye(self.action_spaces[a].n)[act[i]] for i, a in enumerate(self.agents)}
+        probs |= self._fingerprints or {}
+        self._fingerprints = None
+        obs = self._observe(wait, probs)
+        self._last_obs = obs
+        self._t += 1
+        done = self._t >= cfg.num_steps
+        summary = summarise(self._metrics, sim)
+        agents = self.agents
+        infos = {a: {"local_reward": local[a], **summary} for a in agents}
+        if done:
+            self.agents = []
+        return obs, rewards, dict.fromkeys(agents, False), dict.fromkeys(agents, done), infos
+
+    def state(self) -> np.ndarray:
+        parts = []
+        for a in self.possible_agents:
+            obs = self._last_obs.get(a)
+            if obs is None:
+                return np.zeros(self.state_space.shape, np.float32)
+            lay, (first, second) = self.observation_layout[a], self._own_blocks[a]
+            n_first = self._own_size(a) - (lay[second].stop - lay[second].start)
+            parts += [obs[lay[first]][:n_first], obs[lay[second]]]
+        return np.concatenate(parts).astype(np.float32)
+
+    def episode_metrics(self) -> dict[str, float]:
+        return summarise(self._metrics, self._sim) if self._sim.running else {}
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        from sioux_marl.envs.render import NetworkRenderer
+
+        if self._renderer is None:
+            self._renderer = NetworkRenderer(self.scenario)
+        if not self._sim.running:
+            return self._renderer.frame({}, {}, None)
+        edges = list(self.scenario.edges)
+        queue = dict(zip(edges, self._sim.edge_halting(edges)))
+        states = self._sim.signal_states([s.junction for s in self.scenario.signals])
+        return self._renderer.frame(queue, states, self._sim.time)
+
+    def close(self) -> None:
+        """Idempotent; ``reset`` after ``close`` starts a new simulation."""
+        self._sim.close()
+        self.agents = []
+
+
+def parallel_env(scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config) -> SiouxParallelEnv:
+    """The environment in PettingZoo's parallel API (see the module docstring for every argument)."""
+    return SiouxParallelEnv(scenario, mode, render_mode, **config)
+
+
+def raw_env(scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config):
+    """The AEC form without PettingZoo's order-enforcing wrapper."""
+    return parallel_to_aec_wrapper(parallel_env(scenario, mode, render_mode, **config))
+
+
+def env(scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config):
+    """The AEC form (``parallel_to_aec``, order enforced)."""
+    return parallel_to_aec(parallel_env(scenario, mode, render_mode, **config))
