@@ -8,7 +8,7 @@ Two envs never share one simulation.
 
 Each :meth:`Simulation.step` advances one simulated second and returns that second's network
 counters (:class:`SecondStats`); trip averages come from SUMO's tripinfo statistics
-(tripinfo devices on every vehicle, output discarded), so they equal tripinfo output.
+(``--duration-log.statistics``), so they equal what tripinfo output would give.
 """
 
 from __future__ import annotations
@@ -50,6 +50,29 @@ class TripStats:
     route_length_mean: float
 
 
+class _HotCalls:
+    """The calls made every simulated second or for every vehicle. With libsumo they bind the SWIG
+    builtins, which skip a Python wrapper frame each (libsumo's own simulationStep wrapper only adds
+    step-listener dispatch, which this package does not use)."""
+
+    def __init__(self, api):
+        native = getattr(api, "_libsumo", None)
+
+        def pick(name: str, public):
+            return getattr(native, name, public) if native is not None else public
+
+        self.step = pick("simulation_step", api.simulationStep)
+        self.departed = pick("simulation_getDepartedNumber", api.simulation.getDepartedNumber)
+        self.arrived = pick("simulation_getArrivedIDList", api.simulation.getArrivedIDList)
+        self.teleports = pick("simulation_getStartingTeleportNumber", api.simulation.getStartingTeleportNumber)
+        self.halting = pick("lane_getLastStepHaltingNumber", api.lane.getLastStepHaltingNumber)
+        self.vehicles = pick("vehicle_getIDList", api.vehicle.getIDList)
+        self.distance = pick("vehicle_getDistance", api.vehicle.getDistance)
+        self.edge_vehicles = pick("edge_getLastStepVehicleIDs", api.edge.getLastStepVehicleIDs)
+        self.edge_count = pick("edge_getLastStepVehicleNumber", api.edge.getLastStepVehicleNumber)
+        self.set_route = pick("vehicle_setRoute", api.vehicle.setRoute)
+
+
 class Simulation:
     """One SUMO run. ``start`` may be called again after ``close`` (a new run, same backend rule)."""
 
@@ -84,9 +107,9 @@ class Simulation:
         binary = find_binary("sumo-gui" if gui else "sumo")
         cmd = [binary, "-n", str(net_file), "-r", str(route_file), "--seed", str(int(seed)), "--step-length", "1",
                "--time-to-teleport", f"{time_to_teleport:g}", "--no-step-log", "true", "--no-warnings", "true",
-               "--duration-log.disable", "true", "--collision.action", "warn", *options]
-        if "--tripinfo-output" not in options:  # tripinfo devices feed trip_stats(); the file is not needed
-            cmd += ["--tripinfo-output", os.devnull]
+               "--duration-log.statistics", "true", "--collision.action", "warn", *options]
+        if "--log" not in options:  # the statistics would otherwise be printed at close
+            cmd += ["--verbose", "false", "--log", os.devnull]
         if additional:
             cmd += ["-a", ",".join(str(a) for a in additional)]
         if gui:
@@ -105,6 +128,8 @@ class Simulation:
             label = f"sioux_marl_{next(_labels)}"
             traci.start(cmd, label=label)
             self.api, self.backend = traci.getConnection(label), "traci"
+        self._hot = _HotCalls(self.api)
+        self._running = 0
 
     def close(self) -> None:
         """Idempotent: closing a closed simulation does nothing."""
@@ -125,31 +150,41 @@ class Simulation:
 
     def step(self) -> SecondStats:
         """Advance one second and return its network counters."""
-        api = self.api
-        api.simulationStep()
-        sim = api.simulation
-        return SecondStats(sim.getDepartedNumber(), sim.getArrivedIDList(), api.vehicle.getIDCount(), sim.getStartingTeleportNumber())
+        hot = self._hot
+        hot.step()
+        departed, arrived = hot.departed(), hot.arrived()
+        self._running += departed - len(arrived)
+        return SecondStats(departed, arrived, self._running, hot.teleports())
 
     # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
     # dict-of-dicts that getAllSubscriptionResults builds every second.
     def lane_halting(self, lanes: Sequence[str]) -> np.ndarray:
-        get = self.api.lane.getLastStepHaltingNumber
-        return np.fromiter((get(lane) for lane in lanes), float, len(lanes))
+        return np.fromiter(map(self._hot.halting, lanes), float, len(lanes))
+
+    def lane_counts(self, lanes: Sequence[str]) -> np.ndarray:
+        return np.fromiter(map(self.api.lane.getLastStepVehicleNumber, lanes), float, len(lanes))
+
+    def lane_counts_near_end(self, lanes: Sequence[str], lengths: np.ndarray, range_m: float) -> np.ndarray:
+        """Vehicles within ``range_m`` of each lane's end (scanning from the front, so only those)."""
+        ids, pos = self.api.lane.getLastStepVehicleIDs, self.api.vehicle.getLanePosition
+        out = np.zeros(len(lanes))
+        for i, lane in enumerate(lanes):
+            start = lengths[i] - range_m
+            for v in reversed(ids(lane)):  # SUMO lists a lane's vehicles back to front
+                if pos(v) < start:
+                    break
+                out[i] += 1
+        return out
 
     def edge_counts(self, edges: Sequence[str]) -> np.ndarray:
-        get = self.api.edge.getLastStepVehicleNumber
-        return np.fromiter((get(e) for e in edges), float, len(edges))
+        return np.fromiter(map(self._hot.edge_count, edges), float, len(edges))
 
     def edge_halting(self, edges: Sequence[str]) -> np.ndarray:
         get = self.api.edge.getLastStepHaltingNumber
         return np.fromiter((get(e) for e in edges), float, len(edges))
 
     def edge_vehicles(self, edge: str) -> tuple[str, ...]:
-        return self.api.edge.getLastStepVehicleIDs(edge)
-
-    def detector_counts(self, detectors: Sequence[str]) -> np.ndarray:
-        get = self.api.lanearea.getLastStepVehicleNumber
-        return np.fromiter((get(d) for d in detectors), float, len(detectors))
+        return self._hot.edge_vehicles(edge)
 
     def lead_waiting_times(self, lanes: Sequence[str], halting: np.ndarray) -> np.ndarray:
         """Waiting time (since it stopped) of each lane's front vehicle; 0 where nothing halts."""
@@ -162,7 +197,7 @@ class Simulation:
         return out
 
     def set_route(self, vehicle: str, edges: Sequence[str]) -> None:
-        self.api.vehicle.setRoute(vehicle, list(edges))
+        self._hot.set_route(vehicle, edges)
 
     def route_of(self, vehicle: str) -> tuple[str, ...]:
         return tuple(self.api.vehicle.getRoute(vehicle))
@@ -176,8 +211,7 @@ class Simulation:
 
     def running_distance(self) -> float:
         """Metres driven so far by the vehicles still in the network."""
-        get = self.api.vehicle.getDistance
-        return float(sum(get(v) for v in self.api.vehicle.getIDList()))
+        return float(sum(map(self._hot.distance, self._hot.vehicles())))
 
     def signal_states(self, junctions: Sequence[str]) -> dict[str, str]:
         get = self.api.trafficlight.getRedYellowGreenState

@@ -27,7 +27,7 @@ class EnvConfig:
     departures: str = "even"
     seed: int = 0
     time_to_teleport_s: float = 300.0
-    wave_range_m: float = 50.0
+    wave_range_m: float | None = None
     alpha1: float = 1.0
     alpha2: float = 1000.0
     beta_ss: float = 0.3
@@ -72,7 +72,8 @@ class EnvConfig:
         real("demand_scale", 0.0)
         real("compliance", 0.0, 1.0)
         real("time_to_teleport_s", 0.0)
-        real("wave_range_m", 0.0, open_lo=True)
+        if self.wave_range_m is not None:
+            real("wave_range_m", 0.0, open_lo=True)
         for name in ("alpha1", "alpha2"):
             real(name, 0.0)
         for name in ("beta_ss", "beta_sr", "beta_rs", "delta", "sigma"):

@@ -197,9 +197,20 @@ class Cooperation:
             self.obs_size[a] = start
             self._index[a] = np.concatenate(parts) if parts else np.zeros(0, dtype=np.intp)
         self._weights = weights
+        self._fp_where = where["fingerprint"]
         self._reward_norm = np.array(
             [c.signal_reward_norm if a in sig else c.route_reward_norm for a in self.agents]
         )
+
+    @property
+    def fingerprint_slices(self) -> dict[str, slice]:
+        """Where each listened-to agent's probabilities sit in the pooled fingerprint array."""
+        base = sum(n for kind, n in self._sizes.items() if kind != "fingerprint")  # the pool ends with fingerprints
+        return {a: slice(int(ix[0]) - base, int(ix[-1]) + 1 - base) for a, ix in self._fp_where.items()}
+
+    def pool_sizes(self) -> dict[str, int]:
+        """Length of each pooled input of :meth:`observe_pooled`."""
+        return dict(self._sizes)
 
     def observe(
         self,
@@ -214,18 +225,24 @@ class Cooperation:
         Reads wave/wait of active SAs, arrival/down of active RAs and the fingerprint of every agent
         in some ``fingerprint_sources``; other keys are ignored.
         """
+        return self.observe_pooled(
+            _gather(wave, self._sa, self._sizes["wave"], "wave"),
+            _gather(wait, self._sa, self._sizes["wait"], "wait"),
+            _gather(arrival, self._ra, self._sizes["arrival"], "arrival"),
+            _gather(down, self._ra, self._sizes["down"], "down"),
+            _gather(fingerprints, self._fp_ids, self._sizes["fingerprint"], "fingerprint"),
+        )
+
+    def observe_pooled(self, wave: np.ndarray, wait: np.ndarray, arrival: np.ndarray, down: np.ndarray, fingerprint: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`observe` on inputs already concatenated in pool order (SAs and RAs in agent order,
+        fingerprints as :attr:`fingerprint_slices`): the env's per-step path, with no dict building."""
         c = self.coefficients
-        pool = np.concatenate(
-            [
-                normalise(_gather(wave, self._sa, self._sizes["wave"], "wave"), c.wave_norm, c.state_clip),
-                normalise(_gather(wait, self._sa, self._sizes["wait"], "wait"), c.wait_norm, c.state_clip),
-                normalise(
-                    _gather(arrival, self._ra, self._sizes["arrival"], "arrival"), c.arrival_norm, c.state_clip
-                ),
-                normalise(_gather(down, self._ra, self._sizes["down"], "down"), c.down_norm, c.state_clip),
-                _gather(fingerprints, self._fp_ids, self._sizes["fingerprint"], "fingerprint"),
-            ]
-        ).astype(np.float32)
+        for kind, arr in (("wave", wave), ("wait", wait), ("arrival", arrival), ("down", down), ("fingerprint", fingerprint)):
+            if arr.shape[0] != self._sizes[kind]:
+                raise ValueError(f"observe: '{kind}' inputs hold {arr.shape[0]} values, expected {self._sizes[kind]}")
+        lo, hi = c.state_clip
+        pool = np.concatenate([wave / c.wave_norm, wait / c.wait_norm, arrival / c.arrival_norm, down / c.down_norm])
+        pool = np.concatenate([np.clip(pool, lo, hi), fingerprint]).astype(np.float32)
         return {a: pool[self._index[a]] for a in self.agents}
 
     def rewards(self, local: Mapping[str, float]) -> dict[str, float]:
@@ -234,9 +251,12 @@ class Cooperation:
             raw = np.array([local[a] for a in self.agents], dtype=np.float64)
         except KeyError as e:
             raise ValueError(f"rewards: no local reward for active agent {e.args[0]!r}") from None
+        return dict(zip(self.agents, self.rewards_pooled(raw).tolist()))
+
+    def rewards_pooled(self, raw: np.ndarray) -> np.ndarray:
+        """:meth:`rewards` on raw local rewards in agent order."""
         lo, hi = self.coefficients.reward_clip
-        shared = np.clip(self._weights @ (raw / self._reward_norm), lo, hi)
-        return {a: float(r) for a, r in zip(self.agents, shared)}
+        return np.clip(self._weights @ (raw / self._reward_norm), lo, hi)
 
     def total_local_reward(self, local: Mapping[str, float]) -> float:
         """Eq. 17's per-step term over the active agents only."""

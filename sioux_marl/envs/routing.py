@@ -30,34 +30,36 @@ class RouteBank:
         self._tails = [
             [by_index[ra.od].routes[r].edges[ra.fork_position - 1:] for r in ra.routes] for ra in self.agents
         ]
+        self._prefix = [f"{ra.od}." for ra in self.agents]  # vehicle ids are "<od>.<k>"
         self.down_edges: tuple[str, ...] = tuple(e for ra in self.agents for e, _ in ra.downstream)
         self.down_distance = np.array([d for ra in self.agents for _, d in ra.downstream], dtype=float)
-        bounds = np.cumsum([0, *(len(ra.downstream) for ra in self.agents)])
-        self.down_slices = {ra.agent_id: slice(int(a), int(b)) for ra, a, b in zip(self.agents, bounds[:-1], bounds[1:])}
         self.noncompliant: frozenset[str] = frozenset()
 
     def reset(self, noncompliant: Iterable[str]) -> None:
         self.noncompliant = frozenset(noncompliant)
 
-    def _controlled(self, sim, ra: RouteAgent) -> list[str]:
-        return [v for v in sim.edge_vehicles(ra.upstream) if od_of(v) == ra.od and v not in self.noncompliant]
+    def _controlled(self, sim, i: int) -> list[str]:
+        prefix, skip = self._prefix[i], self.noncompliant
+        return [v for v in sim.edge_vehicles(self.agents[i].upstream) if v.startswith(prefix) and v not in skip]
 
     def apply(self, sim, actions: Sequence[int]) -> int:
         """Reroute the controlled vehicles; returns how many routes were set."""
         n = 0
-        for i, (ra, a) in enumerate(zip(self.agents, actions)):
-            for v in self._controlled(sim, ra):
+        for i, a in enumerate(actions):
+            for v in self._controlled(sim, i):
                 sim.set_route(v, self._tails[i][a])
                 n += 1
         return n
 
-    def arrival(self, sim) -> dict[str, np.ndarray]:
-        return {ra.agent_id: np.array([float(len(self._controlled(sim, ra)))]) for ra in self.agents}
+    def arrival(self, sim) -> np.ndarray:
+        """Controlled vehicles on each agent's upstream edge, in agent order."""
+        return np.array([float(len(self._controlled(sim, i))) for i in range(len(self.agents))])
 
-    def down(self, sim, sigma: float) -> dict[str, np.ndarray]:
-        weighted = down_state(sim.edge_counts(self.down_edges), self.down_distance, sigma)
-        return {agent: weighted[sl] for agent, sl in self.down_slices.items()}
+    def down(self, sim, sigma: float) -> np.ndarray:
+        """sigma**d-weighted counts on every agent's downstream edges, concatenated in agent order."""
+        return down_state(sim.edge_counts(self.down_edges), self.down_distance, sigma)
 
-    def arrivals_by_agent(self, arrived_ids: Iterable[str]) -> dict[str, int]:
+    def arrivals(self, arrived_ids: Iterable[str]) -> np.ndarray:
+        """Arrived vehicles of each agent's OD, in agent order (Eq. 6)."""
         counts = Counter(od_of(v) for v in arrived_ids)
-        return {ra.agent_id: counts.get(ra.od, 0) for ra in self.agents}
+        return np.array([float(counts.get(ra.od, 0)) for ra in self.agents])

@@ -60,17 +60,12 @@ class LaneWatch:
     def __init__(self, signals: Sequence[Signal]):
         self.lanes: tuple[str, ...] = tuple(lane for s in signals for lane in s.approach_lanes)
         bounds = np.cumsum([0, *(len(s.approach_lanes) for s in signals)])
+        self.starts = bounds[:-1]
         self.slices = {s.agent_id: slice(int(a), int(b)) for s, a, b in zip(signals, bounds[:-1], bounds[1:])}
 
     def split(self, values: np.ndarray) -> dict[str, np.ndarray]:
         return {agent: values[sl] for agent, sl in self.slices.items()}
 
-
-def detector_xml(lanes: Sequence[str], lane_lengths: Sequence[float], range_m: float) -> tuple[list[str], str]:
-    """Lane-area detectors covering the last ``range_m`` before each stop line (the *wave* range)."""
-    ids = [f"wave_{lane}" for lane in lanes]
-    rows = [
-        f'  <laneAreaDetector id="{d}" lane="{lane}" pos="{max(0.0, length - range_m):.2f}" endPos="{length:.2f}" period="3600" file="NUL"/>'
-        for d, lane, length in zip(ids, lanes, lane_lengths)
-    ]
-    return ids, "<additional>\n" + "\n".join(rows) + "\n</additional>\n"
+    def per_signal(self, values: np.ndarray) -> np.ndarray:
+        """Sum over each signal's lanes (every signal has at least one approach lane)."""
+        return np.add.reduceat(values, self.starts) if len(values) else np.zeros(0)

@@ -26,8 +26,8 @@ Observations (Eqs. 7-8)
     and clipped: SA ``wave`` (own approach lanes, then relevant SAs'), ``wait``, ``arrival`` of
     relevant RAs, ``fingerprint``; RA ``arrival`` (own, then relevant RAs'), ``down``, ``wave`` of
     relevant SAs, ``fingerprint``. ``env.observation_layout[agent]`` maps block name -> slice, so a
-    trainer can feed each state type to its own layer. wave = vehicles within ``wave_range_m`` of the
-    stop line; wait = halting vehicles summed over the control step's seconds; arrival = compliant
+    trainer can feed each state type to its own layer. wave = vehicles on the approach lane (or
+    within ``wave_range_m`` of the stop line); wait = halting vehicles summed over the control step's seconds; arrival = compliant
     vehicles of the RA's OD on its upstream edge; down = sigma**d * vehicles on each downstream edge.
     Fingerprints are the relevant agents' action probabilities at t-1: a trainer passes them with
     :meth:`SiouxParallelEnv.set_fingerprints` before ``step``; otherwise the one-hot of the last
@@ -57,7 +57,8 @@ Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None
     demand_scale=1.0: multiplies every OD flow (Fig. 12). compliance=1.0: share of vehicles that
     follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: used when
     ``reset`` gets none; ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
-    time_to_teleport_s=300: SUMO's jam teleport. wave_range_m=50: detection range of wave.
+    time_to_teleport_s=300: SUMO's jam teleport. wave_range_m=None: count wave over the whole
+    approach lane (the paper's "approaching vehicles"); a number counts only the last metres.
     alpha1=1, alpha2=1000, beta_ss=0.3, beta_sr=0.3, beta_rs=0.1, delta=0.5, sigma=0.5: Table B.3
     coefficients. wave_norm=2, wait_norm=8, arrival_norm=16, down_norm=7, state_clip=(0, 2),
     signal_reward_norm=400, route_reward_norm=100, reward_clip=(-6, 6): normalisation and clips.
@@ -82,11 +83,11 @@ from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrapper
 
 from sioux_marl.envs.config import EnvConfig
-from sioux_marl.envs.cooperation import Cooperation, route_local_reward, signal_local_reward
+from sioux_marl.envs.cooperation import Cooperation
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
 from sioux_marl.envs.routing import RouteBank
-from sioux_marl.envs.signals import LaneWatch, SignalBank, detector_xml
+from sioux_marl.envs.signals import LaneWatch, SignalBank
 from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario
@@ -122,11 +123,16 @@ class SiouxParallelEnv(ParallelEnv):
         self._signals = SignalBank(sc.signals if cfg.controls_signals else (), cfg.control_step_s, cfg.transition_s)
         self._routes = RouteBank(sc.route_agents if cfg.controls_routes else (), sc.ods)
         self._watch = LaneWatch(sc.signals)
-        self._tmp = tempfile.TemporaryDirectory(prefix="sioux_marl_")
         lengths = {lane: e.length for e in sc.edges.values() for lane in e.lanes}
-        self._detectors, xml = detector_xml(self._watch.lanes, [lengths[lane] for lane in self._watch.lanes], cfg.wave_range_m)
-        self._detector_file = Path(self._tmp.name) / "detectors.add.xml"
-        self._detector_file.write_text(xml)
+        self._lane_lengths = np.array([lengths[lane] for lane in self._watch.lanes])
+        self._tmp = tempfile.TemporaryDirectory(prefix="sioux_marl_")
+        # Fingerprint pool: each listened-to agent's slice, and its position among the agents.
+        fp = self.cooperation.fingerprint_slices
+        self._fp_size = self.cooperation.pool_sizes()["fingerprint"]
+        self._fp_base = np.array([fp[a].start for a in fp], dtype=np.int64)
+        self._fp_agent = np.array([self.possible_agents.index(a) for a in fp], dtype=np.int64)
+        self._uniform_fp = np.concatenate([np.full(sl.stop - sl.start, 1.0 / (sl.stop - sl.start)) for sl in fp.values()] or [np.zeros(0)])
+        self._n_sa_lanes = len(self._watch.lanes) if cfg.controls_signals else 0
         self._sim = Simulation(cfg.backend)
         self._renderer = None
         self.agents: list[str] = []
@@ -160,8 +166,7 @@ class SiouxParallelEnv(ParallelEnv):
         gui = self.render_mode == "human" and bool(os.environ.get("DISPLAY"))
         if self.render_mode == "human" and not gui:
             warnings.warn("render_mode='human' but no display (DISPLAY unset): running without sumo-gui", stacklevel=2)
-        self._sim.start(sc.net_file, routes, seed=seed, additional=[str(self._detector_file)], time_to_teleport=cfg.time_to_teleport_s,
-                        gui=gui, options=cfg.sumo_options)
+        self._sim.start(sc.net_file, routes, seed=seed, time_to_teleport=cfg.time_to_teleport_s, gui=gui, options=cfg.sumo_options)
         if cfg.controls_signals:
             for junction, state in self._signals.reset():
                 self._sim.set_signal_state(junction, state)
@@ -172,19 +177,18 @@ class SiouxParallelEnv(ParallelEnv):
         self._t = 0
         self.agents = list(self.possible_agents)
         self._fingerprints = None
-        n = self.cooperation.n_actions
-        probs = {a: np.full(n[a], 1.0 / n[a]) for a in self.agents}
-        zeros = np.zeros(len(self._watch.lanes))
-        obs = self._observe(zeros, probs)
+        obs = self._observe(np.zeros(len(self._watch.lanes)), self._uniform_fp)
         self._last_obs = obs
         summary = summarise(self._metrics, self._sim)
         return obs, {a: {"local_reward": 0.0, **summary} for a in self.agents}
 
-    def _observe(self, wait: np.ndarray, fingerprints: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
-        wave = self._watch.split(self._sim.detector_counts(self._detectors))
-        arrival = self._routes.arrival(self._sim)
-        down = self._routes.down(self._sim, self.config.sigma)
-        return self.cooperation.observe(wave, self._watch.split(wait), arrival, down, fingerprints)
+    def _observe(self, wait: np.ndarray, fingerprint: np.ndarray) -> dict[str, np.ndarray]:
+        n, lanes, sim = self._n_sa_lanes, self._watch.lanes[: self._n_sa_lanes], self._sim
+        if self.config.wave_range_m is None:
+            wave = sim.lane_counts(lanes)
+        else:
+            wave = sim.lane_counts_near_end(lanes, self._lane_lengths[:n], self.config.wave_range_m)
+        return self.cooperation.observe_pooled(wave, wait[:n], self._routes.arrival(sim), self._routes.down(sim, self.config.sigma), fingerprint)
 
     def set_fingerprints(self, probabilities: Mapping[str, np.ndarray]) -> None:
         """Action probabilities of this step's policies, shown as fingerprints in the next observation.
@@ -240,21 +244,23 @@ class SiouxParallelEnv(ParallelEnv):
             wait += halting
             arrived.extend(st.arrived_ids)
             self._metrics.add_second(st.departed, st.arrived, st.running, st.teleports, float(halting.sum()), len(lanes), sim.time)
-        first_wait = self._watch.split(sim.lead_waiting_times(lanes, halting))
-        waits = self._watch.split(wait)
-        local = {a: signal_local_reward(waits[a], first_wait[a], cfg.alpha1) for a in self._signal_ids}
-        local |= {a: route_local_reward(n, cfg.alpha2) for a, n in self._routes.arrivals_by_agent(arrived).items()}
-        rewards = self.cooperation.rewards(local)
-        probs = {a: np.eye(self.action_spaces[a].n)[act[i]] for i, a in enumerate(self.agents)}
-        probs |= self._fingerprints or {}
+        first_wait = sim.lead_waiting_times(lanes, halting)
+        local = np.concatenate([-self._watch.per_signal(wait + cfg.alpha1 * first_wait)[: len(self._signal_ids)],
+                                cfg.alpha2 * self._routes.arrivals(arrived)])
+        rewards = dict(zip(self.agents, self.cooperation.rewards_pooled(local).tolist()))
+        fingerprint = np.zeros(self._fp_size)
+        fingerprint[self._fp_base + act[self._fp_agent]] = 1.0  # one-hot of the actions just taken
+        for agent, p in (self._fingerprints or {}).items():
+            if agent in self.cooperation.fingerprint_slices:
+                fingerprint[self.cooperation.fingerprint_slices[agent]] = p
         self._fingerprints = None
-        obs = self._observe(wait, probs)
+        obs = self._observe(wait, fingerprint)
         self._last_obs = obs
         self._t += 1
         done = self._t >= cfg.num_steps
         summary = summarise(self._metrics, sim)
         agents = self.agents
-        infos = {a: {"local_reward": local[a], **summary} for a in agents}
+        infos = {a: {"local_reward": r, **summary} for a, r in zip(agents, local.tolist())}
         if done:
             self.agents = []
         return obs, rewards, dict.fromkeys(agents, False), dict.fromkeys(agents, done), infos

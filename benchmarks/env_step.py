@@ -1,0 +1,108 @@
+"""Env overhead: one episode of the same actions through the env and through raw libsumo.
+
+    python benchmarks/env_step.py [--scenario sioux_falls] [--repeats 2]
+
+(a) ``parallel_env`` (observations, rewards, metrics, fingerprints); (b) libsumo directly with
+no observations: the same signal states (same phase machine) and the same reroutes, then
+``simulationStep``. Actions: signals cycle their phases every 30 s, routing agents pick seeded
+random routes. Both runs must end with the same arrivals (same traffic). Prints both times and the
+ratio (target: env <= 1.15 x raw); runs alternate and the fastest of each is compared.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import sioux_marl
+from sioux_marl.envs.demand import departures, write_routes
+from sioux_marl.envs.signals import SignalBank
+from sioux_marl.sumo_bin import find_binary
+
+
+def action_plan(env, steps: int, seed: int = 0) -> list[dict[str, int]]:
+    rng = np.random.default_rng(seed)
+    plan = []
+    for t in range(steps):
+        plan.append({a: (t // 6) % env.action_space(a).n if a.startswith("signal_") else int(rng.integers(env.action_space(a).n))
+                     for a in env.possible_agents})
+    return plan
+
+
+def run_env(scenario: str, plan, seed: int) -> tuple[float, float]:
+    env = sioux_marl.parallel_env(scenario)
+    env.reset(seed=seed)
+    t0 = time.perf_counter()
+    for actions in plan:
+        _, _, _, _, infos = env.step(actions)
+    dt = time.perf_counter() - t0
+    arrived = next(iter(infos.values()))["arrived"]
+    env.close()
+    return dt, arrived
+
+
+def run_raw(scenario: str, plan, seed: int) -> tuple[float, float]:
+    import libsumo
+
+    sc = sioux_marl.load_scenario(scenario)
+    tmp = Path(tempfile.mkdtemp(prefix="bench_"))
+    routes = write_routes(sc, departures(sc, seed), tmp / "routes.rou.xml")
+    libsumo.start([find_binary("sumo"), "-n", str(sc.net_file), "-r", str(routes), "--seed", str(seed), "--step-length", "1",
+                   "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true", "--time-to-teleport", "300"])
+    bank = SignalBank(sc.signals, 5, 5)
+    for j, state in bank.reset():
+        libsumo.trafficlight.setRedYellowGreenState(j, state)
+    ras = sc.route_agents
+    tails = [[sc.od(ra.od).routes[r].edges[ra.fork_position - 1:] for r in ra.routes] for ra in ras]
+    arrived = 0
+    t0 = time.perf_counter()
+    for actions in plan:
+        schedule = bank.plan([actions[s] for s in sc.signal_ids])
+        for i, ra in enumerate(ras):
+            for v in libsumo.edge.getLastStepVehicleIDs(ra.upstream):
+                if int(v.split(".")[0]) == ra.od:
+                    libsumo.vehicle.setRoute(v, tails[i][actions[ra.agent_id]])
+        for second in schedule:
+            for j, state in second:
+                libsumo.trafficlight.setRedYellowGreenState(j, state)
+            libsumo.simulationStep()
+            arrived += libsumo.simulation.getArrivedNumber()
+    dt = time.perf_counter() - t0
+    libsumo.close()
+    return dt, arrived
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--scenario", default="sioux_falls")
+    p.add_argument("--repeats", type=int, default=2)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
+    a = p.parse_args()
+    env = sioux_marl.parallel_env(a.scenario)
+    plan = action_plan(env, env.config.num_steps, a.seed)
+    env_times, raw_times = [], []
+    for _ in range(a.repeats):
+        dt, raw_arrived = run_raw(a.scenario, plan, a.seed)
+        raw_times.append(dt)
+        dt, env_arrived = run_env(a.scenario, plan, a.seed)
+        env_times.append(dt)
+    if env_arrived != raw_arrived:
+        raise SystemExit(f"traffic differs: env arrived {env_arrived}, raw {raw_arrived}; the comparison is void")
+    result = {"scenario": a.scenario, "steps": len(plan), "arrived": env_arrived, "raw_s": min(raw_times), "env_s": min(env_times),
+              "ratio": min(env_times) / min(raw_times)}
+    print(f"{a.scenario}: {len(plan)} control steps, {env_arrived:.0f} arrived")
+    print(f"  raw libsumo  {result['raw_s']:.2f} s")
+    print(f"  env          {result['env_s']:.2f} s")
+    print(f"  ratio        {result['ratio']:.3f}  (target <= 1.15)")
+    if a.json:
+        a.json.write_text(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()
