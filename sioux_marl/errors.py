@@ -40,6 +40,10 @@ class SumoNotFoundError(SiouxMarlError, RuntimeError):
     """SUMO (its binaries or the libsumo/traci bindings) cannot be found."""
 
 
+class SimulationStartError(SiouxMarlError, RuntimeError):
+    """SUMO refused to start (bad options or files); carries SUMO's own message."""
+
+
 class SimulationInUseError(SiouxMarlError, RuntimeError):
     """A second libsumo simulation was requested in a process that already runs one."""
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sioux_marl.errors import ConfigError, SimulationInUseError, SumoNotFoundError
+from sioux_marl.errors import ConfigError, SimulationInUseError, SimulationStartError, SumoNotFoundError
 from sioux_marl.sumo_bin import find_binary
 
 BACKENDS = ("auto", "libsumo", "traci")
@@ -120,13 +120,19 @@ class Simulation:
                 import libsumo
             except ImportError as exc:
                 raise SumoNotFoundError("the 'libsumo' package is missing; `pip install libsumo`") from exc
-            libsumo.start(cmd)
+            try:
+                libsumo.start(cmd)
+            except Exception as exc:  # libsumo raises TraCIException / FatalTraCIError
+                raise SimulationStartError(f"SUMO did not start: {exc} (command: {' '.join(cmd)})") from exc
             self.api, self.backend = libsumo, "libsumo"
         else:
             import traci
 
             label = f"sioux_marl_{next(_labels)}"
-            traci.start(cmd, label=label)
+            try:
+                traci.start(cmd, label=label)
+            except Exception as exc:
+                raise SimulationStartError(f"SUMO did not start: {exc} (command: {' '.join(cmd)})") from exc
             self.api, self.backend = traci.getConnection(label), "traci"
         self._hot = _HotCalls(self.api)
         self._running = 0

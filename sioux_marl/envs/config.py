@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from dataclasses import dataclass, fields
 
 from sioux_marl.envs.cooperation import Coefficients
@@ -53,12 +54,14 @@ class EnvConfig:
 
         def integer(name: str, lo: int) -> None:
             v = getattr(self, name)
-            need(name, isinstance(v, int) and not isinstance(v, bool) and v >= lo, f"an integer >= {lo}")
+            need(name, isinstance(v, numbers.Integral) and not isinstance(v, bool) and v >= lo, f"an integer >= {lo}")
+            object.__setattr__(self, name, int(v))  # numpy integers are welcome; store plain ints
 
         def real(name: str, lo: float, hi: float = math.inf, open_lo: bool = False) -> None:
             v = getattr(self, name)
-            ok = isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and (v > lo if open_lo else v >= lo) and v <= hi
+            ok = isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v) and (v > lo if open_lo else v >= lo) and v <= hi
             need(name, ok, f"a number in {'(' if open_lo else '['}{lo}, {hi}]")
+            object.__setattr__(self, name, float(v))
 
         need("mode", self.mode in MODES, f"one of {MODES}")
         need("departures", self.departures in DEPARTURE_MODES, f"one of {DEPARTURE_MODES}")
@@ -82,7 +85,9 @@ class EnvConfig:
             real(name, 0.0, open_lo=True)
         for name in ("state_clip", "reward_clip"):
             v = getattr(self, name)
-            need(name, isinstance(v, tuple) and len(v) == 2 and all(isinstance(x, (int, float)) for x in v) and v[0] < v[1], "a pair (low, high) with low < high")
+            ok = isinstance(v, tuple) and len(v) == 2 and all(isinstance(x, numbers.Real) and math.isfinite(x) for x in v) and v[0] < v[1]
+            need(name, ok, "a pair (low, high) with low < high")
+            object.__setattr__(self, name, (float(v[0]), float(v[1])))
         need("sumo_options", isinstance(self.sumo_options, tuple) and all(isinstance(o, str) for o in self.sumo_options), "a tuple of strings")
 
     @classmethod

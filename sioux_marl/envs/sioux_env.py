@@ -71,6 +71,7 @@ Version history
 
 from __future__ import annotations
 
+import numbers
 import os
 import tempfile
 import warnings
@@ -158,9 +159,11 @@ class SiouxParallelEnv(ParallelEnv):
 
     def reset(self, seed: int | None = None, options: dict | None = None):
         cfg, sc = self.config, self.scenario
-        seed = cfg.seed if seed is None else int(seed)
-        if seed < 0:
-            raise ConfigError("seed", seed, "an integer >= 0")
+        if seed is None:
+            seed = cfg.seed
+        elif isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+            raise ConfigError("seed", seed, "None or an integer >= 0")
+        seed = int(seed)
         deps = [d for d in departures(sc, seed, demand_scale=cfg.demand_scale, mode=cfg.departures, compliance=cfg.compliance) if d.depart < cfg.horizon_s]
         routes = write_routes(sc, deps, Path(self._tmp.name) / "routes.rou.xml")
         gui = self.render_mode == "human" and bool(os.environ.get("DISPLAY"))

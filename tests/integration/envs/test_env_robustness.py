@@ -18,6 +18,7 @@ from sioux_marl.errors import (
     EpisodeEndedError,
     InvalidActionError,
     SimulationInUseError,
+    SimulationStartError,
     SiouxMarlError,
     SumoNotFoundError,
     UnknownScenarioError,
@@ -153,10 +154,10 @@ def test_close_is_idempotent_and_reset_after_close_replays_the_episode():
 
 
 def test_failed_sumo_start_releases_libsumo():
-    """Bad extra SUMO arguments make SUMO refuse to start (libsumo's own exception, not a crash of
-    the process); the env holds no simulation and the next env still gets libsumo."""
+    """Bad extra SUMO arguments make SUMO refuse to start: a typed error carrying SUMO's message, not
+    a crash of the process; the env holds no simulation and the next env still gets libsumo."""
     broken = make(sumo_options=("--no-such-option", "1"))
-    with pytest.raises(Exception, match="command ?line|option"):
+    with pytest.raises(SimulationStartError, match="SUMO did not start.*no-such-option"):
         broken.reset(seed=0)
     assert broken.agents == [] and broken.episode_metrics() == {}
     broken.close()

@@ -1,0 +1,1 @@
+"""Learning agents and the tools they train with (vectorised environments)."""

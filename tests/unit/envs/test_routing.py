@@ -1,0 +1,45 @@
+import numpy as np
+
+from sioux_marl import load_scenario
+from sioux_marl.envs.routing import RouteBank, od_of
+
+
+class FakeSim:
+    """Stands in for sioux_marl.sim.Simulation: vehicles per edge, counts, recorded reroutes."""
+
+    def __init__(self, on_edge, counts):
+        self.on_edge, self.counts, self.routes = on_edge, counts, {}
+
+    def edge_vehicles(self, edge):
+        return self.on_edge.get(edge, ())
+
+    def edge_counts(self, edges):
+        return np.array([self.counts.get(e, 0.0) for e in edges])
+
+    def set_route(self, v, edges):
+        self.routes[v] = tuple(edges)
+
+
+def test_reroutes_only_compliant_vehicles_of_the_agents_od():
+    sc = load_scenario("paper_example")
+    bank = RouteBank(sc.route_agents, sc.ods)
+    bank.reset(noncompliant={"1.2"})
+    sim = FakeSim({"O1_1": ("1.0", "1.2", "2.0"), "1_2": ("1.1",), "O2_2": ("2.3",)}, {})
+    assert bank.apply(sim, [2, 1, 0]) == 3
+    assert sim.routes == {
+        "1.0": ("O1_1", "1_4", "4_5", "5_6", "6_D1"),  # route_1 action 2 = Route3
+        "1.1": ("1_2", "2_5", "5_6", "6_D1"),  # route_2 action 1 = Route2, from its upstream edge
+        "2.3": ("O2_2", "2_3", "3_6", "6_D1"),
+    }
+    assert bank.arrival(sim).tolist() == [1.0, 1.0, 1.0]  # 1.2 is not compliant, 2.0 is another OD
+
+
+def test_down_state_and_arrivals():
+    sc = load_scenario("paper_example")
+    bank = RouteBank(sc.route_agents, sc.ods)
+    sim = FakeSim({}, {"2_3": 4.0, "3_6": 4.0, "6_D1": 4.0})
+    down = bank.down(sim, 0.5)
+    ra2 = slice(len(sc.route_agents[0].downstream), len(sc.route_agents[0].downstream) + len(sc.route_agents[1].downstream))
+    assert dict(zip(bank.down_edges[ra2], down[ra2])) == {"2_3": 4.0, "2_5": 0.0, "3_6": 2.0, "5_6": 0.0, "6_D1": 1.0}
+    assert bank.arrivals(["1.4", "1.5", "2.9"]).tolist() == [2.0, 2.0, 1.0]
+    assert od_of("12.345") == 12
