@@ -223,12 +223,19 @@ class Simulation:
         get = self.api.trafficlight.getRedYellowGreenState
         return {j: get(j) for j in junctions}
 
-    def install_program(self, junction: str, program_id: str, phases: Sequence[tuple[float, str]]) -> None:
-        """Install and switch to a static program of (duration, state) phases."""
+    def install_program(self, junction: str, program_id: str, phases: Sequence[tuple[float, str]], *,
+                        bounds: Sequence[tuple[float, float]] | None = None, actuated: bool = False) -> None:
+        """Install and switch to a program of (duration, state) phases; ``actuated`` makes SUMO extend
+        greens within ``bounds`` (min, max) using detectors it places itself."""
         tl = self.api.trafficlight
-        logic = tl.Logic(program_id, 0, 0, [tl.Phase(d, s) for d, s in phases])
+        spans = bounds or [(d, d) for d, _ in phases]
+        logic = tl.Logic(program_id, 3 if actuated else 0, 0, [tl.Phase(d, s, lo, hi) for (d, s), (lo, hi) in zip(phases, spans)])
         tl.setProgramLogic(junction, logic)
         tl.setProgram(junction, program_id)
+
+    def edge_travel_times(self, edges: Sequence[str]) -> np.ndarray:
+        """SUMO's current travel-time estimate of each edge (length / mean speed now)."""
+        return np.fromiter(map(self.api.edge.getTraveltime, edges), float, len(edges))
 
     def set_signal_state(self, junction: str, state: str) -> None:
         self.api.trafficlight.setRedYellowGreenState(junction, state)

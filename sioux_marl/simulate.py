@@ -7,18 +7,9 @@ from pathlib import Path
 
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
+from sioux_marl.envs.signals import install_programs
 from sioux_marl.scenario.model import Scenario
-from sioux_marl.scenario.phases import fixed_time_program
 from sioux_marl.sim import Simulation
-
-FIXED_PROGRAM = "sioux_marl_fixed"
-
-
-def install_fixed_time(sim: Simulation, scenario: Scenario) -> None:
-    """Run every signal on the plan of signals.csv (green_s per phase, then the transition)."""
-    for sig in scenario.signals:
-        plan = fixed_time_program([(p.state, p.green_s) for p in sig.phases], scenario.fixed_yellow_s)
-        sim.install_program(sig.junction, FIXED_PROGRAM, plan)
 
 
 def simulate_fixed_time(scenario: Scenario, *, seed: int = 0, demand_scale: float = 1.0, mode: str = "even",
@@ -33,7 +24,7 @@ def simulate_fixed_time(scenario: Scenario, *, seed: int = 0, demand_scale: floa
         routes = write_routes(scenario, departures(scenario, seed, demand_scale=demand_scale, mode=mode), Path(tmp) / "routes.rou.xml")
         sim.start(scenario.net_file, routes, seed=seed, options=sumo_options)
         try:
-            install_fixed_time(sim, scenario)
+            install_programs(sim, scenario, "fixed")
             bar = tqdm(total=scenario.horizon_s, desc=f"{scenario.name} fixed-time", unit="s", disable=not progress)
             for _ in range(scenario.horizon_s):
                 st = sim.step()

@@ -9,6 +9,7 @@ from dataclasses import dataclass, fields
 
 from sioux_marl.envs.cooperation import Coefficients
 from sioux_marl.envs.demand import DEPARTURE_MODES
+from sioux_marl.envs.signals import SIGNAL_PROGRAMS
 from sioux_marl.errors import ConfigError
 from sioux_marl.sim import BACKENDS
 
@@ -44,6 +45,7 @@ class EnvConfig:
     signal_reward_norm: float = 400.0
     route_reward_norm: float = 100.0
     reward_clip: tuple[float, float] = (-6.0, 6.0)
+    signal_program: str = "fixed"
     backend: str = "auto"
     sumo_options: tuple[str, ...] = ()
 
@@ -66,6 +68,7 @@ class EnvConfig:
         need("mode", self.mode in MODES, f"one of {MODES}")
         need("departures", self.departures in DEPARTURE_MODES, f"one of {DEPARTURE_MODES}")
         need("backend", self.backend in BACKENDS, f"one of {BACKENDS}")
+        need("signal_program", self.signal_program in SIGNAL_PROGRAMS, f"one of {SIGNAL_PROGRAMS}")
         integer("control_step_s", 1)
         integer("transition_s", 0)
         integer("horizon_s", 1)

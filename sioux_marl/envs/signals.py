@@ -13,8 +13,12 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from sioux_marl.scenario.model import Signal
-from sioux_marl.scenario.phases import transition_state
+from sioux_marl.scenario.model import Scenario, Signal
+from sioux_marl.scenario.phases import fixed_time_program, transition_state
+
+SIGNAL_PROGRAMS = ("fixed", "actuated")
+# SUMO's actuated control (a baseline): greens extend while detectors see traffic, within these bounds
+ACTUATED_MIN_S, ACTUATED_MAX_S = 5.0, 50.0
 
 
 class SignalBank:
@@ -69,3 +73,15 @@ class LaneWatch:
     def per_signal(self, values: np.ndarray) -> np.ndarray:
         """Sum over each signal's lanes (every signal has at least one approach lane)."""
         return np.add.reduceat(values, self.starts) if len(values) else np.zeros(0)
+
+
+def install_programs(sim, scenario: Scenario, kind: str = "fixed") -> None:
+    """Put every signal on a SUMO-run program built from signals.csv: the fixed-time plan (green_s per
+    phase, then the transition) or SUMO's actuated control over the same phases and transitions."""
+    for sig in scenario.signals:
+        plan = fixed_time_program([(p.state, p.green_s) for p in sig.phases], scenario.fixed_yellow_s)
+        if kind == "fixed":
+            sim.install_program(sig.junction, "sioux_marl_fixed", [(d, st) for d, st in plan])
+        else:
+            bounds = [(ACTUATED_MIN_S, ACTUATED_MAX_S) if "y" not in st else (d, d) for d, st in plan]
+            sim.install_program(sig.junction, "sioux_marl_actuated", plan, bounds=bounds, actuated=True)

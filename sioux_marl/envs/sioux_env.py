@@ -12,7 +12,8 @@ Agents
     ``signal_<junction>`` (SAs, one per signalized intersection, 17 on Sioux Falls) and
     ``route_<k>`` (RAs, one per fork of an OD's route set, 12 on Sioux Falls, k as in Table B.2).
     ``mode="joint"`` has both, ``"signal"`` only SAs (vehicles keep their pre-defined routes),
-    ``"routing"`` only RAs (signals run the scenario's fixed-time plan). ``possible_agents`` lists
+    ``"routing"`` only RAs (signals run the scenario's fixed-time plan, or SUMO's actuated control
+    with ``signal_program="actuated"``). ``possible_agents`` lists
     SAs in junction order, then RAs by k.
 
 Actions
@@ -62,6 +63,7 @@ Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None
     alpha1=1, alpha2=1000, beta_ss=0.3, beta_sr=0.3, beta_rs=0.1, delta=0.5, sigma=0.5: Table B.3
     coefficients. wave_norm=2, wait_norm=8, arrival_norm=16, down_norm=7, state_clip=(0, 2),
     signal_reward_norm=400, route_reward_norm=100, reward_clip=(-6, 6): normalisation and clips.
+    signal_program="fixed" | "actuated": what runs the signals when SAs are not agents (routing mode).
     backend="auto" | "libsumo" | "traci": libsumo runs one simulation per process; "auto" falls back
     to TraCI for a second live env, "libsumo" raises instead. sumo_options=(): extra SUMO arguments.
 
@@ -88,12 +90,11 @@ from sioux_marl.envs.cooperation import Cooperation
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
 from sioux_marl.envs.routing import RouteBank
-from sioux_marl.envs.signals import LaneWatch, SignalBank
+from sioux_marl.envs.signals import LaneWatch, SignalBank, install_programs
 from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario
 from sioux_marl.sim import Simulation
-from sioux_marl.simulate import install_fixed_time
 
 RENDER_MODES = ("human", "rgb_array")
 
@@ -174,7 +175,7 @@ class SiouxParallelEnv(ParallelEnv):
             for junction, state in self._signals.reset():
                 self._sim.set_signal_state(junction, state)
         else:
-            install_fixed_time(self._sim, sc)
+            install_programs(self._sim, sc, cfg.signal_program)
         self._routes.reset(d.vehicle for d in deps if not d.compliant)
         self._metrics = EpisodeMetrics()
         self._t = 0
@@ -278,6 +279,12 @@ class SiouxParallelEnv(ParallelEnv):
             n_first = self._own_size(a) - (lay[second].stop - lay[second].start)
             parts += [obs[lay[first]][:n_first], obs[lay[second]]]
         return np.concatenate(parts).astype(np.float32)
+
+    @property
+    def sim(self):
+        """The running :class:`~sioux_marl.sim.Simulation`, for policies that read the traffic state
+        (max-pressure, travel-time routing). Read measurements only; stepping it breaks the env."""
+        return self._sim
 
     def episode_metrics(self) -> dict[str, float]:
         return summarise(self._metrics, self._sim) if self._sim.running else {}

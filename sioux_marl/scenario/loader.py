@@ -73,10 +73,11 @@ def _number(file, row, field, text, kind=float, minimum=0.0):
 
 
 def _signals(file: Path, net) -> tuple[Signal, ...]:
-    links = {}
+    links, out_links = {}, {}
     for tls in net.getTrafficLights():
-        by_index = {idx: lane.getID() for lane, _, idx in tls.getConnections()}
-        links[tls.getID()] = tuple(by_index[i] for i in range(len(by_index)))
+        by_index = {idx: (lane.getID(), out.getID()) for lane, out, idx in tls.getConnections()}
+        links[tls.getID()] = tuple(by_index[i][0] for i in range(len(by_index)))
+        out_links[tls.getID()] = tuple(by_index[i][1] for i in range(len(by_index)))
     phases: dict[str, dict[int, Phase]] = {}
     for i, r in enumerate(read_rows(file, ("junction", "phase", "name", "state", "green_s")), start=1):
         j = r["junction"]
@@ -98,7 +99,7 @@ def _signals(file: Path, net) -> tuple[Signal, ...]:
     for j in sorted(phases, key=natural_key):
         if sorted(phases[j]) != list(range(len(phases[j]))):
             raise ScenarioError(file, f"phases of junction {j!r} must be numbered 0..n-1, got {sorted(phases[j])}", field="phase")
-        signals.append(Signal(j, tuple(phases[j][k] for k in range(len(phases[j]))), links[j]))
+        signals.append(Signal(j, tuple(phases[j][k] for k in range(len(phases[j]))), links[j], out_links[j]))
     return tuple(signals)
 
 

@@ -44,6 +44,7 @@ class Signal:
     junction: str
     phases: tuple[Phase, ...]
     link_lanes: tuple[str, ...]  # incoming lane of each controlled link, by SUMO link index
+    link_out_lanes: tuple[str, ...] = ()  # outgoing lane of each controlled link (max-pressure)
 
     @property
     def agent_id(self) -> str:

@@ -1,0 +1,75 @@
+"""One evaluation episode as a picklable task, so sweeps can run episodes in worker processes.
+
+A policy is named by a string: ``baseline:<name>`` (see :data:`BASELINES`) or ``maa2c:<run dir>``
+(a trained checkpoint). Each baseline fixes the env mode and settings it needs: e.g. the fixed-time
+plan and SUMO's actuated control run the signals inside SUMO (routing mode, everyone on the
+pre-defined route), max-pressure acts for the signal agents.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from sioux_marl.agents import baselines as bl
+
+EVAL_SEED_BASE = 10_000_000  # held-out evaluation seeds; training never uses seeds this large
+
+# name -> (env mode, env settings, policy factory)
+BASELINES: dict[str, tuple[str, dict, Callable[[], object]]] = {
+    "fixed_time": ("routing", {"signal_program": "fixed"}, bl.PredefinedRoutePolicy),
+    "actuated": ("routing", {"signal_program": "actuated"}, bl.PredefinedRoutePolicy),
+    "max_pressure": ("signal", {}, bl.MaxPressurePolicy),
+    "longest_queue": ("signal", {}, bl.LongestQueuePolicy),
+    "random_split": ("routing", {}, bl.RandomSplitPolicy),
+    "travel_time": ("routing", {}, bl.TravelTimePolicy),
+    "max_pressure+travel_time": ("joint", {}, lambda: bl.CombinedPolicy(bl.MaxPressurePolicy(), bl.TravelTimePolicy())),
+}
+
+
+def eval_seed(i: int) -> int:
+    return EVAL_SEED_BASE + i
+
+
+@dataclass(frozen=True)
+class EpisodeTask:
+    label: str
+    policy: str  # "baseline:<name>" or "maa2c:<run dir>"
+    scenario: str = "sioux_falls"
+    seed: int = EVAL_SEED_BASE
+    env: dict = field(default_factory=dict)  # extra env settings (compliance, demand_scale, horizon_s, ...)
+    greedy: bool = True
+    extra: dict = field(default_factory=dict)  # carried into the result row (e.g. the swept value)
+
+
+def make_policy(spec: str, greedy: bool = True):
+    """(policy, env mode, env settings) for a policy spec string."""
+    kind, _, name = spec.partition(":")
+    if kind == "baseline" and name in BASELINES:
+        mode, settings, factory = BASELINES[name]
+        return factory(), mode, dict(settings)
+    if kind == "maa2c" and name:
+        from sioux_marl.agents.maa2c import load_policy
+
+        policy = load_policy(name, greedy=greedy)
+        return policy, policy.mode, {}
+    raise ValueError(f"unknown policy {spec!r}: use 'maa2c:<run dir>' or 'baseline:<name>' with name in {sorted(BASELINES)}")
+
+
+def run_episode(task: EpisodeTask) -> dict:
+    """Run one full episode; returns the label, seed, swept values, Eq. 17 total reward and metrics."""
+    import sioux_marl
+
+    policy, mode, settings = make_policy(task.policy, task.greedy)
+    env = sioux_marl.parallel_env(task.scenario, mode=mode, **(settings | task.env))
+    try:
+        obs, _ = env.reset(seed=task.seed)
+        policy.reset(env, task.seed)
+        total = 0.0
+        while env.agents:
+            obs, _, _, _, infos = env.step(policy.act(obs, env))
+            total += sum(info["local_reward"] for info in infos.values())
+        metrics = env.episode_metrics()
+    finally:
+        env.close()
+    return {"label": task.label, "policy": task.policy, "mode": mode, "seed": task.seed, **task.extra, "total_reward": total, **metrics}
