@@ -1,0 +1,244 @@
+"""N copies of the env, each in its own worker process (libsumo runs one simulation per process).
+
+Usage::
+
+    from functools import partial
+    make = partial(sioux_marl.parallel_env, "paper_example", mode="joint", horizon_s=300)
+    with VectorEnv(make, n_envs=2) as venv:                # make_env must be picklable
+        obs, infos = venv.reset(seeds=[0, 1])              # lists: one dict per env
+        obs, rewards, terms, truncs, infos = venv.step([{a: 0 for a in venv.possible_agents}] * 2)
+
+All workers run each call concurrently. ``n_envs=1`` runs the env in this process (no worker), so it
+reproduces the plain env exactly. Workers start with ``"spawn"`` by default (libsumo state never
+leaks through ``fork``): a script needs the usual ``if __name__ == "__main__":`` guard.
+
+A package error (:mod:`sioux_marl.errors`) in a worker is re-raised here with its type, message and
+attributes (worker traceback as a note), any other as RuntimeError with the worker's traceback; the
+worker stays usable, but the other envs did run the call (e.g. stepped). A worker that dies closes
+the vector env and raises RuntimeError. Workers ignore SIGINT: Ctrl-C reaches the parent.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+import pickle
+import signal
+import traceback
+from collections.abc import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from sioux_marl.errors import ConfigError, InvalidActionError, SiouxMarlError
+
+if TYPE_CHECKING:
+    from sioux_marl.envs.sioux_env import SiouxParallelEnv
+
+_POLL_S = 0.5  # how often a waiting parent checks that the worker is still alive
+_JOIN_S = 5.0  # how long close() waits for a worker to shut SUMO down before terminating it
+
+
+def _pack_error(exc: BaseException) -> tuple:
+    """(type, args, attributes, traceback) of a package error, else only the traceback. Parts, not the
+    exception: pickle recreates one via ``__init__(*args)``, which custom ones (ScenarioError) reject."""
+    tb = traceback.format_exc()
+    if isinstance(exc, SiouxMarlError):
+        payload = (type(exc), exc.args, dict(vars(exc)), tb)
+        with contextlib.suppress(Exception):  # e.g. ConfigError.value holding an unpicklable object
+            pickle.dumps(payload)
+            return payload
+    return (None, None, None, tb)
+
+
+def _rebuild_error(index: int, payload: tuple) -> BaseException:
+    cls, args, state, tb = payload
+    if cls is None:
+        return RuntimeError(f"vector env worker {index} raised:\n{tb}")
+    exc = cls.__new__(cls)  # bypass __init__: args and attributes are restored as they were
+    exc.args = args
+    exc.__dict__.update(state)
+    exc.add_note(f"raised in vector env worker {index}:\n{tb}")
+    return exc
+
+
+def _pack_obs(obs: dict[str, np.ndarray], order: list[str]) -> np.ndarray | dict[str, np.ndarray]:
+    # Usual case (every agent, in order): one array pickles ~20x faster than one per agent.
+    return np.concatenate([obs[a] for a in order]) if list(obs) == order and order else obs
+
+
+def _worker(index: int, conn: Any, make_env: Callable[[], SiouxParallelEnv]) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is for the parent, which then closes us
+    env, error = None, None
+    try:
+        env = make_env()
+        order = list(env.possible_agents)
+    except Exception as exc:
+        error = _pack_error(exc)
+    try:
+        while True:
+            cmd, data = conn.recv()
+            if cmd == "close":
+                break
+            if error is not None:  # make_env failed: every call reports why
+                conn.send((False, error))
+                continue
+            try:
+                if cmd == "metrics":
+                    reply: Any = env.episode_metrics()
+                else:
+                    if cmd == "step" and data[1]:
+                        env.set_fingerprints(data[1])
+                    obs, *rest = env.step(data[0]) if cmd == "step" else env.reset(seed=data)
+                    reply = (_pack_obs(obs, order), *rest)
+            except Exception as exc:
+                conn.send((False, _pack_error(exc)))
+            else:
+                conn.send((True, reply))
+    except (EOFError, OSError):  # the parent is gone
+        pass
+    finally:
+        if env is not None:
+            env.close()
+        conn.close()
+
+
+class VectorEnv:
+    """``n_envs`` envs from ``make_env``; every call takes and returns one item per env."""
+
+    def __init__(self, make_env: Callable[[], SiouxParallelEnv], n_envs: int, start_method: str = "spawn"):
+        self._closed, self._procs, self._conns = True, [], []
+        if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
+            raise ConfigError("n_envs", n_envs, "an integer >= 1")
+        if start_method not in mp.get_all_start_methods():
+            raise ConfigError("start_method", start_method, f"one of {mp.get_all_start_methods()}")
+        probe = make_env()  # no reset: starts no SUMO, only exposes agents, spaces and config
+        self.n_envs = n_envs
+        self.possible_agents: list[str] = list(probe.possible_agents)
+        self.observation_layout = probe.observation_layout
+        self.observation_spaces, self.action_spaces = probe.observation_spaces, probe.action_spaces
+        self.config = probe.config
+        self._sizes = [(a, int(self.observation_spaces[a].shape[0])) for a in self.possible_agents]
+        self._local = probe if n_envs == 1 else None
+        self._closed = False
+        if n_envs == 1:
+            return
+        probe.close()
+        ctx = mp.get_context(start_method)
+        try:
+            for i in range(n_envs):
+                parent, child = ctx.Pipe()
+                self._conns.append(parent)
+                # daemon: workers die with the parent even if close() is never reached
+                proc = ctx.Process(target=_worker, args=(i, child, make_env), name=f"sioux_marl-vector-{i}", daemon=True)
+                proc.start()  # pickles make_env under spawn/forkserver (a lambda fails here)
+                self._procs.append(proc)
+                child.close()  # only the worker holds its end, so its death shows here as EOF
+        except BaseException:
+            self.close()
+            raise
+
+    def _unpack(self, obs: np.ndarray | dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        if not isinstance(obs, np.ndarray):
+            return obs
+        out, start = {}, 0
+        for agent, size in self._sizes:  # views into the one array, in possible_agents order
+            out[agent], start = obs[start : start + size], start + size
+        return out
+
+    def _died(self, index: int) -> RuntimeError:
+        proc = self._procs[index]
+        proc.join(timeout=1.0)
+        self.close()  # the other pipes may hold unread replies: this vector env cannot go on
+        return RuntimeError(f"vector env worker {index} died (pid {proc.pid}, exit code {proc.exitcode}); "
+                            "the vector env is closed, build a new one")
+
+    def _recv(self, index: int) -> tuple[bool, Any]:
+        conn, proc = self._conns[index], self._procs[index]
+        try:
+            while not conn.poll(_POLL_S):  # poll returns as soon as the reply is there
+                if not proc.is_alive():
+                    raise self._died(index)
+            return conn.recv()
+        except (EOFError, OSError):
+            raise self._died(index) from None
+
+    def _call(self, messages: Sequence[tuple[str, Any]]) -> list[Any]:
+        """Send to every worker first, then receive from every one, so they all work concurrently."""
+        try:
+            for i, (conn, msg) in enumerate(zip(self._conns, messages)):
+                try:
+                    conn.send(msg)
+                except OSError:
+                    raise self._died(i) from None
+            replies = [self._recv(i) for i in range(self.n_envs)]  # drain all, so the pipes stay in step
+        except BaseException:  # e.g. Ctrl-C mid-call: unread replies would answer the next call
+            self.close()
+            raise
+        for i, (ok, value) in enumerate(replies):
+            if not ok:
+                raise _rebuild_error(i, value)
+        return [value for _, value in replies]
+
+    def _check(self, field: str, items: Sequence[Any] | None) -> None:
+        if self._closed:
+            raise RuntimeError("the vector env is closed")
+        if items is not None and len(items) != self.n_envs:
+            raise InvalidActionError(f"{field}: expected {self.n_envs} items (one per env), got {len(items)}")
+
+    def reset(self, seeds: Sequence[int]) -> tuple[list[dict[str, np.ndarray]], list[dict[str, dict]]]:
+        self._check("seeds", None)
+        if len(seeds) != self.n_envs:
+            raise ConfigError("seeds", seeds, f"{self.n_envs} seeds, one per env")
+        if self._local is not None:
+            obs, infos = self._local.reset(seed=seeds[0])
+            return [obs], [infos]
+        replies = self._call([("reset", seed) for seed in seeds])
+        return [self._unpack(o) for o, _ in replies], [infos for _, infos in replies]
+
+    def step(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None
+             ) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
+        self._check("actions", actions)
+        self._check("fingerprints", fingerprints)
+        fps = fingerprints or [None] * self.n_envs
+        if self._local is not None:
+            if fps[0]:
+                self._local.set_fingerprints(fps[0])
+            return tuple([part] for part in self._local.step(actions[0]))  # type: ignore[return-value]
+        replies = self._call([("step", (a, fp)) for a, fp in zip(actions, fps)])
+        obs, rewards, terms, truncs, infos = (list(part) for part in zip(*replies))
+        return [self._unpack(o) for o in obs], rewards, terms, truncs, infos
+
+    def episode_metrics(self) -> list[dict[str, float]]:
+        self._check("", None)
+        if self._local is not None:
+            return [self._local.episode_metrics()]
+        return self._call([("metrics", None)] * self.n_envs)
+
+    def close(self) -> None:
+        """Idempotent. Asks each worker to close its SUMO; terminates those that do not exit in time."""
+        if self._closed:
+            return
+        self._closed = True
+        if self._local is not None:
+            self._local.close()
+        for conn in self._conns:
+            with contextlib.suppress(OSError):  # already dead
+                conn.send(("close", None))
+        for proc in self._procs:
+            proc.join(timeout=_JOIN_S)
+            if proc.is_alive():
+                proc.terminate()
+                proc.join(timeout=1.0)
+        for conn in self._conns:
+            conn.close()
+
+    def __enter__(self) -> VectorEnv:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        with contextlib.suppress(Exception):  # at interpreter exit what close() needs may be gone
+            self.close()
