@@ -6,7 +6,8 @@
 no observations: the same signal states (same phase machine) and the same reroutes, then
 ``simulationStep``. Actions: signals cycle their phases every 30 s, routing agents pick seeded
 random routes. Both runs must end with the same arrivals (same traffic). Prints both times and the
-ratio (target: env <= 1.15 x raw); runs alternate and the fastest of each is compared.
+ratio (target: env <= 1.15 x raw); runs alternate and the fastest of each is compared. A third run
+adds only the SUMO options the env uses for its trip statistics, to split SUMO's share from ours.
 """
 
 from __future__ import annotations
@@ -46,14 +47,18 @@ def run_env(scenario: str, plan, seed: int) -> tuple[float, float]:
     return dt, arrived
 
 
-def run_raw(scenario: str, plan, seed: int) -> tuple[float, float]:
+# what the env adds to SUMO's command line to measure trip statistics (average delay)
+ENV_SUMO_OPTIONS = ["--duration-log.statistics", "true", "--verbose", "false", "--log", "/dev/null"]
+
+
+def run_raw(scenario: str, plan, seed: int, extra: tuple[str, ...] = ()) -> tuple[float, float]:
     import libsumo
 
     sc = sioux_marl.load_scenario(scenario)
     tmp = Path(tempfile.mkdtemp(prefix="bench_"))
     routes = write_routes(sc, departures(sc, seed), tmp / "routes.rou.xml")
     libsumo.start([find_binary("sumo"), "-n", str(sc.net_file), "-r", str(routes), "--seed", str(seed), "--step-length", "1",
-                   "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true", "--time-to-teleport", "300"])
+                   "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true", "--time-to-teleport", "300", *extra])
     bank = SignalBank(sc.signals, 5, 5)
     for j, state in bank.reset():
         libsumo.trafficlight.setRedYellowGreenState(j, state)
@@ -86,20 +91,24 @@ def main() -> None:
     a = p.parse_args()
     env = sioux_marl.parallel_env(a.scenario)
     plan = action_plan(env, env.config.num_steps, a.seed)
-    env_times, raw_times = [], []
+    env_times, raw_times, stats_times = [], [], []
     for _ in range(a.repeats):
         dt, raw_arrived = run_raw(a.scenario, plan, a.seed)
         raw_times.append(dt)
+        stats_times.append(run_raw(a.scenario, plan, a.seed, tuple(ENV_SUMO_OPTIONS))[0])
         dt, env_arrived = run_env(a.scenario, plan, a.seed)
         env_times.append(dt)
     if env_arrived != raw_arrived:
         raise SystemExit(f"traffic differs: env arrived {env_arrived}, raw {raw_arrived}; the comparison is void")
     result = {"scenario": a.scenario, "steps": len(plan), "arrived": env_arrived, "raw_s": min(raw_times), "env_s": min(env_times),
-              "ratio": min(env_times) / min(raw_times)}
+              "ratio": min(env_times) / min(raw_times),
+              "raw_with_statistics_s": min(stats_times), "ratio_vs_raw_with_statistics": min(env_times) / min(stats_times)}
     print(f"{a.scenario}: {len(plan)} control steps, {env_arrived:.0f} arrived")
     print(f"  raw libsumo  {result['raw_s']:.2f} s")
     print(f"  env          {result['env_s']:.2f} s")
+    print(f"  raw + stats  {result['raw_with_statistics_s']:.2f} s  (libsumo with the env's trip-statistics options)")
     print(f"  ratio        {result['ratio']:.3f}  (target <= 1.15)")
+    print(f"  ratio vs raw + stats {result['ratio_vs_raw_with_statistics']:.3f}")
     if a.json:
         a.json.write_text(json.dumps(result, indent=2))
 

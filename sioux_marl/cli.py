@@ -6,7 +6,9 @@ import argparse
 import json
 import sys
 
+from sioux_marl.agents import commands as agent_commands
 from sioux_marl.errors import SiouxMarlError
+from sioux_marl.experiments import commands as experiment_commands
 
 
 def _simulate(args: argparse.Namespace) -> int:
@@ -35,6 +37,8 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--json", action="store_true", help="print the metrics as JSON")
     sim.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     sim.set_defaults(func=_simulate)
+    agent_commands.register(sub)  # train, evaluate
+    experiment_commands.register(sub)  # experiment table2 | curves | compliance | demand
     return parser
 
 

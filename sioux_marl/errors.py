@@ -20,6 +20,10 @@ class ScenarioError(SiouxMarlError, ValueError):
         if field is not None:
             where += f", field '{field}'"
         super().__init__(f"{where}: {message}")
+        self._message = message
+
+    def __reduce__(self):  # custom __init__: rebuild from the original arguments (multiprocessing, Ray)
+        return (_rebuild_scenario_error, (self.file, self._message, self.row, self.field))
 
 
 class UnknownScenarioError(SiouxMarlError, ValueError):
@@ -34,6 +38,9 @@ class ConfigError(SiouxMarlError, ValueError):
         self.value = value
         self.allowed = allowed
         super().__init__(f"config field '{field}' = {value!r} is invalid; allowed: {allowed}")
+
+    def __reduce__(self):
+        return (type(self), (self.field, self.value, self.allowed))
 
 
 class SumoNotFoundError(SiouxMarlError, RuntimeError):
@@ -54,3 +61,7 @@ class InvalidActionError(SiouxMarlError, ValueError):
 
 class EpisodeEndedError(SiouxMarlError, RuntimeError):
     """``step`` was called after the episode ended (or before ``reset``)."""
+
+
+def _rebuild_scenario_error(file: str, message: str, row: int | None, field: str | None) -> ScenarioError:
+    return ScenarioError(file, message, row=row, field=field)

@@ -17,8 +17,12 @@ MODES = ("joint", "signal", "routing")
 
 
 @dataclass(frozen=True)
-class EnvConfig:
-    """Every field is documented in :mod:`sioux_marl.envs.sioux_env` (the env's user doc)."""
+class EnvConfig(Coefficients):
+    """Every field is documented in :mod:`sioux_marl.envs.sioux_env` (the env's user doc).
+
+    The Table B.3 coefficients, normalisation factors and clips are inherited from
+    :class:`~sioux_marl.envs.cooperation.Coefficients`, so they are plain keyword fields here too.
+    """
 
     mode: str = "joint"
     control_step_s: int = 5
@@ -30,21 +34,6 @@ class EnvConfig:
     seed: int = 0
     time_to_teleport_s: float = 300.0
     wave_range_m: float | None = None
-    alpha1: float = 1.0
-    alpha2: float = 1000.0
-    beta_ss: float = 0.3
-    beta_sr: float = 0.3
-    beta_rs: float = 0.1
-    delta: float = 0.5
-    sigma: float = 0.5
-    wave_norm: float = 2.0
-    wait_norm: float = 8.0
-    arrival_norm: float = 16.0
-    down_norm: float = 7.0
-    state_clip: tuple[float, float] = (0.0, 2.0)
-    signal_reward_norm: float = 400.0
-    route_reward_norm: float = 100.0
-    reward_clip: tuple[float, float] = (-6.0, 6.0)
     signal_program: str = "fixed"
     backend: str = "auto"
     sumo_options: tuple[str, ...] = ()

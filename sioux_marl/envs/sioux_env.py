@@ -56,8 +56,9 @@ Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None
     render_mode: ``None`` | ``"human"`` (sumo-gui if a display exists) | ``"rgb_array"``.
     control_step_s=5, transition_s=5, horizon_s=3600: timing (s); 720 control steps.
     demand_scale=1.0: multiplies every OD flow (Fig. 12). compliance=1.0: share of vehicles that
-    follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: used when
-    ``reset`` gets none; ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
+    follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: the first
+    ``reset()`` without a seed uses it, later ones continue a seed stream started from it (as
+    Gymnasium does); ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
     time_to_teleport_s=300: SUMO's jam teleport. wave_range_m=None: count wave over the whole
     approach lane (the paper's "approaching vehicles"); a number counts only the last metres.
     alpha1=1, alpha2=1000, beta_ss=0.3, beta_sr=0.3, beta_rs=0.1, delta=0.5, sigma=0.5: Table B.3
@@ -73,6 +74,7 @@ Version history
 
 from __future__ import annotations
 
+import dataclasses
 import numbers
 import os
 import tempfile
@@ -136,6 +138,8 @@ class SiouxParallelEnv(ParallelEnv):
         self._uniform_fp = np.concatenate([np.full(sl.stop - sl.start, 1.0 / (sl.stop - sl.start)) for sl in fp.values()] or [np.zeros(0)])
         self._n_sa_lanes = len(self._watch.lanes) if cfg.controls_signals else 0
         self._sim = Simulation(cfg.backend)
+        self._seeds = np.random.default_rng(cfg.seed)  # seeds of episodes reset without one
+        self._reset_before = False
         self._renderer = None
         self.agents: list[str] = []
         self._fingerprints: dict[str, np.ndarray] | None = None
@@ -161,10 +165,14 @@ class SiouxParallelEnv(ParallelEnv):
     def reset(self, seed: int | None = None, options: dict | None = None):
         cfg, sc = self.config, self.scenario
         if seed is None:
-            seed = cfg.seed
+            # like Gymnasium: the first episode uses the config seed, later ones continue its stream
+            seed = int(self._seeds.integers(2**31)) if self._reset_before else cfg.seed
         elif isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
             raise ConfigError("seed", seed, "None or an integer >= 0")
+        else:
+            self._seeds = np.random.default_rng(int(seed))
         seed = int(seed)
+        self._reset_before = True
         deps = [d for d in departures(sc, seed, demand_scale=cfg.demand_scale, mode=cfg.departures, compliance=cfg.compliance) if d.depart < cfg.horizon_s]
         routes = write_routes(sc, deps, Path(self._tmp.name) / "routes.rou.xml")
         gui = self.render_mode == "human" and bool(os.environ.get("DISPLAY"))
@@ -303,10 +311,20 @@ class SiouxParallelEnv(ParallelEnv):
         states = self._sim.signal_states([s.junction for s in self.scenario.signals])
         return self._renderer.frame(queue, states, self._sim.time)
 
+    def __reduce__(self):
+        """A copy (pickle, deepcopy: SuperSuit, Ray, worker processes) is a fresh env with the same
+        scenario and settings, never a share of this one's simulation or temporary files."""
+        settings = {f.name: getattr(self.config, f.name) for f in dataclasses.fields(self.config) if f.name != "mode"}
+        return (_rebuild, (self.scenario, self.config.mode, self.render_mode, settings))
+
     def close(self) -> None:
         """Idempotent; ``reset`` after ``close`` starts a new simulation."""
         self._sim.close()
         self.agents = []
+
+
+def _rebuild(scenario, mode, render_mode, settings) -> SiouxParallelEnv:
+    return SiouxParallelEnv(scenario, mode, render_mode, **settings)
 
 
 def parallel_env(scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config) -> SiouxParallelEnv:

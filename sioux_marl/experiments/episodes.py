@@ -12,8 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from sioux_marl.agents import baselines as bl
-
-EVAL_SEED_BASE = 10_000_000  # held-out evaluation seeds; training never uses seeds this large
+from sioux_marl.agents.evaluation import EVAL_SEED_BASE
 
 # name -> (env mode, env settings, policy factory)
 BASELINES: dict[str, tuple[str, dict, Callable[[], object]]] = {
@@ -25,10 +24,6 @@ BASELINES: dict[str, tuple[str, dict, Callable[[], object]]] = {
     "travel_time": ("routing", {}, bl.TravelTimePolicy),
     "max_pressure+travel_time": ("joint", {}, lambda: bl.CombinedPolicy(bl.MaxPressurePolicy(), bl.TravelTimePolicy())),
 }
-
-
-def eval_seed(i: int) -> int:
-    return EVAL_SEED_BASE + i
 
 
 @dataclass(frozen=True)
@@ -52,7 +47,7 @@ def make_policy(spec: str, greedy: bool = True):
         from sioux_marl.agents.maa2c import load_policy
 
         policy = load_policy(name, greedy=greedy)
-        return policy, policy.mode, {}
+        return policy, policy.mode, dict(policy.env_config)
     raise ValueError(f"unknown policy {spec!r}: use 'maa2c:<run dir>' or 'baseline:<name>' with name in {sorted(BASELINES)}")
 
 

@@ -129,3 +129,26 @@ def test_same_episode_in_a_subprocess():
     there = out.stdout.strip().splitlines()[-1]
     assert len(there) == 64
     assert there == here
+
+
+def test_unseeded_resets_continue_a_reproducible_seed_stream():
+    def firsts(env, n):
+        out = []
+        for _ in range(n):
+            env.reset()
+            _, _, _, _, infos = env.step({a: 0 for a in env.agents})
+            for _ in range(11):
+                _, _, _, _, infos = env.step({a: 0 for a in env.agents})
+            out.append(infos["signal_1"]["departed"])
+        return out
+
+    a = sioux_marl.parallel_env(SCENARIO, horizon_s=HORIZON, departures="poisson", seed=7)
+    b = sioux_marl.parallel_env(SCENARIO, horizon_s=HORIZON, departures="poisson", seed=7)
+    try:
+        seq_a = firsts(a, 3)
+        a.close()
+        assert seq_a == firsts(b, 3)
+        assert len(set(seq_a)) > 1  # later episodes are not the first one again
+    finally:
+        a.close()
+        b.close()

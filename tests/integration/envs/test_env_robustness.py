@@ -419,3 +419,24 @@ def test_heavy_demand_on_sioux_falls_teleports_and_truncates():
         assert env.episode_metrics() == {k: v for k, v in m.items() if k != "local_reward"}
     finally:
         env.close()
+
+
+def test_a_copied_env_is_independent_of_the_original():
+    import copy
+    import gc
+    import pickle
+
+    original = make()
+    original.reset(seed=0)
+    clone = pickle.loads(pickle.dumps(original))
+    twin = copy.deepcopy(original)
+    first = original.step({a: 0 for a in original.agents})[0]
+    original.close()
+    del original
+    gc.collect()
+    for env in (clone, twin):
+        assert env.agents == []  # a copy is a fresh env, not a share of the running simulation
+        env.reset(seed=0)
+        obs = env.step({a: 0 for a in env.agents})[0]
+        assert all(np.array_equal(obs[a], first[a]) for a in obs)
+        env.close()

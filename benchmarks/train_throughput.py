@@ -1,0 +1,122 @@
+"""MAA2C training throughput: where the wall time goes, against raw SUMO for the same simulated time.
+
+    python benchmarks/train_throughput.py [--scenario sioux_falls] [--batches 5] [--n-envs 1 2]
+
+For each ``n_envs`` it trains ``batches`` x 144-step batches of joint control (the default, 5, is
+one whole 3600 s episode, so the busy middle of the demand profile is in the average) with the real
+trainer (:func:`sioux_marl.agents.maa2c.run_episode`, fresh nets) and splits the wall time into:
+waiting for the envs (``VectorEnv.reset/step``: SUMO, the env's own work, inter-process transfer),
+the networks' forward when acting, the updates (forward + backward + Adam over each batch), and the
+rest (packing observations, sampling, dicts). Raw SUMO time: the trainer's actions are recorded and
+replayed through ``benchmarks/env_step.py``'s raw libsumo loop with the same seeds (the same traffic:
+a fresh, near-random policy jams the network, which makes SUMO about 3x slower than under the
+fixed-time plan), every env's episode one after another.
+Prints control steps per second, the shares, network time / raw SUMO time (target <= 0.15),
+wall / raw SUMO time, and the wall time projected for 500 000 control steps (target <= 45 min).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+import torch
+
+import sioux_marl
+from sioux_marl.agents import maa2c
+from sioux_marl.agents.networks import Inputs
+from sioux_marl.agents.vector import VectorEnv
+
+sys.path.insert(0, str(Path(__file__).parent))
+from env_step import run_raw  # noqa: E402  (the raw libsumo loop, beside this file)
+
+
+class Clock:
+    """Accumulates the time spent in the wrapped callables, by label."""
+
+    def __init__(self):
+        self.total: dict[str, float] = {}
+
+    def wrap(self, label: str, fn):
+        def timed(*args, **kwargs):
+            t0 = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                self.total[label] = self.total.get(label, 0.0) + time.perf_counter() - t0
+        return timed
+
+
+def measure(scenario: str, n_envs: int, batches: int, seed: int) -> dict:
+    horizon = batches * 144 * 5
+    args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False)
+    torch.set_num_threads(1)
+    vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs)
+    clock = Clock()
+    try:
+        agents = vec.possible_agents
+        model = maa2c.build_model(args, agents, vec.observation_layout, vec.action_spaces)
+        optimizer, beta = maa2c.build_optimizer(args, model), maa2c.entropy_coefs(args, agents)
+        plans: list[list[dict]] = [[] for _ in range(n_envs)]
+
+        def step(actions, fingerprints=None, _step=vec.step):
+            for plan, a in zip(plans, actions):
+                plan.append(a)
+            return _step(actions, fingerprints)
+
+        vec.reset, vec.step = clock.wrap("env", vec.reset), clock.wrap("env", step)
+        model.act = clock.wrap("act", model.act)
+        update, maa2c.update = maa2c.update, clock.wrap("update", maa2c.update)
+        seeds = [maa2c.train_seed(seed, i) for i in range(n_envs)]
+        t0 = time.perf_counter()
+        try:
+            maa2c.run_episode(vec, model, optimizer, args, Inputs(agents, vec.observation_layout, vec.action_spaces),
+                              np.random.default_rng(seed), beta, seeds)
+        finally:
+            maa2c.update = update
+        wall = time.perf_counter() - t0
+        arrived = [m["arrived"] for m in vec.episode_metrics()]
+    finally:
+        vec.close()
+    replays = [run_raw(scenario, plan, s) for plan, s in zip(plans, seeds)]
+    raw = sum(dt for dt, _ in replays)
+    steps = batches * 144 * n_envs
+    net = clock.total["act"] + clock.total["update"]
+    return {"n_envs": n_envs, "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
+            "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
+            "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
+            "wall_over_sumo": wall / raw, "projected_500k_min": 500_000 / (steps / wall) / 60,
+            "arrived": arrived, "raw_arrived": [n for _, n in replays]}
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--scenario", default="sioux_falls")
+    p.add_argument("--batches", type=int, default=5, help="144-step batches per env (5 = one 3600 s episode)")
+    p.add_argument("--n-envs", type=int, nargs="+", default=[1, 2])
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
+    a = p.parse_args()
+    results = []
+    for n in a.n_envs:
+        r = measure(a.scenario, n, a.batches, a.seed)
+        results.append(r)
+        w = r["wall_s"]
+        print(f"{a.scenario} joint, n_envs={n}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
+        print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
+              f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")
+        print(f"  raw SUMO replaying the same actions: {r['raw_sumo_s']:.1f} s (arrived {r['arrived']}, raw {r['raw_arrived']})")
+        print(f"  network / raw SUMO = {r['network_over_sumo']:.2f} (target <= 0.15),"
+              f" wall / SUMO = {r['wall_over_sumo']:.2f}")
+        print(f"  projected wall time for 500 000 control steps: {r['projected_500k_min']:.0f} min (target <= 45)")
+    if a.json:
+        a.json.write_text(json.dumps(results, indent=2))
+
+
+if __name__ == "__main__":
+    main()

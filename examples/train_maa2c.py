@@ -1,0 +1,61 @@
+"""Train MAA2C signal and routing agents on Sioux Falls, then evaluate them on held-out seeds.
+
+    python examples/train_maa2c.py                          # short demo: 10 episodes, 2 envs
+    python examples/train_maa2c.py --total-steps 500000     # the paper's budget (695 episodes)
+    python examples/train_maa2c.py --resume runs/maa2c_demo --total-steps 14400   # continue it
+
+Everything lands in the run directory (``--out``, default ``runs/maa2c_demo``): ``args.json``,
+``progress.csv`` (one row per episode: Eq. 17 total reward, each agent's reward, arrived vehicles,
+delay, speed, queue), ``checkpoint.pt``, ``tb/`` (if tensorboard is installed) and the evaluation
+as ``evaluation.json`` and ``evaluation.md``. The same run from the command line:
+``sioux-marl train --out DIR`` then ``sioux-marl evaluate DIR``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from functools import partial
+
+import sioux_marl
+from sioux_marl.agents.evaluation import eval_seeds, evaluate, markdown_table, summarise, write_report
+from sioux_marl.agents.maa2c import Args, load_policy, train
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--mode", default="joint", choices=("joint", "signal", "routing"))
+    p.add_argument("--total-steps", type=int, default=10 * 720, help="control steps, summed over envs [7200: 10 episodes]")
+    p.add_argument("--n-envs", type=int, default=2, help="envs in parallel worker processes [2]")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", default="runs/maa2c_demo")
+    p.add_argument("--resume", metavar="DIR", help="continue this run directory instead of starting a new one")
+    p.add_argument("--eval-episodes", type=int, default=2, help="held-out evaluation episodes [2; the paper: 10]")
+    # A demo's policy is still exploring: its argmax locks signals on one phase and jams the network,
+    # so the demo samples; after the paper's budget, compare with --greedy.
+    p.add_argument("--greedy", action="store_true", help="evaluate with argmax instead of sampled actions")
+    a = p.parse_args()
+
+    # 1. Train. Every other setting is the paper's (Table B.3); see `Args` for all of them.
+    if a.resume:
+        args = dataclasses.replace(Args.load(a.resume), resume=a.resume, total_steps=a.total_steps)
+    else:
+        args = Args(scenario="sioux_falls", mode=a.mode, total_steps=a.total_steps, n_envs=a.n_envs, seed=a.seed,
+                    out=a.out, checkpoint_every=10)
+    run_dir = train(args)
+
+    # 2. Evaluate the trained policy on held-out seeds (never used in training), one episode each.
+    policy = load_policy(run_dir, greedy=a.greedy)
+    make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())
+    results = evaluate(policy, make_env, eval_seeds(a.eval_episodes), workers=min(2, a.eval_episodes), progress=True)
+    summary = summarise(results)
+    how = "greedy" if a.greedy else "sampled"
+    write_report(summary, run_dir / "evaluation.json", results, title=f"MAA2C ({how}), {args.mode} control, {args.scenario}")
+
+    print(f"\n{len(results)} held-out episodes, mean ± 95% CI:\n")
+    print(markdown_table({f"maa2c {args.mode}": summary}))
+    print(f"run directory: {run_dir}/ (progress.csv, checkpoint.pt, evaluation.md)")
+
+
+if __name__ == "__main__":
+    main()

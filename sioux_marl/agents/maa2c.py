@@ -1,0 +1,331 @@
+"""MAA2C (§4.2, the paper's pseudo-code): the bundled trainer, to be read top to bottom.
+
+    from sioux_marl.agents.maa2c import Args, train
+    run_dir = train(Args(scenario="sioux_falls", mode="joint", total_steps=500_000, out="runs/joint"))
+
+Every agent has its own policy and value net (:mod:`~sioux_marl.agents.networks`, stacked so that
+the 58 nets run as a handful of batched ops). The loop, per env of a :class:`VectorEnv`:
+
+1. roll out ``n_steps`` (144) control steps with the policy nets, carrying their LSTM state and
+   passing every agent's action probabilities to the env as next step's fingerprints (§4.1);
+   a batch ends early at the episode's end, so an update never mixes two episodes;
+2. re-run the batch's inputs through policy *and* value nets from the LSTM states stored at batch
+   start (truncated BPTT over the batch; the values are those the rollout would have stored, as the
+   weights have not changed), bootstrap with ``V(s_{t_B})`` and take one Adam step on Eqs. 13-16;
+   the episode's time-limit end is a *truncation*, so the last batch bootstraps with the value of
+   the final observation, not zero (the traffic goes on; only the simulation stops);
+3. at the episode end log, maybe checkpoint, reset the envs and the LSTM states.
+
+Training runs whole episodes: it stops at the end of the episode in which ``total_steps`` control
+steps (summed over envs) are reached — 695 episodes for the paper's 500 000 steps.
+Training seeds: episode k (counted over all envs) runs with env seed ``1000 * (k mod 10**4) + seed``
+(:func:`train_seed`); evaluation uses ``10**7 + i`` (:data:`~sioux_marl.agents.evaluation.EVAL_SEED_BASE`),
+never seen in training. With ``n_envs=1`` the schedule is the paper's: one env, 144-step batches, 5 per episode.
+
+Outputs in ``out``: ``args.json``; ``progress.csv`` (one row per episode); ``tb/`` (TensorBoard);
+``checkpoint.pt`` (model, optimiser, Args, counters, RNG states; written atomically). ``resume``
+continues a run bit for bit as if it had never stopped.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+import sioux_marl
+from sioux_marl.agents import a2c
+from sioux_marl.agents.evaluation import EVAL_SEED_BASE, MAA2CPolicy, eval_seeds, evaluate, summarise, write_report
+from sioux_marl.agents.networks import ActorCritic, Inputs
+from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint
+from sioux_marl.agents.vector import VectorEnv
+from sioux_marl.envs.config import MODES
+from sioux_marl.errors import ConfigError
+
+RUN_SEEDS, EPISODE_SEEDS = 1_000, 10_000  # run seeds 0..999; 10 000 distinct episode seeds per run, all < 10**7
+# Fields a resumed run may change; every other one shapes the run and must match the checkpoint.
+RESUMABLE = ("total_steps", "checkpoint_every", "out", "resume", "tensorboard", "progress", "eval_episodes", "greedy_eval", "start_method")
+
+
+@dataclass
+class Args:
+    """Every setting of a training run; defaults are the paper's (§5.1.2, Table B.3)."""
+
+    scenario: str = "sioux_falls"
+    """Bundled scenario name (``sioux_falls``, ``paper_example``) or a scenario folder."""
+    mode: str = "joint"
+    """``joint`` (SAs and RAs), ``signal`` (SAs only) or ``routing`` (RAs only, fixed-time signals)."""
+    total_steps: int = 500_000
+    """Control steps to train, summed over envs; training ends with the episode that reaches them."""
+    seed: int = 0
+    """Seeds the nets' initialisation, the action sampling and the training episodes' env seeds."""
+    n_envs: int = 1
+    """Envs stepped in parallel, one worker process each; 1 runs in-process (the paper's schedule)."""
+    n_steps: int = 144
+    """Control steps per batch ``n``; a batch also ends at an episode end."""
+    gamma: float = 0.99
+    """Discount factor."""
+    lr_policy: float = 2.5e-4
+    """Adam learning rate of the policy nets."""
+    lr_value: float = 2.5e-4
+    """Adam learning rate of the value nets."""
+    adam_betas: tuple[float, float] = (0.9, 0.999)
+    """Adam's exponential decay rates of the first and second moment estimates."""
+    adam_eps: float = 1e-8
+    """Adam's epsilon."""
+    entropy_signal: float = 0.05
+    """Entropy coefficient ``beta_en`` of the signal agents."""
+    entropy_route: float = 0.01
+    """Entropy coefficient ``beta_en`` of the routing agents."""
+    max_grad_norm: float = 30.0
+    """Gradient-norm threshold, applied to each agent's policy net and value net separately."""
+    signal_hidden: tuple[int, int, int, int] = (140, 60, 50, 70)
+    """SA FC widths for the wave, wait, arrival and fingerprint blocks (FC1-FC4)."""
+    route_hidden: tuple[int, int, int, int] = (20, 70, 200, 50)
+    """RA FC widths for the arrival, down, wave and fingerprint blocks (FC1-FC4)."""
+    lstm_size: int = 128
+    """LSTM units of every net."""
+    horizon_s: int | None = None
+    """Episode length (s, a multiple of the 5 s control step); None: the scenario's (3600)."""
+    env: dict[str, Any] = field(default_factory=dict)
+    """Further env settings (:func:`sioux_marl.parallel_env`), e.g. ``{"compliance": 0.7}``."""
+    checkpoint_every: int = 10
+    """Write ``out/checkpoint.pt`` every this many episodes, and at the end."""
+    out: str = "runs/maa2c"
+    """Run directory."""
+    resume: str | None = None
+    """Run directory to continue from its checkpoint (it is then the run directory)."""
+    tensorboard: bool | None = None
+    """Log to ``out/tb/``: True requires tensorboard, None uses it if installed, False never."""
+    progress: bool = True
+    """Show a progress bar."""
+    eval_episodes: int = 0
+    """After training, evaluate on this many held-out seeds into ``out/evaluation.{json,md}``."""
+    greedy_eval: bool = True
+    """That evaluation takes argmax actions (False: samples)."""
+    start_method: str = "spawn"
+    """multiprocessing start method of the env workers."""
+
+    def __post_init__(self) -> None:
+        for name in ("signal_hidden", "route_hidden", "adam_betas"):
+            if isinstance(getattr(self, name), list):  # as JSON gives them back
+                setattr(self, name, tuple(getattr(self, name)))
+        inf = float("inf")
+
+        def integer(v: Any, lo: int) -> bool:
+            return isinstance(v, int) and not isinstance(v, bool) and v >= lo
+
+        def real(v: Any, lo: float, hi: float = inf, open_lo: bool = False) -> bool:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                return False
+            return (v > lo if open_lo else v >= lo) and v <= hi
+
+        def tuple_of(v: Any, n: int, ok) -> bool:
+            return isinstance(v, tuple) and len(v) == n and all(ok(x) for x in v)
+
+        checks = [("mode", self.mode in MODES, f"one of {MODES}"),
+                  ("scenario", isinstance(self.scenario, str) and bool(self.scenario), "a scenario name or folder"),
+                  *((n, integer(getattr(self, n), lo), f"an integer >= {lo}") for n, lo in (
+                      ("total_steps", 1), ("n_envs", 1), ("n_steps", 1), ("lstm_size", 1), ("checkpoint_every", 1),
+                      ("eval_episodes", 0))),
+                  ("seed", integer(self.seed, 0) and self.seed < RUN_SEEDS, f"an integer in [0, {RUN_SEEDS - 1}]"),
+                  ("gamma", real(self.gamma, 0.0, 1.0), "a number in [0, 1]"),
+                  *((n, real(getattr(self, n), 0.0, open_lo=True), "a finite number > 0") for n in (
+                      "lr_policy", "lr_value", "adam_eps", "max_grad_norm")),
+                  *((n, real(getattr(self, n), 0.0), "a finite number >= 0") for n in ("entropy_signal", "entropy_route")),
+                  ("adam_betas", tuple_of(self.adam_betas, 2, lambda b: real(b, 0.0, 1.0) and b < 1), "two numbers in [0, 1)"),
+                  *((n, tuple_of(getattr(self, n), 4, lambda w: integer(w, 1)), "four integers >= 1")
+                    for n in ("signal_hidden", "route_hidden")),
+                  ("horizon_s", self.horizon_s is None or integer(self.horizon_s, 1), "None or an integer >= 1 (s)"),
+                  ("env", isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
+                   "a dict of env settings other than mode and horizon_s (Args fields)"),
+                  ("tensorboard", self.tensorboard in (None, True, False), "None, True or False")]
+        for name, ok, allowed in checks:
+            if not ok:
+                raise ConfigError(name, getattr(self, name), allowed)
+
+    def env_config(self) -> dict[str, Any]:
+        """Keyword arguments of :func:`sioux_marl.parallel_env` besides scenario and mode."""
+        return {**self.env, **({} if self.horizon_s is None else {"horizon_s": self.horizon_s})}
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Args:
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise ConfigError(unknown[0], data[unknown[0]], f"a field of Args: {sorted(known)}")
+        return cls(**data)
+
+    @classmethod
+    def load(cls, run_dir: str | Path) -> Args:
+        """The Args a run was started with (its ``args.json``)."""
+        path = Path(run_dir) / "args.json"
+        if not path.is_file():
+            raise ConfigError("run_dir", str(run_dir), "a training run directory holding args.json and checkpoint.pt")
+        return cls.from_dict(json.loads(path.read_text()))
+
+
+def train_seed(seed: int, episode: int) -> int:
+    """Env seed of training episode ``episode`` (counted over all envs) of run seed ``seed``.
+
+    ``1000 * (episode mod 10 000) + seed``: distinct over a run's first 10 000 episodes, never shared
+    by two run seeds, always below EVAL_SEED_BASE = 10**7 (evaluation seeds are 10**7 + i).
+    """
+    return RUN_SEEDS * (episode % EPISODE_SEEDS) + seed
+
+
+def build_model(args: Args, agents: list[str], layout, action_spaces) -> ActorCritic:
+    torch.manual_seed(args.seed)
+    hidden = {"signal": args.signal_hidden, "route": args.route_hidden}
+    return ActorCritic(Inputs(agents, layout).layouts, [action_spaces[a].n for a in agents], hidden, args.lstm_size)
+
+
+def build_optimizer(args: Args, model: ActorCritic) -> torch.optim.Adam:
+    """One Adam over the stacked weights: being elementwise, it is exactly one Adam per agent net."""
+    return torch.optim.Adam([{"params": model.policy.parameters(), "lr": args.lr_policy},
+                             {"params": model.value.parameters(), "lr": args.lr_value}], betas=args.adam_betas, eps=args.adam_eps)
+
+
+def entropy_coefs(args: Args, agents: list[str]) -> torch.Tensor:
+    return torch.tensor([args.entropy_signal if a.startswith("signal_") else args.entropy_route for a in agents])
+
+
+def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, batch: dict, beta: torch.Tensor):
+    """One Adam step on Eqs. 13-16 for every agent's nets; returns the new value-LSTM state and stats."""
+    logits, values, _, value_state = model(batch["x"], batch["policy_state"], batch["value_state"])
+    with torch.no_grad():
+        boot, _ = model.evaluate(batch["x_next"], value_state)
+        boot = boot[:, 0] * (0.0 if batch["terminal"] else 1.0)  # truncation: bootstrap with V(final obs)
+    values = values.transpose(0, 1)  # (T, agents, envs), time first as in a2c.py
+    log_probs = a2c.masked_log_probs(logits.transpose(0, 1))
+    returns = a2c.td_targets(batch["rewards"], boot, args.gamma)
+    adv = a2c.advantages(returns, values)
+    policy_loss = a2c.policy_loss(log_probs, batch["actions"], adv, beta, reduce_dims=(0, 2))
+    value_loss = a2c.value_loss(returns, values, reduce_dims=(0, 2))
+    optimizer.zero_grad(set_to_none=True)
+    (policy_loss.sum() + value_loss.sum()).backward()
+    for tower in (model.policy, model.value):  # each agent's policy net and value net on its own
+        a2c.clip_grad_norm_per_net_(tower.agent_params(), model.n_agents, args.max_grad_norm)
+    optimizer.step()
+    stats = {"policy_loss": policy_loss.mean().item(), "value_loss": value_loss.mean().item(),
+             "entropy": a2c.entropy(log_probs.detach()).mean().item()}
+    return tuple(s.detach() for s in value_state), stats
+
+
+def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, inputs: Inputs, rng: np.random.Generator,
+                beta: torch.Tensor, seeds: list[int]) -> tuple[np.ndarray, list[dict]]:
+    """Train through one episode of every env; returns per-env, per-agent summed local rewards and stats."""
+    agents, n_envs = vec.possible_agents, vec.n_envs
+    obs, _ = vec.reset(seeds)
+    policy_state = value_state = model.zero_state(n_envs)  # LSTM memory starts empty each episode
+    local = np.zeros((n_envs, len(agents)))
+    stats, done = [], False
+    while not done:
+        batch = {"policy_state": policy_state, "value_state": value_state, "terminal": False}
+        xs, actions, rewards = [], [], []
+        with torch.no_grad():
+            while len(xs) < args.n_steps and not done:
+                x = inputs.pack(obs)
+                logits, policy_state = model.act(x, policy_state)
+                act, probs = a2c.select_actions(logits[:, 0], rng, greedy=False)
+                obs, rew, terms, truncs, infos = vec.step(inputs.actions(act), inputs.fingerprints(probs))
+                xs.append(x)
+                actions.append(act)
+                rewards.append([[r[a] for a in agents] for r in rew])
+                local += [[info[a]["local_reward"] for a in agents] for info in infos]
+                done = all(all(t.values()) or all(u.values()) for t, u in zip(terms, truncs))
+                batch["terminal"] = all(all(t.values()) for t in terms)
+        batch["x"] = {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]}
+        batch["x_next"] = inputs.pack(obs)
+        batch["actions"] = torch.as_tensor(np.stack(actions))
+        batch["rewards"] = torch.as_tensor(np.stack(rewards), dtype=torch.float32).transpose(1, 2)
+        value_state, s = update(model, optimizer, args, batch, beta)
+        stats.append(s)
+    return local, stats
+
+
+def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimizer, rng: np.random.Generator) -> tuple[int, int, float]:
+    """Load a checkpoint into model, optimiser and RNGs; returns its episode, step and wall time."""
+    saved = Args.from_dict(state["args"])
+    changed = [f.name for f in dataclasses.fields(Args) if f.name not in RESUMABLE and getattr(saved, f.name) != getattr(args, f.name)]
+    if changed:
+        raise ConfigError("resume", args.resume, f"the run's own settings; these differ from its checkpoint: {changed}")
+    model.load_state_dict(state["model"])
+    optimizer.load_state_dict(state["optimizer"])
+    torch.set_rng_state(state["torch_rng"])
+    rng.bit_generator.state = state["numpy_rng"]
+    return state["episode"], state["global_step"], state["wall_s"]
+
+
+def train(args: Args) -> Path:
+    """Train MAA2C as ``args`` says (or continue ``args.resume``); returns the run directory."""
+    torch.set_num_threads(1)  # the env workers need the cores; the nets are batched anyway
+    out = Path(args.resume or args.out)
+    checkpoint = read_checkpoint(out) if args.resume else None  # a bad run dir fails before any worker starts
+    make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())
+    vec = VectorEnv(make_env, args.n_envs, args.start_method)
+    try:
+        agents = vec.possible_agents
+        inputs = Inputs(agents, vec.observation_layout, vec.action_spaces)
+        model = build_model(args, agents, vec.observation_layout, vec.action_spaces)
+        optimizer = build_optimizer(args, model)
+        rng = np.random.default_rng(args.seed)
+        beta = entropy_coefs(args, agents)
+        if checkpoint:
+            episode, step, wall = resume_state(checkpoint, args, model, optimizer, rng)
+            del checkpoint  # its tensors now live in the model and the optimiser
+        else:
+            episode, step, wall = 0, 0, 0.0
+            out.mkdir(parents=True, exist_ok=True)
+            (out / "args.json").write_text(json.dumps(args.to_dict(), indent=2))
+        per_episode = vec.config.num_steps * args.n_envs  # control steps of one round of episodes
+        rounds = -(-args.total_steps // per_episode)
+        log = RunLog(out, agents, episode, args.tensorboard)
+        bar = tqdm(total=rounds * args.n_envs, initial=episode, unit="ep", disable=not args.progress, dynamic_ncols=True)
+        t0 = time.perf_counter() - wall
+        try:
+            while step < args.total_steps:
+                seeds = [train_seed(args.seed, episode + i) for i in range(args.n_envs)]
+                local, stats = run_episode(vec, model, optimizer, args, inputs, rng, beta, seeds)
+                step += per_episode
+                metrics = vec.episode_metrics()
+                mean_stats = {k: float(np.mean([s[k] for s in stats])) for k in stats[0]}
+                for i in range(args.n_envs):
+                    log.episode(episode + i, step, local[i], metrics[i], mean_stats, time.perf_counter() - t0)
+                episode += args.n_envs
+                bar.update(args.n_envs)
+                bar.set_postfix(reward=f"{local.sum(1).mean():.4g}", arrived=f"{np.mean([m['arrived'] for m in metrics]):.0f}",
+                                delay=f"{np.mean([m['average_delay_s'] for m in metrics]):.1f}")
+                if step >= args.total_steps or episode // args.checkpoint_every > (episode - args.n_envs) // args.checkpoint_every:
+                    save_checkpoint(out, args, model, optimizer, rng, episode, step, time.perf_counter() - t0)
+        finally:
+            bar.close()
+            log.close()
+    finally:
+        vec.close()
+    if args.eval_episodes:
+        results = evaluate(load_policy(out, greedy=args.greedy_eval), make_env, eval_seeds(args.eval_episodes))
+        write_report(summarise(results), out / "evaluation.json", results, title=f"MAA2C, {args.mode} control, {args.scenario}")
+    return out
+
+
+def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
+    """The policy saved in ``run_dir/checkpoint.pt`` (greedy: argmax actions; else sampled)."""
+    state = read_checkpoint(run_dir)
+    args = Args.from_dict(state["args"])
+    env = sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config())  # no reset: no SUMO starts
+    model = build_model(args, env.possible_agents, env.observation_layout, env.action_spaces)
+    model.load_state_dict(state["model"])
+    return MAA2CPolicy(model, env.possible_agents, greedy, mode=args.mode, scenario=args.scenario, env_config=args.env_config())

@@ -1,0 +1,77 @@
+"""``sioux-marl experiment table2 | curves | compliance | demand`` (registered into the CLI)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from sioux_marl.experiments.parallel import add_parallel_args, parallel_kwargs
+
+
+def _table2(ns: argparse.Namespace) -> int:
+    from sioux_marl.experiments.table2 import MODES, default_baselines, table2
+
+    report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
+                    baselines=ns.baselines or default_baselines(), modes=tuple(ns.modes or MODES), horizon_s=ns.horizon_s,
+                    train=not ns.no_train, greedy=not ns.sampled, **parallel_kwargs(ns))
+    print((Path(ns.out) / "table2.md").read_text())
+    return 0 if report else 1
+
+
+def _curves(ns: argparse.Namespace) -> int:
+    from sioux_marl.experiments.curves import curves
+
+    for path in curves(Path(ns.runs_dir), Path(ns.out)):
+        print(f"written: {path}")
+    return 0
+
+
+def _sweep(ns: argparse.Namespace) -> int:
+    from sioux_marl.experiments.sweeps import sweep
+
+    sweep(ns.command_name, ns.runs, ns.levels, Path(ns.out), scenario=ns.scenario, episodes=ns.episodes, greedy=not ns.sampled,
+          **parallel_kwargs(ns))
+    print(f"written: {Path(ns.out) / ns.command_name}.csv/.json/.png")
+    return 0
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{value} is invalid; allowed: an integer >= 1")
+    return value
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    from sioux_marl.experiments.sweeps import COMPLIANCE_LEVELS, DEMAND_SCALES
+
+    exp = sub.add_parser("experiment", help="reproduce the paper's experiments (Table 2, Figs. 8-12)")
+    cmds = exp.add_subparsers(dest="experiment", required=True)
+    t2 = cmds.add_parser("table2", help="train MAA2C (3 modes x seeds) and evaluate it with the baselines")
+    t2.add_argument("--scenario", default="sioux_falls")
+    t2.add_argument("--runs-dir", default="results/runs", help="where the training runs live [results/runs]")
+    t2.add_argument("--out", default="results/table2")
+    t2.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="training seeds [0 1 2]")
+    t2.add_argument("--total-steps", type=_positive, default=500_000, help="control steps per run [500000, the paper's]")
+    t2.add_argument("--episodes", type=_positive, default=10, help="held-out evaluation episodes per run/baseline [10]")
+    t2.add_argument("--modes", nargs="+", choices=["joint", "signal", "routing"], default=None)
+    t2.add_argument("--baselines", nargs="+", default=None, help="baseline names [all]")
+    t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
+    t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")
+    t2.add_argument("--sampled", action="store_true", help="sample MAA2C actions instead of argmax")
+    add_parallel_args(t2).set_defaults(func=_table2)
+
+    cv = cmds.add_parser("curves", help="Figs. 8-10 from the runs' progress.csv")
+    cv.add_argument("--runs-dir", default="results/runs")
+    cv.add_argument("--out", default="results/figures")
+    cv.set_defaults(func=_curves)
+
+    for name, levels, what in (("compliance", COMPLIANCE_LEVELS, "Fig. 11"), ("demand", DEMAND_SCALES, "Fig. 12")):
+        sw = cmds.add_parser(name, help=f"{what}: trained joint policies under varying {name}")
+        sw.add_argument("--runs", nargs="+", required=True, help="trained joint run directories")
+        sw.add_argument("--levels", type=float, nargs="+", default=list(levels))
+        sw.add_argument("--scenario", default="sioux_falls")
+        sw.add_argument("--episodes", type=_positive, default=10)
+        sw.add_argument("--out", default=f"results/{'fig11' if name == 'compliance' else 'fig12'}")
+        sw.add_argument("--sampled", action="store_true")
+        add_parallel_args(sw).set_defaults(func=_sweep, command_name=name)

@@ -1,0 +1,124 @@
+"""Table 2: MAA2C in joint, signal-only and routing-only control, ≥ 3 training seeds, against the
+baselines, on held-out evaluation episodes; mean ± 95 % CI of arrived, delay, speed and queue.
+
+    sioux-marl experiment table2 --total-steps 72000 --seeds 0 1 2 --episodes 10 --out results/table2
+
+Trains every (mode, seed) run that ``--runs`` does not already hold complete (a run with a
+checkpoint short of ``--total-steps`` is resumed), then evaluates every run and every baseline on
+the same held-out seeds, each episode a task for :func:`~sioux_marl.experiments.parallel.run_tasks`.
+MAA2C rows pool all seeds' episodes; their CI is also reported across training seeds (the
+spread that matters when comparing algorithms). Written to ``--out``: ``episodes.csv``,
+``table2.json``, ``table2.md`` (with the paper's numbers beside ours) and ``table2.png``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from sioux_marl.agents.evaluation import EVAL_SEED_BASE, markdown_table, summarise, t_quantile_975
+from sioux_marl.experiments import plots
+from sioux_marl.experiments.episodes import BASELINES, EpisodeTask, run_episode
+from sioux_marl.experiments.parallel import run_tasks
+
+MODES = ("joint", "signal", "routing")
+PAPER_TABLE_2 = """| paper (their network) | arrived (veh) | delay (s) | speed (m/s) | queue (veh) |
+|---|---|---|---|---|
+| Joint control | 3646 | 60.3 | 11.2 | 0.26 |
+| Signal control | 3412 | 67.7 | 10.5 | 0.43 |
+| Vehicle routing | 3157 | 86.6 | 8.6 | 0.73 |
+"""
+
+
+@dataclass(frozen=True)
+class TrainTask:
+    scenario: str
+    mode: str
+    seed: int
+    total_steps: int
+    run_dir: str
+    horizon_s: int | None = None
+
+
+def run_dir(runs: Path, mode: str, seed: int) -> Path:
+    return runs / f"{mode}_s{seed}"
+
+
+def trained_steps(path: Path) -> int:
+    """Control steps a run has completed (0 if it has no checkpoint)."""
+    progress = path / "progress.csv"
+    if not (path / "checkpoint.pt").is_file() or not progress.is_file():
+        return 0
+    rows = list(csv.DictReader(progress.open()))
+    return int(rows[-1]["global_step"]) if rows else 0
+
+
+def train_task(task: TrainTask) -> str:
+    """Train (or resume) one run to ``task.total_steps``; returns its directory."""
+    import dataclasses
+
+    from sioux_marl.agents.maa2c import Args, train
+
+    path = Path(task.run_dir)
+    if trained_steps(path) >= task.total_steps:
+        return str(path)
+    if trained_steps(path) > 0:
+        args = dataclasses.replace(Args.load(path), resume=str(path), total_steps=task.total_steps, progress=False)
+    else:
+        args = Args(scenario=task.scenario, mode=task.mode, seed=task.seed, total_steps=task.total_steps, out=str(path),
+                    horizon_s=task.horizon_s, progress=False)
+    return str(train(args))
+
+
+def seed_ci(rows: list[dict], key: str, seeds: list[int]) -> float | None:
+    """95 % CI half-width of a metric across training seeds (the mean of each seed's episodes)."""
+    means = [np.mean([r[key] for r in rows if r["train_seed"] == s]) for s in seeds]
+    if len(means) < 2:
+        return None
+    return float(t_quantile_975(len(means) - 1) * np.std(means, ddof=1) / np.sqrt(len(means)))
+
+
+def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_steps: int, episodes: int, baselines: list[str],
+           modes: tuple[str, ...] = MODES, horizon_s: int | None = None, train: bool = True, greedy: bool = True,
+           workers: int = 2, ray_address: str | None = None) -> dict:
+    if train:
+        jobs = [TrainTask(scenario, m, s, total_steps, str(run_dir(runs, m, s)), horizon_s) for m in modes for s in seeds]
+        run_tasks(train_task, jobs, workers=workers, ray_address=ray_address, desc="training runs")
+    env = {} if horizon_s is None else {"horizon_s": horizon_s}
+    eval_seeds = [EVAL_SEED_BASE + i for i in range(episodes)]
+    tasks = [EpisodeTask(f"maa2c {m}", f"maa2c:{run_dir(runs, m, s)}", scenario, e, greedy=greedy, extra={"train_seed": s})
+             for m in modes for s in seeds for e in eval_seeds]
+    tasks += [EpisodeTask(b, f"baseline:{b}", scenario, e, env=env, extra={"train_seed": -1}) for b in baselines for e in eval_seeds]
+    rows = run_tasks(run_episode, tasks, workers=workers, ray_address=ray_address, desc="evaluation episodes")
+    out.mkdir(parents=True, exist_ok=True)
+    with (out / "episodes.csv").open("w", newline="") as fh:
+        w = csv.DictWriter(fh, list(rows[0]), lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+    labels = list(dict.fromkeys(t.label for t in tasks))
+    summary = {lab: summarise([r for r in rows if r["label"] == lab]) for lab in labels}
+    for m in modes:
+        mine = [r for r in rows if r["label"] == f"maa2c {m}"]
+        for key in summary[f"maa2c {m}"]:
+            summary[f"maa2c {m}"][key]["ci95_across_seeds"] = seed_ci(mine, key, seeds)
+    report = {"scenario": scenario, "train_seeds": seeds, "total_steps": total_steps, "episodes_per_policy": episodes,
+              "eval_seeds": eval_seeds, "greedy": greedy, "summary": summary}
+    (out / "table2.json").write_text(json.dumps(report, indent=2))
+    note = (f"{scenario}; MAA2C trained {total_steps} control steps per run, training seeds {seeds}; "
+            f"{episodes} held-out evaluation episodes (seeds {eval_seeds[0]}..{eval_seeds[-1]}) per run and per baseline; "
+            f"mean ± 95 % CI over episodes (Student t). MAA2C rows pool their seeds' episodes.\n")
+    across = "\n".join(f"- maa2c {m}: CI across training seeds — " + ", ".join(
+        f"{k} ± {v['ci95_across_seeds']:.3g}" for k, v in summary[f"maa2c {m}"].items() if v.get("ci95_across_seeds") is not None)
+        for m in modes)
+    (out / "table2.md").write_text(f"## Table 2 (ours)\n\n{note}\n{markdown_table(summary)}\n{across}\n\n## Table 2 (paper)\n\n{PAPER_TABLE_2}")
+    plots.bars_with_ci({lab: {k: (v["mean"], v["ci95"] or 0.0) for k, v in s.items()} for lab, s in summary.items()},
+                       out / "table2.png", f"Table 2 on {scenario}: mean ± 95% CI")
+    return report
+
+
+def default_baselines() -> list[str]:
+    return sorted(BASELINES)

@@ -1,0 +1,140 @@
+"""MAA2C end to end on the tiny paper_example scenario: it learns, checkpoints, resumes exactly, and
+its CLI reports bad input clearly."""
+
+import csv
+import json
+import sys
+from dataclasses import replace
+from functools import partial
+
+import pytest
+import torch
+
+import sioux_marl
+from sioux_marl.agents.evaluation import eval_seeds, evaluate, summarise
+from sioux_marl.agents.maa2c import Args, load_policy, train, train_seed
+from sioux_marl.agents.policies import RandomPolicy
+from sioux_marl.agents.rundir import read_checkpoint
+from sioux_marl.cli import main
+from sioux_marl.errors import ConfigError
+
+# Signal control of the 6-signal grid over 10 minutes: random phases waste every other step on a
+# transition, so the learned policy's gain is large; lr 3e-3 (not 2.5e-4) makes it show in 10 episodes.
+LEARN = Args(scenario="paper_example", mode="signal", horizon_s=600, total_steps=10 * 120, n_steps=20, lr_policy=3e-3,
+             lr_value=3e-3, seed=0, checkpoint_every=5, progress=False, tensorboard=False)
+SHORT = Args(scenario="paper_example", mode="joint", horizon_s=100, n_steps=8, checkpoint_every=2, progress=False, tensorboard=False)
+
+
+def rows(run_dir):
+    with open(run_dir / "progress.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def learned(tmp_path_factory):
+    return train(replace(LEARN, out=str(tmp_path_factory.mktemp("learn") / "run")))
+
+
+def test_training_beats_random_on_held_out_seeds(learned):
+    make_env = partial(sioux_marl.parallel_env, "paper_example", mode="signal", horizon_s=600)
+    seeds = eval_seeds(3)
+    random = summarise(evaluate(RandomPolicy(), make_env, seeds))
+    sampled = summarise(evaluate(load_policy(learned, greedy=False), make_env, seeds))
+    # Eq. 17 total reward (minus the waiting time here): random about -27 000, learned about -4 000
+    assert sampled["total_reward"]["mean"] > 0.5 * random["total_reward"]["mean"]
+    assert sampled["arrived"]["mean"] > random["arrived"]["mean"] + 5
+    log = rows(learned)
+    assert [int(r["episode"]) for r in log] == list(range(10))
+    first, last = (sum(float(r["total_reward"]) for r in part) / 3 for part in (log[:3], log[-3:]))
+    assert last > 0.5 * first  # the training curve (Fig. 8) rises
+
+
+def test_run_directory_contents(learned):
+    assert json.loads((learned / "args.json").read_text())["mode"] == "signal"
+    header = rows(learned)[0].keys()
+    assert {"episode", "global_step", "total_reward", "reward/signal_1", "arrived", "average_delay_s", "average_speed_m_s",
+            "average_queue_veh", "wall_s"} <= set(header)
+    r = rows(learned)[0]
+    assert float(r["total_reward"]) == pytest.approx(sum(float(r[f"reward/signal_{j}"]) for j in range(1, 7)), abs=1e-6)
+    state = read_checkpoint(learned)
+    assert state["episode"] == 10 and state["global_step"] == 1200 and not (learned / "checkpoint.pt.tmp").exists()
+
+
+def test_checkpoint_round_trip_gives_the_same_outputs(learned):
+    state = read_checkpoint(learned)
+    a, b = load_policy(learned, greedy=False), load_policy(learned, greedy=False)
+    assert all(torch.equal(state["model"][k], v) for k, v in a.model.state_dict().items())
+    make_env = partial(sioux_marl.parallel_env, "paper_example", mode="signal", horizon_s=100)
+    assert evaluate(a, make_env, [7]) == evaluate(b, make_env, [7])
+
+
+def test_resume_equals_an_uninterrupted_run(tmp_path):
+    whole = train(replace(SHORT, total_steps=4 * 20, out=str(tmp_path / "whole")))
+    part = train(replace(SHORT, total_steps=2 * 20, out=str(tmp_path / "part")))
+    resumed = train(replace(Args.load(part), resume=str(part), total_steps=4 * 20))
+    assert resumed == part
+    a, b = read_checkpoint(whole), read_checkpoint(part)
+    assert a["episode"] == b["episode"] == 4 and a["global_step"] == b["global_step"] == 80
+    assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
+    sa, sb = a["optimizer"]["state"], b["optimizer"]["state"]
+    assert all(torch.equal(sa[i][k], sb[i][k]) for i in sa for k in sa[i])
+    assert a["numpy_rng"] == b["numpy_rng"]
+    whole_log, part_log = ([{k: v for k, v in r.items() if k != "wall_s"} for r in rows(run)] for run in (whole, part))
+    assert whole_log == part_log and len(whole_log) == 4
+
+
+def test_resume_rejects_changed_run_settings_and_missing_checkpoints(tmp_path):
+    run = train(replace(SHORT, total_steps=20, out=str(tmp_path / "run")))
+    with pytest.raises(ConfigError, match="lr_policy"):
+        train(replace(Args.load(run), resume=str(run), total_steps=40, lr_policy=1e-3))
+    with pytest.raises(ConfigError, match="checkpoint.pt"):
+        train(replace(SHORT, resume=str(tmp_path / "nowhere")))
+
+
+def test_two_envs_in_workers_run_distinct_training_seeds(tmp_path):
+    run = train(replace(SHORT, mode="routing", horizon_s=50, n_envs=2, total_steps=2 * 2 * 10, out=str(tmp_path / "two")))
+    log = rows(run)
+    assert [int(r["episode"]) for r in log] == [0, 1, 2, 3] and [int(r["global_step"]) for r in log] == [20, 20, 40, 40]
+    seeds = {train_seed(s, e) for s in range(3) for e in range(10_000)}
+    assert len(seeds) == 30_000 and max(seeds) < eval_seeds(1)[0] and train_seed(999, 9_999) < eval_seeds(1)[0]
+
+
+def test_tensorboard_logs_or_clear_error_when_missing(tmp_path, monkeypatch):
+    pytest.importorskip("tensorboard")
+    run = train(replace(SHORT, total_steps=20, tensorboard=True, out=str(tmp_path / "tb")))
+    assert any((run / "tb").iterdir())
+    monkeypatch.setitem(sys.modules, "torch.utils.tensorboard", None)  # as if not installed
+    with pytest.raises(ConfigError, match=r"pip install sioux-marl\[tensorboard\]"):
+        train(replace(SHORT, total_steps=20, tensorboard=True, out=str(tmp_path / "tb2")))
+    train(replace(SHORT, total_steps=20, tensorboard=None, out=str(tmp_path / "tb3")))  # auto: just skips it
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["train", "--mode", "bogus"], "invalid choice: 'bogus'"),
+    (["train", "--total-steps", "-5"], "-5 is invalid; allowed: an integer >= 1"),
+    (["train", "--n-envs", "zero"], "'zero' is not an integer"),
+    (["evaluate", "{tmp}/missing"], "a training run directory holding checkpoint.pt"),
+    (["train", "--resume", "{tmp}/missing"], "a training run directory holding args.json"),
+])
+def test_cli_bad_input_is_a_clear_error_with_status_2(argv, message, tmp_path, capsys):
+    argv = [a.format(tmp=tmp_path) for a in argv]
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse's own errors
+        code = exc.code
+    assert code == 2 and message in capsys.readouterr().err
+
+
+def test_cli_train_resume_and_evaluate_write_reports(tmp_path, capsys):
+    out = tmp_path / "cli"
+    base = ["train", "--scenario", "paper_example", "--horizon-s", "50", "--n-steps", "5", "--no-progress", "--no-tensorboard"]
+    assert main([*base, "--total-steps", "10", "--out", str(out)]) == 0
+    assert main(["train", "--resume", str(out), "--total-steps", "20", "--no-progress"]) == 0
+    assert read_checkpoint(out)["episode"] == 2 and len(rows(out)) == 2
+    assert main(["evaluate", str(out), "--episodes", "2", "--sampled", "--out", str(tmp_path / "ev.json"), "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert "arrived (veh)" in printed and "delay (s)" in printed and "| maa2c joint |" in printed
+    report = json.loads((tmp_path / "ev.json").read_text())
+    assert report["summary"]["arrived"]["n"] == 2 and len(report["episodes"]) == 2
+    assert report["episodes"][0]["seed"] == eval_seeds(1)[0]
+    assert "| maa2c joint |" in (tmp_path / "ev.md").read_text()
