@@ -50,7 +50,8 @@ def main() -> None:
     results = evaluate(policy, make_env, eval_seeds(a.eval_episodes), workers=min(2, a.eval_episodes), progress=True)
     summary = summarise(results)
     how = "greedy" if a.greedy else "sampled"
-    write_report(summary, run_dir / "evaluation.json", results, title=f"MAA2C ({how}), {args.mode} control, {args.scenario}")
+    write_report(summary, run_dir / "evaluation.json", results, title=f"MAA2C ({how}), {args.mode} control, {args.scenario}",
+                 label=f"maa2c {args.mode}")
 
     print(f"\n{len(results)} held-out episodes, mean ± 95% CI:\n")
     print(markdown_table({f"maa2c {args.mode}": summary}))

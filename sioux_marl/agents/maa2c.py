@@ -44,7 +44,7 @@ from tqdm import tqdm
 
 import sioux_marl
 from sioux_marl.agents import a2c
-from sioux_marl.agents.evaluation import EVAL_SEED_BASE, MAA2CPolicy, eval_seeds, evaluate, summarise, write_report
+from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, summarise, write_report
 from sioux_marl.agents.networks import ActorCritic, Inputs
 from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint
 from sioux_marl.agents.vector import VectorEnv
@@ -317,7 +317,8 @@ def train(args: Args) -> Path:
         vec.close()
     if args.eval_episodes:
         results = evaluate(load_policy(out, greedy=args.greedy_eval), make_env, eval_seeds(args.eval_episodes))
-        write_report(summarise(results), out / "evaluation.json", results, title=f"MAA2C, {args.mode} control, {args.scenario}")
+        write_report(summarise(results), out / "evaluation.json", results, title=f"MAA2C, {args.mode} control, {args.scenario}",
+                     label=f"maa2c {args.mode}")
     return out
 
 

@@ -99,14 +99,17 @@ def test_two_envs_in_workers_run_distinct_training_seeds(tmp_path):
     assert len(seeds) == 30_000 and max(seeds) < eval_seeds(1)[0] and train_seed(999, 9_999) < eval_seeds(1)[0]
 
 
-def test_tensorboard_logs_or_clear_error_when_missing(tmp_path, monkeypatch):
+def test_tensorboard_logs_when_installed(tmp_path):
     pytest.importorskip("tensorboard")
     run = train(replace(SHORT, total_steps=20, tensorboard=True, out=str(tmp_path / "tb")))
     assert any((run / "tb").iterdir())
+
+
+def test_tensorboard_asked_for_but_missing_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "torch.utils.tensorboard", None)  # as if not installed
     with pytest.raises(ConfigError, match=r"pip install sioux-marl\[tensorboard\]"):
-        train(replace(SHORT, total_steps=20, tensorboard=True, out=str(tmp_path / "tb2")))
-    train(replace(SHORT, total_steps=20, tensorboard=None, out=str(tmp_path / "tb3")))  # auto: just skips it
+        train(replace(SHORT, total_steps=20, tensorboard=True, out=str(tmp_path / "asked")))
+    train(replace(SHORT, total_steps=20, tensorboard=None, out=str(tmp_path / "auto")))  # auto: goes on without it
 
 
 @pytest.mark.parametrize("argv, message", [
