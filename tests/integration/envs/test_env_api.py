@@ -1,5 +1,9 @@
 """PettingZoo conformance, spaces, state, rendering."""
 
+import shutil
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from pettingzoo.test import api_test, parallel_api_test, render_test
@@ -75,3 +79,21 @@ def test_rgb_array_frame():
     assert frame.shape[2] == 3 and frame.dtype == np.uint8 and frame.shape == first.shape
     assert not np.array_equal(first, frame)
     env.close()
+
+
+@pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="needs xvfb-run (Debian package xvfb) for a virtual display")
+def test_human_mode_opens_sumo_gui_on_a_display():
+    code = (
+        "import sioux_marl\n"
+        "env = sioux_marl.parallel_env('paper_example', render_mode='human', horizon_s=30)\n"
+        "env.reset(seed=0)\n"
+        "assert env.sim.backend == 'traci'  # sumo-gui runs behind TraCI; libsumo has no GUI\n"
+        "assert env.sim.api.gui.getIDList(), 'no sumo-gui view'\n"
+        "while env.agents:\n"
+        "    env.step({a: 0 for a in env.agents})\n"
+        "assert env.render() is None\n"
+        "env.close()\n"
+        "print('OK')\n"
+    )
+    out = subprocess.run(["xvfb-run", "-a", sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0 and "OK" in out.stdout, out.stderr[-2000:]
