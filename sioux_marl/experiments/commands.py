@@ -12,7 +12,7 @@ def _table2(ns: argparse.Namespace) -> int:
     from sioux_marl.experiments.table2 import MODES, default_baselines, table2
 
     report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
-                    baselines=ns.baselines or default_baselines(), modes=tuple(ns.modes or MODES), horizon_s=ns.horizon_s,
+                    baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(ns.modes or MODES), horizon_s=ns.horizon_s,
                     train=not ns.no_train, greedy=not ns.sampled, **parallel_kwargs(ns))
     print((Path(ns.out) / "table2.md").read_text())
     return 0 if report else 1
@@ -55,7 +55,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     t2.add_argument("--total-steps", type=_positive, default=500_000, help="control steps per run [500000, the paper's]")
     t2.add_argument("--episodes", type=_positive, default=10, help="held-out evaluation episodes per run/baseline [10]")
     t2.add_argument("--modes", nargs="+", choices=["joint", "signal", "routing"], default=None)
-    t2.add_argument("--baselines", nargs="+", default=None, help="baseline names [all]")
+    t2.add_argument("--baselines", nargs="*", default=None, help="baseline names [all]; give the flag alone for none")
     t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
     t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")
     t2.add_argument("--sampled", action="store_true", help="sample MAA2C actions instead of argmax")

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from sioux_marl.agents.evaluation import EVAL_SEED_BASE, markdown_table, summarise, t_quantile_975
+from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.episodes import BASELINES, EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
@@ -49,12 +50,13 @@ def run_dir(runs: Path, mode: str, seed: int) -> Path:
 
 
 def trained_steps(path: Path) -> int:
-    """Control steps a run has completed (0 if it has no checkpoint)."""
-    progress = path / "progress.csv"
-    if not (path / "checkpoint.pt").is_file() or not progress.is_file():
+    """Control steps a run's checkpoint holds (0 without one); the checkpoint, not progress.csv,
+    because a run stopped between checkpoints logged episodes its checkpoint does not have."""
+    if not (path / "checkpoint.pt").is_file():
         return 0
-    rows = list(csv.DictReader(progress.open()))
-    return int(rows[-1]["global_step"]) if rows else 0
+    from sioux_marl.agents.rundir import read_checkpoint
+
+    return int(read_checkpoint(path)["global_step"])
 
 
 def train_task(task: TrainTask) -> str:
@@ -85,6 +87,9 @@ def seed_ci(rows: list[dict], key: str, seeds: list[int]) -> float | None:
 def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_steps: int, episodes: int, baselines: list[str],
            modes: tuple[str, ...] = MODES, horizon_s: int | None = None, train: bool = True, greedy: bool = True,
            workers: int = 2, ray_address: str | None = None) -> dict:
+    unknown = sorted(set(baselines) - set(BASELINES))
+    if unknown:
+        raise ConfigError("baselines", unknown, f"names among {sorted(BASELINES)}")
     if train:
         jobs = [TrainTask(scenario, m, s, total_steps, str(run_dir(runs, m, s)), horizon_s) for m in modes for s in seeds]
         run_tasks(train_task, jobs, workers=workers, ray_address=ray_address, desc="training runs")

@@ -58,3 +58,8 @@ def test_curves_and_sweeps(table):
     departed = {float(r["demand_scale"]): float(r["departed"]) for r in rows}
     assert departed[1.5] > departed[0.5] and set(demand) == {"0.5", "1.5"}
     assert (table / "f12" / "demand.png").is_file() and (table / "f11" / "compliance.png").is_file()
+
+
+def test_unknown_baseline_is_a_clear_error_before_any_work(tmp_path, capsys):
+    assert main(["experiment", "table2", "--baselines", "nope", "--runs-dir", str(tmp_path), "--out", str(tmp_path / "o")]) == 2
+    assert "baselines" in capsys.readouterr().err and not any(tmp_path.iterdir())
