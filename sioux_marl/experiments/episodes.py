@@ -44,7 +44,11 @@ def make_policy(spec: str, greedy: bool = True):
         mode, settings, factory = BASELINES[name]
         return factory(), mode, dict(settings)
     if kind == "maa2c" and name:
+        import torch
+
         from sioux_marl.agents.maa2c import load_policy
+
+        torch.set_num_threads(1)  # episodes run side by side in worker processes: one core each
 
         policy = load_policy(name, greedy=greedy)
         return policy, policy.mode, dict(policy.env_config)

@@ -104,18 +104,39 @@ def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_step
         w = csv.DictWriter(fh, list(rows[0]), lineterminator="\n")
         w.writeheader()
         w.writerows(rows)
-    labels = list(dict.fromkeys(t.label for t in tasks))
+    return write_report(rows, out, scenario=scenario, seeds=seeds, total_steps=total_steps, greedy=greedy, modes=modes)
+
+
+def read_episodes(path: Path) -> list[dict]:
+    """The rows of an ``episodes.csv``, numbers as floats (to redo a report without rerunning)."""
+    def value(text: str):
+        try:
+            return float(text)
+        except ValueError:
+            return text
+
+    with path.open() as fh:
+        return [{k: value(v) for k, v in row.items()} for row in csv.DictReader(fh)]
+
+
+def write_report(rows: list[dict], out: Path, *, scenario: str, seeds: list[int], total_steps: int, greedy: bool,
+                 modes: tuple[str, ...] = MODES) -> dict:
+    """table2.json, table2.md (ours beside the paper's) and table2.png from the episode rows."""
+    labels = list(dict.fromkeys(r["label"] for r in rows))
     summary = {lab: summarise([r for r in rows if r["label"] == lab]) for lab in labels}
     for m in modes:
         mine = [r for r in rows if r["label"] == f"maa2c {m}"]
         for key in summary[f"maa2c {m}"]:
             summary[f"maa2c {m}"][key]["ci95_across_seeds"] = seed_ci(mine, key, seeds)
+    eval_seeds = sorted({int(r["seed"]) for r in rows})
+    episodes = len(eval_seeds)
     report = {"scenario": scenario, "train_seeds": seeds, "total_steps": total_steps, "episodes_per_policy": episodes,
               "eval_seeds": eval_seeds, "greedy": greedy, "summary": summary}
     (out / "table2.json").write_text(json.dumps(report, indent=2))
-    note = (f"{scenario}; MAA2C trained {total_steps} control steps per run, training seeds {seeds}; "
-            f"{episodes} held-out evaluation episodes (seeds {eval_seeds[0]}..{eval_seeds[-1]}) per run and per baseline; "
-            f"mean ± 95 % CI over episodes (Student t). MAA2C rows pool their seeds' episodes.\n")
+    note = (f"{scenario}; MAA2C trained {total_steps} control steps per run, training seeds {seeds}, evaluated with "
+            f"{'argmax' if greedy else 'sampled'} actions; {episodes} held-out evaluation episodes (seeds {eval_seeds[0]}.."
+            f"{eval_seeds[-1]}) per run and per baseline; mean ± 95 % CI over episodes (Student t). MAA2C rows pool their "
+            "seeds' episodes.\n")
     across = "\n".join(f"- maa2c {m}: CI across training seeds — " + ", ".join(
         f"{k} ± {v['ci95_across_seeds']:.3g}" for k, v in summary[f"maa2c {m}"].items() if v.get("ci95_across_seeds") is not None)
         for m in modes)
