@@ -62,11 +62,10 @@ class _HotCalls:
             return getattr(native, name, public) if native is not None else public
 
         self.step = pick("simulation_step", api.simulationStep)
-        self.departed = pick("simulation_getDepartedNumber", api.simulation.getDepartedNumber)
+        self.departed = pick("simulation_getDepartedIDList", api.simulation.getDepartedIDList)
         self.arrived = pick("simulation_getArrivedIDList", api.simulation.getArrivedIDList)
         self.teleports = pick("simulation_getStartingTeleportNumber", api.simulation.getStartingTeleportNumber)
         self.halting = pick("lane_getLastStepHaltingNumber", api.lane.getLastStepHaltingNumber)
-        self.vehicles = pick("vehicle_getIDList", api.vehicle.getIDList)
         self.distance = pick("vehicle_getDistance", api.vehicle.getDistance)
         self.edge_vehicles = pick("edge_getLastStepVehicleIDs", api.edge.getLastStepVehicleIDs)
         self.edge_count = pick("edge_getLastStepVehicleNumber", api.edge.getLastStepVehicleNumber)
@@ -135,7 +134,7 @@ class Simulation:
                 raise SimulationStartError(f"SUMO did not start: {exc} (command: {' '.join(cmd)})") from exc
             self.api, self.backend = traci.getConnection(label), "traci"
         self._hot = _HotCalls(self.api)
-        self._running = 0
+        self._alive: dict[str, None] = {}  # departed, not arrived; a dict keeps a deterministic order
 
     def close(self) -> None:
         """Idempotent: closing a closed simulation does nothing."""
@@ -159,8 +158,12 @@ class Simulation:
         hot = self._hot
         hot.step()
         departed, arrived = hot.departed(), hot.arrived()
-        self._running += departed - len(arrived)
-        return SecondStats(departed, arrived, self._running, hot.teleports())
+        alive = self._alive
+        for v in departed:
+            alive[v] = None
+        for v in arrived:
+            del alive[v]
+        return SecondStats(len(departed), arrived, len(alive), hot.teleports())
 
     # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
     # dict-of-dicts that getAllSubscriptionResults builds every second.
@@ -216,8 +219,10 @@ class Simulation:
         return TripStats(count, float(p("", "device.tripinfo.timeLoss")), float(p("", "device.tripinfo.routeLength")))
 
     def running_distance(self) -> float:
-        """Metres driven so far by the vehicles still in the network."""
-        return float(sum(map(self._hot.distance, self._hot.vehicles())))
+        """Metres driven so far by the vehicles departed and not yet arrived (teleporting ones too,
+        as in the vehicle-seconds of the speed metric). Kept from the departed/arrived lists, which
+        is much cheaper than building vehicle.getIDList() at every step."""
+        return float(sum(map(self._hot.distance, self._alive)))
 
     def signal_states(self, junctions: Sequence[str]) -> dict[str, str]:
         get = self.api.trafficlight.getRedYellowGreenState
