@@ -6,7 +6,8 @@
 no observations: the same signal states (same phase machine) and the same reroutes, then
 ``simulationStep``. Actions: signals cycle their phases every 30 s, routing agents pick seeded
 random routes. Both runs must end with the same arrivals (same traffic). Prints both times and the
-ratio (target: env <= 1.15 x raw); runs alternate and the fastest of each is compared. A third run
+ratio (target: env <= 1.15 x raw); runs alternate, and both the ratio of the fastest runs and the
+median ratio of back-to-back pairs are printed (this 2-core machine is noisy). A third run
 adds only the SUMO options the env uses for its trip statistics, to split SUMO's share from ours.
 """
 
@@ -100,14 +101,17 @@ def main() -> None:
         env_times.append(dt)
     if env_arrived != raw_arrived:
         raise SystemExit(f"traffic differs: env arrived {env_arrived}, raw {raw_arrived}; the comparison is void")
+    pair_ratios = sorted(e / r for e, r in zip(env_times, raw_times))
     result = {"scenario": a.scenario, "steps": len(plan), "arrived": env_arrived, "raw_s": min(raw_times), "env_s": min(env_times),
+              "median_pair_ratio": float(np.median(pair_ratios)), "pair_ratios": pair_ratios,
               "ratio": min(env_times) / min(raw_times),
               "raw_with_statistics_s": min(stats_times), "ratio_vs_raw_with_statistics": min(env_times) / min(stats_times)}
     print(f"{a.scenario}: {len(plan)} control steps, {env_arrived:.0f} arrived")
     print(f"  raw libsumo  {result['raw_s']:.2f} s")
     print(f"  env          {result['env_s']:.2f} s")
     print(f"  raw + stats  {result['raw_with_statistics_s']:.2f} s  (libsumo with the env's trip-statistics options)")
-    print(f"  ratio        {result['ratio']:.3f}  (target <= 1.15)")
+    print(f"  ratio        {result['ratio']:.3f}  (fastest env / fastest raw; target <= 1.15)")
+    print(f"  median ratio {result['median_pair_ratio']:.3f}  (of {len(pair_ratios)} back-to-back raw/env pairs)")
     print(f"  ratio vs raw + stats {result['ratio_vs_raw_with_statistics']:.3f}")
     if a.json:
         a.json.write_text(json.dumps(result, indent=2))

@@ -70,6 +70,10 @@ class _HotCalls:
         self.edge_vehicles = pick("edge_getLastStepVehicleIDs", api.edge.getLastStepVehicleIDs)
         self.edge_count = pick("edge_getLastStepVehicleNumber", api.edge.getLastStepVehicleNumber)
         self.set_route = pick("vehicle_setRoute", api.vehicle.setRoute)
+        self.lane_count = pick("lane_getLastStepVehicleNumber", api.lane.getLastStepVehicleNumber)
+        self.lane_vehicles = pick("lane_getLastStepVehicleIDs", api.lane.getLastStepVehicleIDs)
+        self.waiting_time = pick("vehicle_getWaitingTime", api.vehicle.getWaitingTime)
+        self.parameter = pick("simulation_getParameter", api.simulation.getParameter)
 
 
 class Simulation:
@@ -171,7 +175,7 @@ class Simulation:
         return np.fromiter(map(self._hot.halting, lanes), float, len(lanes))
 
     def lane_counts(self, lanes: Sequence[str]) -> np.ndarray:
-        return np.fromiter(map(self.api.lane.getLastStepVehicleNumber, lanes), float, len(lanes))
+        return np.fromiter(map(self._hot.lane_count, lanes), float, len(lanes))
 
     def lane_counts_near_end(self, lanes: Sequence[str], lengths: np.ndarray, range_m: float) -> np.ndarray:
         """Vehicles within ``range_m`` of each lane's end (scanning from the front, so only those)."""
@@ -198,7 +202,7 @@ class Simulation:
     def lead_waiting_times(self, lanes: Sequence[str], halting: np.ndarray) -> np.ndarray:
         """Waiting time (since it stopped) of each lane's front vehicle; 0 where nothing halts."""
         out = np.zeros(len(lanes))
-        ids, wait = self.api.lane.getLastStepVehicleIDs, self.api.vehicle.getWaitingTime
+        ids, wait = self._hot.lane_vehicles, self._hot.waiting_time
         for i in np.flatnonzero(halting):
             vehicles = ids(lanes[i])
             if vehicles:
@@ -212,7 +216,7 @@ class Simulation:
         return tuple(self.api.vehicle.getRoute(vehicle))
 
     def trip_stats(self) -> TripStats:
-        p = self.api.simulation.getParameter
+        p = self._hot.parameter
         count = int(float(p("", "device.tripinfo.count")))
         if count == 0:
             return TripStats(0, 0.0, 0.0)

@@ -28,7 +28,8 @@ def simulate_fixed_time(scenario: Scenario, *, seed: int = 0, demand_scale: floa
             bar = tqdm(total=scenario.horizon_s, desc=f"{scenario.name} fixed-time", unit="s", disable=not progress)
             for _ in range(scenario.horizon_s):
                 st = sim.step()
-                metrics.add_second(st.departed, st.arrived, st.running, st.teleports, float(sim.lane_halting(lanes).sum()), len(lanes), sim.time)
+                metrics.add(departed=st.departed, arrived=st.arrived, vehicle_seconds=st.running, teleports=st.teleports,
+                            halting_total=float(sim.lane_halting(lanes).sum()), lane_seconds=len(lanes), running=st.running, sim_time=sim.time)
                 bar.update(1)
                 if bar.n % 60 == 0:
                     bar.set_postfix(arrived=metrics.arrived, running=st.running, refresh=False)

@@ -25,13 +25,15 @@ class EpisodeMetrics:
     running: int = 0
     sim_time_s: float = 0.0
 
-    def add_second(self, departed: int, arrived: int, running: int, teleports: int, halting_total: float, n_lanes: int, sim_time: float) -> None:
+    def add(self, *, departed: int, arrived: int, vehicle_seconds: int, teleports: int, halting_total: float,
+            lane_seconds: int, running: int, sim_time: float) -> None:
+        """Counters of one stretch of simulated seconds (the env adds a control step at a time)."""
         self.departed += departed
         self.arrived += arrived
-        self.vehicle_seconds += running
+        self.vehicle_seconds += vehicle_seconds
         self.teleports += teleports
         self.halting_sum += halting_total
-        self.lane_seconds += n_lanes
+        self.lane_seconds += lane_seconds
         self.running = running
         self.sim_time_s = sim_time
 

@@ -122,6 +122,7 @@ class SiouxParallelEnv(ParallelEnv):
         self._own_blocks = {a: (("wave", "wait") if a.startswith("signal_") else ("arrival", "down")) for a in self.possible_agents}
         n_state = sum(self._own_size(a) for a in self.possible_agents)
         self.state_space = spaces.Box(cfg.state_clip[0], cfg.state_clip[1], (n_state,), np.float32)
+        self._n_actions = np.array([self.action_spaces[a].n for a in self.possible_agents])
         self._signal_ids = [a for a in self.possible_agents if a.startswith("signal_")]
         self._route_ids = [a for a in self.possible_agents if a.startswith("route_")]
         self._signals = SignalBank(sc.signals if cfg.controls_signals else (), cfg.control_step_s, cfg.transition_s)
@@ -227,6 +228,11 @@ class SiouxParallelEnv(ParallelEnv):
         missing = [a for a in self.agents if a not in actions]
         if missing:
             raise InvalidActionError(f"no action for agent(s) {missing}; every live agent must act")
+        values = [actions[a] for a in self.agents]
+        if all(type(v) is int for v in values):  # the common case, checked in one vectorised pass
+            out = np.array(values, dtype=np.int64)
+            if np.all((out >= 0) & (out < self._n_actions[: len(out)])):
+                return out
         out = np.empty(len(self.agents), dtype=np.int64)
         for i, a in enumerate(self.agents):
             v, n = actions[a], self.action_spaces[a].n
@@ -248,6 +254,7 @@ class SiouxParallelEnv(ParallelEnv):
         lanes = self._watch.lanes
         wait = np.zeros(len(lanes))
         arrived: list[str] = []
+        departed = vehicle_seconds = teleports = 0
         for second in schedule:
             for junction, state in second:
                 sim.set_signal_state(junction, state)
@@ -255,7 +262,9 @@ class SiouxParallelEnv(ParallelEnv):
             halting = sim.lane_halting(lanes)
             wait += halting
             arrived.extend(st.arrived_ids)
-            self._metrics.add_second(st.departed, st.arrived, st.running, st.teleports, float(halting.sum()), len(lanes), sim.time)
+            departed, vehicle_seconds, teleports = departed + st.departed, vehicle_seconds + st.running, teleports + st.teleports
+        self._metrics.add(departed=departed, arrived=len(arrived), vehicle_seconds=vehicle_seconds, teleports=teleports,
+                          halting_total=float(wait.sum()), lane_seconds=len(lanes) * len(schedule), running=st.running, sim_time=sim.time)
         first_wait = sim.lead_waiting_times(lanes, halting)
         local = np.concatenate([-self._watch.per_signal(wait + cfg.alpha1 * first_wait)[: len(self._signal_ids)],
                                 cfg.alpha2 * self._routes.arrivals(arrived)])

@@ -5,8 +5,8 @@ from sioux_marl.envs.metrics import METRIC_KEYS, EpisodeMetrics
 
 def test_summary_from_hand_counted_seconds():
     m = EpisodeMetrics()
-    m.add_second(departed=2, arrived=0, running=2, teleports=0, halting_total=1.0, n_lanes=4, sim_time=1.0)
-    m.add_second(departed=1, arrived=1, running=2, teleports=1, halting_total=3.0, n_lanes=4, sim_time=2.0)
+    m.add(departed=2, arrived=0, vehicle_seconds=2, teleports=0, halting_total=1.0, lane_seconds=4, running=2, sim_time=1.0)
+    m.add(departed=1, arrived=1, vehicle_seconds=2, teleports=1, halting_total=3.0, lane_seconds=4, running=2, sim_time=2.0)
     s = m.summary(time_loss_mean=12.5, arrived_distance=100.0, running_distance=60.0)
     assert list(s) == list(METRIC_KEYS)
     assert s["departed"] == 3 and s["arrived"] == 1 and s["completion_rate"] == pytest.approx(1 / 3)
