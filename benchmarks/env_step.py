@@ -64,7 +64,7 @@ def run_raw(scenario: str, plan, seed: int, extra: tuple[str, ...] = ()) -> tupl
     for j, state in bank.reset():
         libsumo.trafficlight.setRedYellowGreenState(j, state)
     ras = sc.route_agents
-    tails = [[sc.od(ra.od).routes[r].edges[ra.fork_position - 1:] for r in ra.routes] for ra in ras]
+    tails = [ra.remaining_edges(sc.od(ra.od)) for ra in ras]
     arrived = 0
     t0 = time.perf_counter()
     for actions in plan:

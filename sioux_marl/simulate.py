@@ -1,40 +1,32 @@
-"""A first live run: one episode with the scenario's fixed-time plan and pre-defined routes."""
+"""A first live run: one episode with the scenario's fixed-time plan and pre-defined routes.
+
+It is the env in ``routing`` mode with SUMO running the fixed-time plan and every routing agent
+keeping the pre-defined route — the ``fixed_time`` baseline — so its numbers are the env's own.
+"""
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
-
-from sioux_marl.envs.demand import departures, write_routes
-from sioux_marl.envs.metrics import EpisodeMetrics, summarise
-from sioux_marl.envs.signals import install_programs
+from sioux_marl.agents.baselines import PredefinedRoutePolicy
+from sioux_marl.envs.sioux_env import parallel_env
 from sioux_marl.scenario.model import Scenario
-from sioux_marl.sim import Simulation
 
 
 def simulate_fixed_time(scenario: Scenario, *, seed: int = 0, demand_scale: float = 1.0, mode: str = "even",
-                        backend: str = "auto", progress: bool = True, sumo_options: tuple[str, ...] = ()) -> dict[str, float]:
-    """Run ``scenario.horizon_s`` seconds and return the episode metrics (see :mod:`.envs.metrics`)."""
+                        backend: str = "auto", progress: bool = True) -> dict[str, float]:
+    """Run one episode of ``scenario.horizon_s`` seconds and return the episode metrics."""
     from tqdm.auto import tqdm
 
-    lanes = tuple(lane for sig in scenario.signals for lane in sig.approach_lanes)
-    metrics = EpisodeMetrics()
-    sim = Simulation(backend)
-    with tempfile.TemporaryDirectory(prefix="sioux_marl_") as tmp:
-        routes = write_routes(scenario, departures(scenario, seed, demand_scale=demand_scale, mode=mode), Path(tmp) / "routes.rou.xml")
-        sim.start(scenario.net_file, routes, seed=seed, options=sumo_options)
-        try:
-            install_programs(sim, scenario, "fixed")
-            bar = tqdm(total=scenario.horizon_s, desc=f"{scenario.name} fixed-time", unit="s", disable=not progress)
-            for _ in range(scenario.horizon_s):
-                st = sim.step()
-                metrics.add(departed=st.departed, arrived=st.arrived, vehicle_seconds=st.running, teleports=st.teleports,
-                            halting_total=float(sim.lane_halting(lanes).sum()), lane_seconds=len(lanes), running=st.running, sim_time=sim.time)
-                bar.update(1)
-                if bar.n % 60 == 0:
-                    bar.set_postfix(arrived=metrics.arrived, running=st.running, refresh=False)
-            bar.close()
-            result = summarise(metrics, sim)
-        finally:
-            sim.close()
-    return result
+    env = parallel_env(scenario, mode="routing", signal_program="fixed", horizon_s=scenario.horizon_s, demand_scale=demand_scale,
+                       departures=mode, backend=backend)
+    policy = PredefinedRoutePolicy()
+    try:
+        obs, _ = env.reset(seed=seed)
+        policy.reset(env, seed)
+        with tqdm(total=scenario.horizon_s, desc=f"{scenario.name} fixed-time", unit="s", disable=not progress) as bar:
+            while env.agents:
+                obs, _, _, _, infos = env.step(policy.act(obs, env))
+                bar.update(env.config.control_step_s)
+                bar.set_postfix(arrived=int(next(iter(infos.values()))["arrived"]), refresh=False)
+        return env.episode_metrics()
+    finally:
+        env.close()

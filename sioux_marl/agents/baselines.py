@@ -133,11 +133,11 @@ class TravelTimePolicy:
     def reset(self, env, seed: int) -> None:
         ras = _route_agents_of(env)
         ods = {od.index: od for od in env.scenario.ods}
-        edges = sorted({e for ra in ras for r in ra.routes for e in ods[ra.od].routes[r].edges[ra.fork_position:]})
-        index = {e: i for i, e in enumerate(edges)}
-        self._edges = edges
-        self._tails = {ra.agent_id: [np.array([index[e] for e in ods[ra.od].routes[r].edges[ra.fork_position:]]) for r in ra.routes]
-                       for ra in ras}
+        # the upstream edge is common to every action, so only the edges after the fork decide
+        tails = {ra.agent_id: [edges[1:] for edges in ra.remaining_edges(ods[ra.od])] for ra in ras}
+        self._edges = sorted({e for t in tails.values() for edges in t for e in edges})
+        index = {e: i for i, e in enumerate(self._edges)}
+        self._tails = {a: [np.array([index[e] for e in edges]) for edges in t] for a, t in tails.items()}
 
     def act(self, observations: Mapping[str, np.ndarray], env) -> dict[str, int]:
         times = env.sim.edge_travel_times(self._edges)

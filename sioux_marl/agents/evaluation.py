@@ -67,22 +67,24 @@ class MAA2CPolicy:
         return self._inputs.actions(actions)[0]
 
 
+def play_episode(policy, env, seed: int) -> dict[str, float]:
+    """One full episode of ``policy`` on ``env``: its seed, Eq. 17 total reward and the env's metrics."""
+    obs, _ = env.reset(seed=seed)
+    policy.reset(env, seed)
+    total = 0.0
+    while env.agents:
+        obs, _, _, _, infos = env.step(policy.act(obs, env))
+        total += sum(info["local_reward"] for info in infos.values())
+    return {"seed": seed, "total_reward": total, **env.episode_metrics()}
+
+
 def _episodes(policy, make_env: Callable, seeds: Sequence[int], progress: bool = False) -> list[dict[str, float]]:
     torch.set_num_threads(1)
     env = make_env()
-    out = []
     try:
-        for seed in tqdm(seeds, unit="ep", desc="evaluate", disable=not progress, dynamic_ncols=True):
-            obs, _ = env.reset(seed=seed)
-            policy.reset(env, seed)
-            total = 0.0
-            while env.agents:
-                obs, _, _, _, infos = env.step(policy.act(obs, env))
-                total += sum(info["local_reward"] for info in infos.values())
-            out.append({"seed": seed, "total_reward": total, **env.episode_metrics()})
+        return [play_episode(policy, env, seed) for seed in tqdm(seeds, unit="ep", desc="evaluate", disable=not progress, dynamic_ncols=True)]
     finally:
         env.close()
-    return out
 
 
 def evaluate(policy, make_env: Callable, seeds: Sequence[int], workers: int = 1, progress: bool = False) -> list[dict[str, float]]:

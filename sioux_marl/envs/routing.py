@@ -26,10 +26,7 @@ class RouteBank:
     def __init__(self, route_agents: Sequence[RouteAgent], ods: Iterable[OD]):
         self.agents = tuple(route_agents)
         by_index = {od.index: od for od in ods}
-        # remaining edges from the upstream edge on, per agent and action
-        self._tails = [
-            [by_index[ra.od].routes[r].edges[ra.fork_position - 1:] for r in ra.routes] for ra in self.agents
-        ]
+        self._tails = [ra.remaining_edges(by_index[ra.od]) for ra in self.agents]
         self._prefix = [f"{ra.od}." for ra in self.agents]  # vehicle ids are "<od>.<k>"
         self.down_edges: tuple[str, ...] = tuple(e for ra in self.agents for e, _ in ra.downstream)
         self.down_distance = np.array([d for ra in self.agents for _, d in ra.downstream], dtype=float)

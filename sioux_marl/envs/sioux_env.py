@@ -119,12 +119,16 @@ class SiouxParallelEnv(ParallelEnv):
         high = max(cfg.state_clip[1], 1.0)
         self.observation_spaces = {a: spaces.Box(0.0, high, (self.cooperation.obs_size[a],), np.float32) for a in self.possible_agents}
         self.action_spaces = {a: spaces.Discrete(self.cooperation.n_actions[a]) for a in self.possible_agents}
-        self._own_blocks = {a: (("wave", "wait") if a.startswith("signal_") else ("arrival", "down")) for a in self.possible_agents}
-        n_state = sum(self._own_size(a) for a in self.possible_agents)
+        # state(): every agent's own blocks, i.e. the head of its wave/arrival block and all of wait/down
+        own_lanes = {s.agent_id: len(s.approach_lanes) for s in sc.signals}
+        self._state_index = {}
+        for a, lay in self.observation_layout.items():
+            first, second, n_first = ("wave", "wait", own_lanes[a]) if a in own_lanes else ("arrival", "down", 1)
+            self._state_index[a] = np.r_[lay[first].start:lay[first].start + n_first, lay[second]]
+        n_state = sum(len(ix) for ix in self._state_index.values())
         self.state_space = spaces.Box(cfg.state_clip[0], cfg.state_clip[1], (n_state,), np.float32)
         self._n_actions = np.array([self.action_spaces[a].n for a in self.possible_agents])
         self._signal_ids = [a for a in self.possible_agents if a.startswith("signal_")]
-        self._route_ids = [a for a in self.possible_agents if a.startswith("route_")]
         self._signals = SignalBank(sc.signals if cfg.controls_signals else (), cfg.control_step_s, cfg.transition_s)
         self._routes = RouteBank(sc.route_agents if cfg.controls_routes else (), sc.ods)
         self._watch = LaneWatch(sc.signals)
@@ -139,18 +143,11 @@ class SiouxParallelEnv(ParallelEnv):
         self._uniform_fp = np.concatenate([np.full(sl.stop - sl.start, 1.0 / (sl.stop - sl.start)) for sl in fp.values()] or [np.zeros(0)])
         self._n_sa_lanes = len(self._watch.lanes) if cfg.controls_signals else 0
         self._sim = Simulation(cfg.backend)
-        self._seeds = np.random.default_rng(cfg.seed)  # seeds of episodes reset without one
-        self._reset_before = False
+        self._seeds: np.random.Generator | None = None  # seeds of episodes reset without one
         self._renderer = None
         self.agents: list[str] = []
         self._fingerprints: dict[str, np.ndarray] | None = None
         self._last_obs: dict[str, np.ndarray] = {}
-
-    def _own_size(self, agent: str) -> int:
-        lay = self.observation_layout[agent]
-        first, second = self._own_blocks[agent]
-        own_first = len(self.scenario.signals[self.scenario.signal_ids.index(agent)].approach_lanes) if first == "wave" else 1
-        return own_first + (lay[second].stop - lay[second].start)
 
     def observation_space(self, agent):
         return self.observation_spaces[self._known(agent)]
@@ -165,15 +162,13 @@ class SiouxParallelEnv(ParallelEnv):
 
     def reset(self, seed: int | None = None, options: dict | None = None):
         cfg, sc = self.config, self.scenario
-        if seed is None:
-            # like Gymnasium: the first episode uses the config seed, later ones continue its stream
-            seed = int(self._seeds.integers(2**31)) if self._reset_before else cfg.seed
-        elif isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0):
             raise ConfigError("seed", seed, "None or an integer >= 0")
+        if seed is None and self._seeds is not None:
+            seed = int(self._seeds.integers(2**31))  # like Gymnasium: later episodes continue the seed stream
         else:
-            self._seeds = np.random.default_rng(int(seed))
-        seed = int(seed)
-        self._reset_before = True
+            seed = int(cfg.seed if seed is None else seed)  # a given seed, or the config seed first
+            self._seeds = np.random.default_rng(seed)
         deps = [d for d in departures(sc, seed, demand_scale=cfg.demand_scale, mode=cfg.departures, compliance=cfg.compliance) if d.depart < cfg.horizon_s]
         routes = write_routes(sc, deps, Path(self._tmp.name) / "routes.rou.xml")
         gui = self.render_mode == "human" and bool(os.environ.get("DISPLAY"))
@@ -287,15 +282,9 @@ class SiouxParallelEnv(ParallelEnv):
         return obs, rewards, dict.fromkeys(agents, False), dict.fromkeys(agents, done), infos
 
     def state(self) -> np.ndarray:
-        parts = []
-        for a in self.possible_agents:
-            obs = self._last_obs.get(a)
-            if obs is None:
-                return np.zeros(self.state_space.shape, np.float32)
-            lay, (first, second) = self.observation_layout[a], self._own_blocks[a]
-            n_first = self._own_size(a) - (lay[second].stop - lay[second].start)
-            parts += [obs[lay[first]][:n_first], obs[lay[second]]]
-        return np.concatenate(parts).astype(np.float32)
+        if not self._last_obs:
+            return np.zeros(self.state_space.shape, np.float32)
+        return np.concatenate([self._last_obs[a][ix] for a, ix in self._state_index.items()])
 
     @property
     def sim(self):

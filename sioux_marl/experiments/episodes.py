@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from sioux_marl.agents import baselines as bl
-from sioux_marl.agents.evaluation import EVAL_SEED_BASE
+from sioux_marl.agents.evaluation import EVAL_SEED_BASE, play_episode
 
 # name -> (env mode, env settings, policy factory)
 BASELINES: dict[str, tuple[str, dict, Callable[[], object]]] = {
@@ -62,13 +62,7 @@ def run_episode(task: EpisodeTask) -> dict:
     policy, mode, settings = make_policy(task.policy, task.greedy)
     env = sioux_marl.parallel_env(task.scenario, mode=mode, **(settings | task.env))
     try:
-        obs, _ = env.reset(seed=task.seed)
-        policy.reset(env, task.seed)
-        total = 0.0
-        while env.agents:
-            obs, _, _, _, infos = env.step(policy.act(obs, env))
-            total += sum(info["local_reward"] for info in infos.values())
-        metrics = env.episode_metrics()
+        row = play_episode(policy, env, task.seed)
     finally:
         env.close()
-    return {"label": task.label, "policy": task.policy, "mode": mode, "seed": task.seed, **task.extra, "total_reward": total, **metrics}
+    return {"label": task.label, "policy": task.policy, "mode": mode, **task.extra, **row}

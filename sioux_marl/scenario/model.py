@@ -93,6 +93,10 @@ class RouteAgent:
     def agent_id(self) -> str:
         return route_agent_id(self.k)
 
+    def remaining_edges(self, od: OD) -> tuple[tuple[str, ...], ...]:
+        """Per action, its route's edges from the upstream edge on: what a rerouted vehicle is given."""
+        return tuple(od.routes[r].edges[self.fork_position - 1:] for r in self.routes)
+
 
 @dataclass(frozen=True)
 class Relevance:
