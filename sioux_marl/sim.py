@@ -18,6 +18,7 @@ import os
 import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -29,8 +30,7 @@ _libsumo_owner: weakref.ref | None = None
 _labels = itertools.count()
 
 
-@dataclass(frozen=True)
-class SecondStats:
+class SecondStats(NamedTuple):  # a tuple: built every simulated second, cheaper than a dataclass
     departed: int
     arrived_ids: tuple[str, ...]
     running: int
@@ -70,6 +70,7 @@ class _HotCalls:
         self.edge_vehicles = pick("edge_getLastStepVehicleIDs", api.edge.getLastStepVehicleIDs)
         self.edge_count = pick("edge_getLastStepVehicleNumber", api.edge.getLastStepVehicleNumber)
         self.set_route = pick("vehicle_setRoute", api.vehicle.setRoute)
+        self.set_route_id = pick("vehicle_setRouteID", api.vehicle.setRouteID)
         self.lane_count = pick("lane_getLastStepVehicleNumber", api.lane.getLastStepVehicleNumber)
         self.lane_vehicles = pick("lane_getLastStepVehicleIDs", api.lane.getLastStepVehicleIDs)
         self.waiting_time = pick("vehicle_getWaitingTime", api.vehicle.getWaitingTime)
@@ -172,7 +173,11 @@ class Simulation:
     # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
     # dict-of-dicts that getAllSubscriptionResults builds every second.
     def lane_halting(self, lanes: Sequence[str]) -> np.ndarray:
-        return np.fromiter(map(self._hot.halting, lanes), float, len(lanes))
+        return np.array(self.lane_halting_counts(lanes), dtype=float)
+
+    def lane_halting_counts(self, lanes: Sequence[str]) -> list[int]:
+        """Halting vehicles per lane as a plain list: the cheapest form for a read every second."""
+        return list(map(self._hot.halting, lanes))
 
     def lane_counts(self, lanes: Sequence[str]) -> np.ndarray:
         return np.fromiter(map(self._hot.lane_count, lanes), float, len(lanes))
@@ -211,6 +216,14 @@ class Simulation:
 
     def set_route(self, vehicle: str, edges: Sequence[str]) -> None:
         self._hot.set_route(vehicle, edges)
+
+    def add_route(self, route_id: str, edges: Sequence[str]) -> None:
+        """Register a route (its first edge is where vehicles switched to it must be)."""
+        self.api.route.add(route_id, list(edges))
+
+    def set_route_id(self, vehicle: str, route_id: str) -> None:
+        """Switch a vehicle to a registered route (cheaper than :meth:`set_route` with the edges)."""
+        self._hot.set_route_id(vehicle, route_id)
 
     def route_of(self, vehicle: str) -> tuple[str, ...]:
         return tuple(self.api.vehicle.getRoute(vehicle))

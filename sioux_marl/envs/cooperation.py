@@ -198,6 +198,12 @@ class Cooperation:
             self._index[a] = np.concatenate(parts) if parts else np.zeros(0, dtype=np.intp)
         self._weights = weights
         self._fp_where = where["fingerprint"]
+        # One gather for all agents, then slices: per step that is one fancy-index call, not 29.
+        self._all_index = np.concatenate([self._index[a] for a in self.agents]) if self.agents else np.zeros(0, np.intp)
+        ends = np.cumsum([self.obs_size[a] for a in self.agents]).tolist()
+        self._obs_slices = [slice(b, e) for b, e in zip([0, *ends[:-1]], ends)]
+        self._norm = np.concatenate([np.full(self._sizes[kind], norm) for kind, norm in
+                                         (("wave", c.wave_norm), ("wait", c.wait_norm), ("arrival", c.arrival_norm), ("down", c.down_norm))])
         self._reward_norm = np.array(
             [c.signal_reward_norm if a in sig else c.route_reward_norm for a in self.agents]
         )
@@ -241,9 +247,12 @@ class Cooperation:
             if arr.shape[0] != self._sizes[kind]:
                 raise ValueError(f"observe: '{kind}' inputs hold {arr.shape[0]} values, expected {self._sizes[kind]}")
         lo, hi = c.state_clip
-        pool = np.concatenate([wave / c.wave_norm, wait / c.wait_norm, arrival / c.arrival_norm, down / c.down_norm])
-        pool = np.concatenate([np.clip(pool, lo, hi), fingerprint]).astype(np.float32)
-        return {a: pool[self._index[a]] for a in self.agents}
+        states = np.concatenate([wave, wait, arrival, down], dtype=np.float64)
+        states /= self._norm
+        np.clip(states, lo, hi, out=states)
+        gathered = np.concatenate([states, fingerprint]).astype(np.float32)[self._all_index]
+        # The slices are views of one fresh buffer; no two overlap, so no agent sees another's edits.
+        return dict(zip(self.agents, [gathered[sl] for sl in self._obs_slices]))
 
     def rewards(self, local: Mapping[str, float]) -> dict[str, float]:
         """Eqs. 9-12: shared, normalised, clipped reward of each active agent from raw local rewards."""

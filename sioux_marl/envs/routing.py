@@ -2,7 +2,11 @@
 
 Vehicle ids are ``<od>.<k>`` (see :mod:`.demand`), so a vehicle's OD is read off its id. At each
 control step every compliant vehicle of an RA's OD on its upstream edge gets the chosen route's
-remaining edges; non-compliant vehicles keep the pre-defined route. *arrival* counts the compliant
+remaining edges; non-compliant vehicles keep the pre-defined route. The tails are registered with
+SUMO once per episode and vehicles switched to them by id (half the cost of sending edge lists),
+and a vehicle already given that route by the same agent is not sent it again: a vehicle spends many
+control steps on a long upstream edge, and re-sending an unchanged route changes nothing in SUMO
+(a test compares whole episodes against sending every edge list every step). *arrival* counts the compliant
 vehicles of the OD on the upstream edge (the ones the RA decides for); *down* counts all vehicles on
 each downstream edge.
 """
@@ -27,34 +31,60 @@ class RouteBank:
         self.agents = tuple(route_agents)
         by_index = {od.index: od for od in ods}
         self._tails = [ra.remaining_edges(by_index[ra.od]) for ra in self.agents]
+        self._tail_ids = [[f"sioux_marl.{ra.agent_id}.{k}" for k in range(len(t))] for ra, t in zip(self.agents, self._tails)]
         self._prefix = [f"{ra.od}." for ra in self.agents]  # vehicle ids are "<od>.<k>"
         self.down_edges: tuple[str, ...] = tuple(e for ra in self.agents for e, _ in ra.downstream)
         self.down_distance = np.array([d for ra in self.agents for _, d in ra.downstream], dtype=float)
+        # Agents share downstream edges: each is read from SUMO once and fanned out.
+        self._down_unique = tuple(dict.fromkeys(self.down_edges))
+        self._down_fan = np.array([self._down_unique.index(e) for e in self.down_edges], dtype=np.intp)
         self.noncompliant: frozenset[str] = frozenset()
+        self._given: list[dict[str, int]] = [{} for _ in self.agents]  # per agent: vehicle -> action it was sent
+        self._seen: tuple[float, list[list[str]]] | None = None
 
-    def reset(self, noncompliant: Iterable[str]) -> None:
+    def reset(self, sim, noncompliant: Iterable[str]) -> None:
+        """Start of an episode in a freshly started simulation: register the route tails."""
         self.noncompliant = frozenset(noncompliant)
+        self._given = [{} for _ in self.agents]
+        self._seen = None
+        for ids, tails in zip(self._tail_ids, self._tails):
+            for route, edges in zip(ids, tails):
+                sim.add_route(route, edges)
 
     def _controlled(self, sim, i: int) -> list[str]:
         prefix, skip = self._prefix[i], self.noncompliant
         return [v for v in sim.edge_vehicles(self.agents[i].upstream) if v.startswith(prefix) and v not in skip]
 
+    def _all_controlled(self, sim) -> list[list[str]]:
+        """Controlled vehicles of every agent, read once per simulated time: the env observes
+        ``arrival`` after a step and applies the next actions before SUMO moves again."""
+        now = sim.time
+        if self._seen is None or self._seen[0] != now:
+            self._seen = (now, [self._controlled(sim, i) for i in range(len(self.agents))])
+        return self._seen[1]
+
     def apply(self, sim, actions: Sequence[int]) -> int:
-        """Reroute the controlled vehicles; returns how many routes were set."""
+        """Give the controlled vehicles the chosen routes; returns how many routes were sent to SUMO
+        (vehicles that already drive the chosen route of this agent are skipped)."""
         n = 0
-        for i, a in enumerate(actions):
-            for v in self._controlled(sim, i):
-                sim.set_route(v, self._tails[i][a])
-                n += 1
+        for i, (a, vehicles) in enumerate(zip(actions, self._all_controlled(sim))):
+            a = int(a)
+            given, now, route = self._given[i], {}, self._tail_ids[i][a]
+            for v in vehicles:
+                if given.get(v) != a:
+                    sim.set_route_id(v, route)
+                    n += 1
+                now[v] = a
+            self._given[i] = now  # vehicles that left the upstream edge are forgotten
         return n
 
     def arrival(self, sim) -> np.ndarray:
         """Controlled vehicles on each agent's upstream edge, in agent order."""
-        return np.array([float(len(self._controlled(sim, i))) for i in range(len(self.agents))])
+        return np.array([float(len(v)) for v in self._all_controlled(sim)])
 
     def down(self, sim, sigma: float) -> np.ndarray:
         """sigma**d-weighted counts on every agent's downstream edges, concatenated in agent order."""
-        return down_state(sim.edge_counts(self.down_edges), self.down_distance, sigma)
+        return down_state(sim.edge_counts(self._down_unique)[self._down_fan], self.down_distance, sigma)
 
     def arrivals(self, arrived_ids: Iterable[str]) -> np.ndarray:
         """Arrived vehicles of each agent's OD, in agent order (Eq. 6)."""

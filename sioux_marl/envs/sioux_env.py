@@ -180,10 +180,11 @@ class SiouxParallelEnv(ParallelEnv):
                 self._sim.set_signal_state(junction, state)
         else:
             install_programs(self._sim, sc, cfg.signal_program)
-        self._routes.reset(d.vehicle for d in deps if not d.compliant)
+        self._routes.reset(self._sim, (d.vehicle for d in deps if not d.compliant))
         self._metrics = EpisodeMetrics()
         self._t = 0
         self.agents = list(self.possible_agents)
+        self._agent_set = frozenset(self.agents)
         self._fingerprints = None
         obs = self._observe(np.zeros(len(self._watch.lanes)), self._uniform_fp)
         self._last_obs = obs
@@ -217,13 +218,13 @@ class SiouxParallelEnv(ParallelEnv):
             raise EpisodeEndedError("the episode has ended (or reset() was never called); call reset()")
         if not isinstance(actions, Mapping):
             raise InvalidActionError(f"actions must be a dict agent -> int, got {type(actions).__name__}")
-        unknown = sorted(set(actions) - set(self.agents), key=str)
-        if unknown:
-            raise InvalidActionError(f"unknown agent(s) {unknown}; live agents: {self.agents}")
-        missing = [a for a in self.agents if a not in actions]
-        if missing:
+        if actions.keys() != self._agent_set:
+            unknown = sorted(set(actions) - self._agent_set, key=str)
+            if unknown:
+                raise InvalidActionError(f"unknown agent(s) {unknown}; live agents: {self.agents}")
+            missing = [a for a in self.agents if a not in actions]
             raise InvalidActionError(f"no action for agent(s) {missing}; every live agent must act")
-        values = [actions[a] for a in self.agents]
+        values = list(map(actions.__getitem__, self.agents))
         if all(type(v) is int for v in values):  # the common case, checked in one vectorised pass
             out = np.array(values, dtype=np.int64)
             if np.all((out >= 0) & (out < self._n_actions[: len(out)])):
@@ -247,17 +248,18 @@ class SiouxParallelEnv(ParallelEnv):
         if cfg.controls_routes:
             self._routes.apply(sim, act[n_sig:])
         lanes = self._watch.lanes
-        wait = np.zeros(len(lanes))
+        halting_rows: list[list[int]] = []
         arrived: list[str] = []
         departed = vehicle_seconds = teleports = 0
         for second in schedule:
             for junction, state in second:
                 sim.set_signal_state(junction, state)
             st = sim.step()
-            halting = sim.lane_halting(lanes)
-            wait += halting
+            halting_rows.append(sim.lane_halting_counts(lanes))
             arrived.extend(st.arrived_ids)
             departed, vehicle_seconds, teleports = departed + st.departed, vehicle_seconds + st.running, teleports + st.teleports
+        per_second = np.array(halting_rows, dtype=float).reshape(len(schedule), len(lanes))
+        wait, halting = per_second.sum(axis=0), per_second[-1]
         self._metrics.add(departed=departed, arrived=len(arrived), vehicle_seconds=vehicle_seconds, teleports=teleports,
                           halting_total=float(wait.sum()), lane_seconds=len(lanes) * len(schedule), running=st.running, sim_time=sim.time)
         first_wait = sim.lead_waiting_times(lanes, halting)

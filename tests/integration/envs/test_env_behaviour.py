@@ -126,3 +126,34 @@ def test_rewards_follow_eq_3_and_sharing():
     expected = local["signal_1"] / 400 + 0.3 * (local["signal_2"] + local["signal_4"]) / 400
     assert rewards["signal_1"] == pytest.approx(np.clip(expected, -6, 6))
     env.close()
+
+
+def _episode_digest(horizon_s, seed):
+    """Hash of every observation, reward and info of an episode with random actions."""
+    import hashlib
+
+    env = sioux_marl.parallel_env("sioux_falls", horizon_s=horizon_s, compliance=0.7)
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    h = hashlib.sha256()
+    while env.agents:
+        obs, rewards, _, _, infos = env.step({a: int(rng.integers(env.action_space(a).n)) for a in env.agents})
+        for a in sorted(obs):
+            h.update(obs[a].tobytes() + repr((rewards[a], sorted(infos[a].items()))).encode())
+    env.close()
+    return h.hexdigest()
+
+
+def test_rerouting_by_registered_id_once_per_choice_equals_sending_every_edge_list(monkeypatch):
+    from sioux_marl.envs.routing import RouteBank
+
+    fast = _episode_digest(900, seed=3)
+
+    def send_every_edge_list(self, sim, actions):
+        for i, a in enumerate(actions):
+            for v in self._controlled(sim, i):
+                sim.set_route(v, self._tails[i][a])
+        return 0
+
+    monkeypatch.setattr(RouteBank, "apply", send_every_edge_list)
+    assert _episode_digest(900, seed=3) == fast

@@ -8,7 +8,8 @@ class FakeSim:
     """Stands in for sioux_marl.sim.Simulation: vehicles per edge, counts, recorded reroutes."""
 
     def __init__(self, on_edge, counts):
-        self.on_edge, self.counts, self.routes = on_edge, counts, {}
+        self.on_edge, self.counts, self.routes, self.registered, self.sent = on_edge, counts, {}, {}, 0
+        self.time = 0.0  # a test moves it on when it changes who is on which edge
 
     def edge_vehicles(self, edge):
         return self.on_edge.get(edge, ())
@@ -16,15 +17,19 @@ class FakeSim:
     def edge_counts(self, edges):
         return np.array([self.counts.get(e, 0.0) for e in edges])
 
-    def set_route(self, v, edges):
-        self.routes[v] = tuple(edges)
+    def add_route(self, route_id, edges):
+        self.registered[route_id] = tuple(edges)
+
+    def set_route_id(self, v, route_id):
+        self.routes[v] = self.registered[route_id]
+        self.sent += 1
 
 
 def test_reroutes_only_compliant_vehicles_of_the_agents_od():
     sc = load_scenario("paper_example")
     bank = RouteBank(sc.route_agents, sc.ods)
-    bank.reset(noncompliant={"1.2"})
     sim = FakeSim({"O1_1": ("1.0", "1.2", "2.0"), "1_2": ("1.1",), "O2_2": ("2.3",)}, {})
+    bank.reset(sim, noncompliant={"1.2"})
     assert bank.apply(sim, [2, 1, 0]) == 3
     assert sim.routes == {
         "1.0": ("O1_1", "1_4", "4_5", "5_6", "6_D1"),  # route_1 action 2 = Route3
@@ -32,6 +37,26 @@ def test_reroutes_only_compliant_vehicles_of_the_agents_od():
         "2.3": ("O2_2", "2_3", "3_6", "6_D1"),
     }
     assert bank.arrival(sim).tolist() == [1.0, 1.0, 1.0]  # 1.2 is not compliant, 2.0 is another OD
+
+
+def test_a_route_is_sent_once_per_vehicle_until_the_choice_changes():
+    sc = load_scenario("paper_example")
+    bank = RouteBank(sc.route_agents, sc.ods)
+    sim = FakeSim({"O1_1": ("1.0",)}, {})
+    bank.reset(sim, noncompliant=())
+    assert bank.apply(sim, [2, 0, 0]) == 1
+    assert bank.apply(sim, [2, 0, 0]) == 0  # same choice, same vehicle: nothing to send
+    sim.on_edge["O1_1"], sim.time = ("1.0", "1.5"), 1.0
+    assert bank.apply(sim, [2, 0, 0]) == 1  # only the newcomer
+    assert bank.apply(sim, [0, 0, 0]) == 2  # the choice changed: both get the new route
+    assert sim.routes["1.0"] == sim.routes["1.5"] == sc.route_agents[0].remaining_edges(sc.od(1))[0]
+    sim.on_edge["O1_1"], sim.time = (), 2.0
+    bank.apply(sim, [0, 0, 0])
+    sim.on_edge["O1_1"], sim.time = ("1.0",), 3.0  # forgotten once it left the edge (it cannot come back in SUMO)
+    assert bank.apply(sim, [0, 0, 0]) == 1
+    bank.reset(sim, noncompliant=())
+    sim.time = 0.0
+    assert bank.apply(sim, [0, 0, 0]) == 1  # a new episode forgets everything
 
 
 def test_down_state_and_arrivals():
