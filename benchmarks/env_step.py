@@ -1,14 +1,16 @@
 """Env overhead: one episode of the same actions through the env and through raw libsumo.
 
-    python benchmarks/env_step.py [--scenario sioux_falls] [--repeats 2]
+    python benchmarks/env_step.py [--scenario sioux_falls] [--repeats 7]
 
 (a) ``parallel_env`` (observations, rewards, metrics, fingerprints); (b) libsumo directly with
-no observations: the same signal states (same phase machine) and the same reroutes, then
-``simulationStep``. Actions: signals cycle their phases every 30 s, routing agents pick seeded
+no observations: SUMO started with the env's own command line (:func:`sioux_marl.sim.sumo_command`,
+so SUMO does the same work), the same signal states (same phase machine) and the same reroutes,
+then ``simulationStep``. Actions: signals cycle their phases every 30 s, routing agents pick seeded
 random routes. Both runs must end with the same arrivals (same traffic). Prints both times and the
-ratio (target: env <= 1.15 x raw); runs alternate, and both the ratio of the fastest runs and the
-median ratio of back-to-back pairs are printed (this 2-core machine is noisy). A third run
-adds only the SUMO options the env uses for its trip statistics, to split SUMO's share from ours.
+ratio (target: env <= 1.15 x raw). Runs alternate; the ratio of the fastest runs and the median
+ratio of back-to-back pairs are printed (this 2-core machine is noisy). A third run, "bare SUMO",
+drops the one option that is the env's measurement rather than traffic (SUMO's trip statistics,
+which give the tripinfo-exact delay), to show SUMO's own share of the overhead.
 """
 
 from __future__ import annotations
@@ -20,11 +22,12 @@ import time
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
 import sioux_marl
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.signals import SignalBank
-from sioux_marl.sumo_bin import find_binary
+from sioux_marl.sim import sumo_command
 
 
 def action_plan(env, steps: int, seed: int = 0) -> list[dict[str, int]]:
@@ -48,18 +51,20 @@ def run_env(scenario: str, plan, seed: int) -> tuple[float, float]:
     return dt, arrived
 
 
-# what the env adds to SUMO's command line to measure trip statistics (average delay)
-ENV_SUMO_OPTIONS = ["--duration-log.statistics", "true", "--verbose", "false", "--log", "/dev/null"]
+STATISTICS_OPTION = "--duration-log.statistics"  # followed by its value on the command line
 
 
-def run_raw(scenario: str, plan, seed: int, extra: tuple[str, ...] = ()) -> tuple[float, float]:
+def run_raw(scenario: str, plan, seed: int, bare: bool = False) -> tuple[float, float]:
     import libsumo
 
     sc = sioux_marl.load_scenario(scenario)
-    tmp = Path(tempfile.mkdtemp(prefix="bench_"))
-    routes = write_routes(sc, departures(sc, seed), tmp / "routes.rou.xml")
-    libsumo.start([find_binary("sumo"), "-n", str(sc.net_file), "-r", str(routes), "--seed", str(seed), "--step-length", "1",
-                   "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true", "--time-to-teleport", "300", *extra])
+    with tempfile.TemporaryDirectory(prefix="bench_") as tmp:
+        routes = write_routes(sc, departures(sc, seed), Path(tmp) / "routes.rou.xml")
+        cmd = sumo_command(sc.net_file, routes, seed=seed)
+        if bare:
+            at = cmd.index(STATISTICS_OPTION)
+            del cmd[at : at + 2]
+        libsumo.start(cmd)  # SUMO has read the routes once started
     bank = SignalBank(sc.signals, 5, 5)
     for j, state in bank.reset():
         libsumo.trafficlight.setRedYellowGreenState(j, state)
@@ -86,33 +91,33 @@ def run_raw(scenario: str, plan, seed: int, extra: tuple[str, ...] = ()) -> tupl
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sioux_falls")
-    p.add_argument("--repeats", type=int, default=2)
+    p.add_argument("--repeats", type=int, default=7)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     env = sioux_marl.parallel_env(a.scenario)
     plan = action_plan(env, env.config.num_steps, a.seed)
-    env_times, raw_times, stats_times = [], [], []
-    for _ in range(a.repeats):
+    env_times, raw_times, bare_times = [], [], []
+    for _ in tqdm(range(a.repeats), desc="raw / bare / env runs"):
         dt, raw_arrived = run_raw(a.scenario, plan, a.seed)
         raw_times.append(dt)
-        stats_times.append(run_raw(a.scenario, plan, a.seed, tuple(ENV_SUMO_OPTIONS))[0])
+        bare_times.append(run_raw(a.scenario, plan, a.seed, bare=True)[0])
         dt, env_arrived = run_env(a.scenario, plan, a.seed)
         env_times.append(dt)
     if env_arrived != raw_arrived:
         raise SystemExit(f"traffic differs: env arrived {env_arrived}, raw {raw_arrived}; the comparison is void")
     pair_ratios = sorted(e / r for e, r in zip(env_times, raw_times))
     result = {"scenario": a.scenario, "steps": len(plan), "arrived": env_arrived, "raw_s": min(raw_times), "env_s": min(env_times),
-              "median_pair_ratio": float(np.median(pair_ratios)), "pair_ratios": pair_ratios,
-              "ratio": min(env_times) / min(raw_times),
-              "raw_with_statistics_s": min(stats_times), "ratio_vs_raw_with_statistics": min(env_times) / min(stats_times)}
-    print(f"{a.scenario}: {len(plan)} control steps, {env_arrived:.0f} arrived")
-    print(f"  raw libsumo  {result['raw_s']:.2f} s")
+              "ratio": min(env_times) / min(raw_times), "median_pair_ratio": float(np.median(pair_ratios)), "pair_ratios": pair_ratios,
+              "bare_sumo_s": min(bare_times), "ratio_vs_bare_sumo": min(env_times) / min(bare_times),
+              "median_pair_ratio_vs_bare_sumo": float(np.median([e / b for e, b in zip(env_times, bare_times)]))}
+    print(f"{a.scenario}: {len(plan)} control steps, {env_arrived:.0f} arrived, {a.repeats} runs each")
+    print(f"  raw libsumo  {result['raw_s']:.2f} s  (the env's SUMO command line)")
     print(f"  env          {result['env_s']:.2f} s")
-    print(f"  raw + stats  {result['raw_with_statistics_s']:.2f} s  (libsumo with the env's trip-statistics options)")
     print(f"  ratio        {result['ratio']:.3f}  (fastest env / fastest raw; target <= 1.15)")
     print(f"  median ratio {result['median_pair_ratio']:.3f}  (of {len(pair_ratios)} back-to-back raw/env pairs)")
-    print(f"  ratio vs raw + stats {result['ratio_vs_raw_with_statistics']:.3f}")
+    print(f"  bare SUMO    {result['bare_sumo_s']:.2f} s  (without SUMO's trip statistics): ratio {result['ratio_vs_bare_sumo']:.3f}, "
+          f"median {result['median_pair_ratio_vs_bare_sumo']:.3f}")
     if a.json:
         a.json.write_text(json.dumps(result, indent=2))
 

@@ -6,8 +6,9 @@ libsumo when the process has no live libsumo simulation and otherwise falls back
 :class:`~sioux_marl.errors.SimulationInUseError` instead, and ``backend="traci"`` always uses TraCI.
 Two envs never share one simulation.
 
-Each :meth:`Simulation.step` advances one simulated second and returns that second's network
-counters (:class:`SecondStats`); trip averages come from SUMO's tripinfo statistics
+:meth:`Simulation.advance` runs the seconds of one control step, applying the signal settings due
+at each second and reading the watched lanes' halting counts after each, and returns the stretch's
+network counters (:class:`Stretch`); trip averages come from SUMO's tripinfo statistics
 (``--duration-log.statistics``), so they equal what tripinfo output would give.
 """
 
@@ -30,15 +31,15 @@ _libsumo_owner: weakref.ref | None = None
 _labels = itertools.count()
 
 
-class SecondStats(NamedTuple):  # a tuple: built every simulated second, cheaper than a dataclass
-    departed: int
-    arrived_ids: tuple[str, ...]
-    running: int
-    teleports: int
+class Stretch(NamedTuple):
+    """Counters of a run of simulated seconds."""
 
-    @property
-    def arrived(self) -> int:
-        return len(self.arrived_ids)
+    departed: int
+    arrived_ids: list[str]
+    vehicle_seconds: int  # running vehicles summed over the seconds
+    teleports: int
+    running: int  # at the end
+    halting: np.ndarray  # (seconds, watched lanes): halting vehicles after each second
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,23 @@ class _HotCalls:
         self.lane_vehicles = pick("lane_getLastStepVehicleIDs", api.lane.getLastStepVehicleIDs)
         self.waiting_time = pick("vehicle_getWaitingTime", api.vehicle.getWaitingTime)
         self.parameter = pick("simulation_getParameter", api.simulation.getParameter)
+        self.set_signal_state = pick("trafficlight_setRedYellowGreenState", api.trafficlight.setRedYellowGreenState)
+
+
+def sumo_command(net_file, route_file, *, seed: int, additional: Sequence[str] = (), time_to_teleport: float = 300.0,
+                 gui: bool = False, options: Sequence[str] = ()) -> list[str]:
+    """The SUMO command line of a run (public so that benchmarks drive SUMO exactly as the env does)."""
+    binary = find_binary("sumo-gui" if gui else "sumo")
+    cmd = [binary, "-n", str(net_file), "-r", str(route_file), "--seed", str(int(seed)), "--step-length", "1",
+           "--time-to-teleport", f"{time_to_teleport:g}", "--no-step-log", "true", "--no-warnings", "true",
+           "--duration-log.statistics", "true", "--collision.action", "warn", *options]
+    if "--log" not in options:  # the statistics would otherwise be printed at close
+        cmd += ["--verbose", "false", "--log", os.devnull]
+    if additional:
+        cmd += ["-a", ",".join(str(a) for a in additional)]
+    if gui:
+        cmd += ["--start", "true", "--quit-on-end", "true"]
+    return cmd
 
 
 class Simulation:
@@ -108,16 +126,7 @@ class Simulation:
               gui: bool = False, options: Sequence[str] = ()) -> None:
         if self.running:
             self.close()
-        binary = find_binary("sumo-gui" if gui else "sumo")
-        cmd = [binary, "-n", str(net_file), "-r", str(route_file), "--seed", str(int(seed)), "--step-length", "1",
-               "--time-to-teleport", f"{time_to_teleport:g}", "--no-step-log", "true", "--no-warnings", "true",
-               "--duration-log.statistics", "true", "--collision.action", "warn", *options]
-        if "--log" not in options:  # the statistics would otherwise be printed at close
-            cmd += ["--verbose", "false", "--log", os.devnull]
-        if additional:
-            cmd += ["-a", ",".join(str(a) for a in additional)]
-        if gui:
-            cmd += ["--start", "true", "--quit-on-end", "true"]
+        cmd = sumo_command(net_file, route_file, seed=seed, additional=additional, time_to_teleport=time_to_teleport, gui=gui, options=options)
         use_libsumo = self.requested_backend != "traci" and not gui and self._take_libsumo()
         if use_libsumo:
             try:
@@ -158,26 +167,36 @@ class Simulation:
     def time(self) -> float:
         return self.api.simulation.getTime()
 
-    def step(self) -> SecondStats:
-        """Advance one second and return its network counters."""
-        hot = self._hot
-        hot.step()
-        departed, arrived = hot.departed(), hot.arrived()
-        alive = self._alive
-        for v in departed:
-            alive[v] = None
-        for v in arrived:
-            del alive[v]
-        return SecondStats(len(departed), arrived, len(alive), hot.teleports())
+    def advance(self, schedule: Sequence[Sequence[tuple[str, str]]], lanes: Sequence[str]) -> Stretch:
+        """One simulated second per entry of ``schedule`` (the (junction, state) settings due at its
+        start). One tight loop, as it runs every simulated second."""
+        hot, alive = self._hot, self._alive
+        step, departed_ids, arrived_ids, teleported, set_state, halting = (
+            hot.step, hot.departed, hot.arrived, hot.teleports, hot.set_signal_state, hot.halting)
+        rows: list[list[int]] = []
+        arrived: list[str] = []
+        departed = vehicle_seconds = teleports = 0
+        for settings in schedule:
+            for junction, state in settings:
+                set_state(junction, state)
+            step()
+            new, gone = departed_ids(), arrived_ids()
+            for v in new:
+                alive[v] = None
+            for v in gone:
+                del alive[v]
+            departed += len(new)
+            arrived += gone
+            vehicle_seconds += len(alive)
+            teleports += teleported()
+            rows.append(list(map(halting, lanes)))
+        return Stretch(departed, arrived, vehicle_seconds, teleports, len(alive),
+                       np.array(rows, dtype=float).reshape(len(schedule), len(lanes)))
 
     # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
     # dict-of-dicts that getAllSubscriptionResults builds every second.
     def lane_halting(self, lanes: Sequence[str]) -> np.ndarray:
-        return np.array(self.lane_halting_counts(lanes), dtype=float)
-
-    def lane_halting_counts(self, lanes: Sequence[str]) -> list[int]:
-        """Halting vehicles per lane as a plain list: the cheapest form for a read every second."""
-        return list(map(self._hot.halting, lanes))
+        return np.fromiter(map(self._hot.halting, lanes), float, len(lanes))
 
     def lane_counts(self, lanes: Sequence[str]) -> np.ndarray:
         return np.fromiter(map(self._hot.lane_count, lanes), float, len(lanes))
@@ -260,4 +279,4 @@ class Simulation:
         return np.fromiter(map(self.api.edge.getTraveltime, edges), float, len(edges))
 
     def set_signal_state(self, junction: str, state: str) -> None:
-        self.api.trafficlight.setRedYellowGreenState(junction, state)
+        self._hot.set_signal_state(junction, state)

@@ -99,6 +99,8 @@ from sioux_marl.scenario.model import Scenario
 from sioux_marl.sim import Simulation
 
 RENDER_MODES = ("human", "rgb_array")
+# Exact types, so bools (a subclass of int) take the checked path and are refused there.
+_INTEGER_TYPES = frozenset({int, *(t for t in np.sctypeDict.values() if issubclass(t, np.integer))})
 
 
 class SiouxParallelEnv(ParallelEnv):
@@ -136,7 +138,7 @@ class SiouxParallelEnv(ParallelEnv):
         self._lane_lengths = np.array([lengths[lane] for lane in self._watch.lanes])
         self._tmp = tempfile.TemporaryDirectory(prefix="sioux_marl_")
         # Fingerprint pool: each listened-to agent's slice, and its position among the agents.
-        fp = self.cooperation.fingerprint_slices
+        self._fp_slices = fp = self.cooperation.fingerprint_slices
         self._fp_size = self.cooperation.pool_sizes()["fingerprint"]
         self._fp_base = np.array([fp[a].start for a in fp], dtype=np.int64)
         self._fp_agent = np.array([self.possible_agents.index(a) for a in fp], dtype=np.int64)
@@ -225,7 +227,7 @@ class SiouxParallelEnv(ParallelEnv):
             missing = [a for a in self.agents if a not in actions]
             raise InvalidActionError(f"no action for agent(s) {missing}; every live agent must act")
         values = list(map(actions.__getitem__, self.agents))
-        if all(type(v) is int for v in values):  # the common case, checked in one vectorised pass
+        if all(type(v) in _INTEGER_TYPES for v in values):  # the common case, checked in one vectorised pass
             out = np.array(values, dtype=np.int64)
             if np.all((out >= 0) & (out < self._n_actions[: len(out)])):
                 return out
@@ -248,20 +250,11 @@ class SiouxParallelEnv(ParallelEnv):
         if cfg.controls_routes:
             self._routes.apply(sim, act[n_sig:])
         lanes = self._watch.lanes
-        halting_rows: list[list[int]] = []
-        arrived: list[str] = []
-        departed = vehicle_seconds = teleports = 0
-        for second in schedule:
-            for junction, state in second:
-                sim.set_signal_state(junction, state)
-            st = sim.step()
-            halting_rows.append(sim.lane_halting_counts(lanes))
-            arrived.extend(st.arrived_ids)
-            departed, vehicle_seconds, teleports = departed + st.departed, vehicle_seconds + st.running, teleports + st.teleports
-        per_second = np.array(halting_rows, dtype=float).reshape(len(schedule), len(lanes))
-        wait, halting = per_second.sum(axis=0), per_second[-1]
-        self._metrics.add(departed=departed, arrived=len(arrived), vehicle_seconds=vehicle_seconds, teleports=teleports,
-                          halting_total=float(wait.sum()), lane_seconds=len(lanes) * len(schedule), running=st.running, sim_time=sim.time)
+        run = sim.advance(schedule, lanes)
+        wait, halting = run.halting.sum(axis=0), run.halting[-1]
+        arrived = run.arrived_ids
+        self._metrics.add(departed=run.departed, arrived=len(arrived), vehicle_seconds=run.vehicle_seconds, teleports=run.teleports,
+                          halting_total=float(wait.sum()), lane_seconds=len(lanes) * len(schedule), running=run.running, sim_time=sim.time)
         first_wait = sim.lead_waiting_times(lanes, halting)
         local = np.concatenate([-self._watch.per_signal(wait + cfg.alpha1 * first_wait)[: len(self._signal_ids)],
                                 cfg.alpha2 * self._routes.arrivals(arrived)])
@@ -269,8 +262,8 @@ class SiouxParallelEnv(ParallelEnv):
         fingerprint = np.zeros(self._fp_size)
         fingerprint[self._fp_base + act[self._fp_agent]] = 1.0  # one-hot of the actions just taken
         for agent, p in (self._fingerprints or {}).items():
-            if agent in self.cooperation.fingerprint_slices:
-                fingerprint[self.cooperation.fingerprint_slices[agent]] = p
+            if agent in self._fp_slices:
+                fingerprint[self._fp_slices[agent]] = p
         self._fingerprints = None
         obs = self._observe(wait, fingerprint)
         self._last_obs = obs

@@ -1,0 +1,32 @@
+"""The benchmark scripts run and report consistent figures (on the small worked-example scenario)."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def run_script(name, *args):
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / name), "--scenario", "paper_example", *args],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    return out.stdout
+
+
+def test_env_step_benchmark_reports_the_ratio(tmp_path):
+    stdout = run_script("env_step.py", "--repeats", "2", "--json", str(tmp_path / "r.json"))
+    r = json.loads((tmp_path / "r.json").read_text())
+    assert r["steps"] == 720 and r["arrived"] > 0
+    assert r["ratio"] == r["env_s"] / r["raw_s"] and len(r["pair_ratios"]) == 2
+    assert r["env_s"] > 0 and r["raw_s"] > 0 and r["bare_sumo_s"] > 0
+    assert "target <= 1.15" in stdout
+
+
+def test_train_throughput_benchmark_splits_the_wall_time(tmp_path):
+    run_script("train_throughput.py", "--batches", "1", "--n-envs", "1", "--json", str(tmp_path / "t.json"))
+    (r,) = json.loads((tmp_path / "t.json").read_text())
+    assert r["control_steps"] == 144 and r["arrived"] == r["raw_arrived"]  # the replay drove the same traffic
+    parts = r["env_s"] + r["act_s"] + r["update_s"] + r["other_s"]
+    assert abs(parts - r["wall_s"]) < 1e-6 and r["act_s"] > 0 and r["update_s"] > 0
