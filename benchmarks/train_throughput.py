@@ -28,7 +28,7 @@ import numpy as np
 import torch
 
 import sioux_marl
-from sioux_marl.agents import maa2c
+from sioux_marl.agents import PRECISIONS, maa2c
 from sioux_marl.agents.networks import Inputs
 from sioux_marl.agents.vector import VectorEnv
 
@@ -52,10 +52,11 @@ class Clock:
         return timed
 
 
-def measure(scenario: str, n_envs: int, batches: int, seed: int) -> dict:
+def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32") -> dict:
     horizon = batches * 144 * 5
-    args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False)
-    torch.set_num_threads(1)
+    args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False, torch_threads=threads,
+                      precision=precision)
+    torch.set_num_threads(args.threads)
     vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs)
     clock = Clock()
     try:
@@ -87,7 +88,7 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int) -> dict:
     raw = sum(dt for dt, _ in replays)
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
-    return {"n_envs": n_envs, "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
+    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
             "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
             "wall_over_sumo": wall / raw, "projected_500k_min": 500_000 / (steps / wall) / 60,
@@ -100,14 +101,16 @@ def main() -> None:
     p.add_argument("--batches", type=int, default=5, help="144-step batches per env (5 = one 3600 s episode)")
     p.add_argument("--n-envs", type=int, nargs="+", default=[1, 2])
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--torch-threads", type=int, nargs="+", default=[0], help="nets' intra-op threads (0: every core); each is measured")
+    p.add_argument("--precision", nargs="+", default=["float32"], choices=PRECISIONS, help="training arithmetic; each is measured")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     results = []
-    for n in a.n_envs:
-        r = measure(a.scenario, n, a.batches, a.seed)
+    for n, threads, precision in [(n, t, x) for n in a.n_envs for t in a.torch_threads for x in a.precision]:
+        r = measure(a.scenario, n, a.batches, a.seed, threads, precision)
         results.append(r)
         w = r["wall_s"]
-        print(f"{a.scenario} joint, n_envs={n}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
+        print(f"{a.scenario} joint, n_envs={n}, torch threads={r['torch_threads']}, {precision}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
         print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
               f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")
         print(f"  raw SUMO replaying the same actions: {r['raw_sumo_s']:.1f} s (arrived {r['arrived']}, raw {r['raw_arrived']})")

@@ -71,7 +71,8 @@ def clip_grad_norm_per_net_(params: Iterable[tuple[Tensor, Tensor]], n_nets: int
     params = [(p, ids) for p, ids in params if p.grad is not None]
     sq = torch.zeros(n_nets, dtype=torch.float64)
     for p, ids in params:
-        sq.index_add_(0, ids, p.grad.detach().double().pow(2).flatten(1).sum(1))
+        # float32 norms (one fast reduction each), summed over parameters in float64
+        sq.index_add_(0, ids, torch.linalg.vector_norm(p.grad.detach().flatten(1), dim=1).double().square())
     norms = sq.sqrt()
     coef = (max_norm / (norms + 1e-6)).clamp(max=1.0)
     for p, ids in params:

@@ -15,6 +15,7 @@ import dataclasses
 from functools import partial
 from pathlib import Path
 
+from sioux_marl.agents import PRECISIONS
 from sioux_marl.envs.config import MODES
 
 
@@ -44,6 +45,8 @@ _TRAIN_OPTIONS = {
     "checkpoint_every": dict(type=_integer(1), help="episodes between checkpoints [10]"),
     "horizon_s": dict(type=_integer(5), help="episode length in s, a multiple of 5 [the scenario's, 3600]"),
     "eval_episodes": dict(type=_integer(0), help="after training, evaluate on this many held-out seeds [0]"),
+    "precision": dict(choices=PRECISIONS, help="training forward/backward arithmetic; bfloat16: mixed precision GEMMs [float32]"),
+    "torch_threads": dict(type=_integer(0), help="the nets' intra-op threads, 0: every core [0]"),
 }
 
 

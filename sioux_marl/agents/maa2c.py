@@ -16,6 +16,11 @@ the 58 nets run as a handful of batched ops). The loop, per env of a :class:`Vec
    the final observation, not zero (the traffic goes on; only the simulation stops);
 3. at the episode end log, maybe checkpoint, reset the envs and the LSTM states.
 
+Speed: the env workers wait while the nets compute (A2C is synchronous), so updates use every core
+(``torch_threads``) and acting the cores the workers leave free; Adam is the fused kernel;
+``precision="bfloat16"`` runs the training pass's FC layers and LSTM input projections in bfloat16
+(mixed precision, float32 weights and recurrence), which CPUs with AMX do several times faster.
+
 Training runs whole episodes: it stops at the end of the episode in which ``total_steps`` control
 steps (summed over envs) are reached — 695 episodes for the paper's 500 000 steps.
 Training seeds: episode k (counted over all envs) runs with env seed ``1000 * (k mod 10**4) + seed``
@@ -32,6 +37,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import os
 import time
 from dataclasses import dataclass, field
 from functools import partial
@@ -43,7 +49,7 @@ import torch
 from tqdm import tqdm
 
 import sioux_marl
-from sioux_marl.agents import a2c
+from sioux_marl.agents import PRECISIONS, a2c
 from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, summarise, write_report
 from sioux_marl.agents.networks import ActorCritic, Inputs
 from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint
@@ -114,6 +120,14 @@ class Args:
     """That evaluation takes argmax actions (False: samples)."""
     start_method: str = "spawn"
     """multiprocessing start method of the env workers."""
+    precision: str = "float32"
+    """Arithmetic of the training forward/backward: ``float32``, or ``bfloat16`` for the FC layers and
+    the LSTM input projection (mixed precision: float32 weights, recurrence, losses and Adam; CPUs
+    with AMX run these GEMMs several times faster). Acting always runs in float32."""
+    torch_threads: int = 0
+    """Intra-op threads of the nets; 0: every core this process may use. A2C is synchronous (the env
+    workers wait while the nets act or learn), so the nets can have the cores to themselves. A resume
+    is bit-exact with the same thread count."""
 
     def __post_init__(self) -> None:
         for name in ("signal_hidden", "route_hidden", "adam_betas"):
@@ -133,10 +147,11 @@ class Args:
             return isinstance(v, tuple) and len(v) == n and all(ok(x) for x in v)
 
         checks = [("mode", self.mode in MODES, f"one of {MODES}"),
+                  ("precision", self.precision in PRECISIONS, f"one of {PRECISIONS}"),
                   ("scenario", isinstance(self.scenario, str) and bool(self.scenario), "a scenario name or folder"),
                   *((n, integer(getattr(self, n), lo), f"an integer >= {lo}") for n, lo in (
                       ("total_steps", 1), ("n_envs", 1), ("n_steps", 1), ("lstm_size", 1), ("checkpoint_every", 1),
-                      ("eval_episodes", 0))),
+                      ("eval_episodes", 0), ("torch_threads", 0))),
                   ("seed", integer(self.seed, 0) and self.seed < RUN_SEEDS, f"an integer in [0, {RUN_SEEDS - 1}]"),
                   ("gamma", real(self.gamma, 0.0, 1.0), "a number in [0, 1]"),
                   *((n, real(getattr(self, n), 0.0, open_lo=True), "a finite number > 0") for n in (
@@ -152,6 +167,13 @@ class Args:
         for name, ok, allowed in checks:
             if not ok:
                 raise ConfigError(name, getattr(self, name), allowed)
+
+    @property
+    def threads(self) -> int:
+        """``torch_threads`` resolved on this machine."""
+        if self.torch_threads:
+            return self.torch_threads
+        return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
     def env_config(self) -> dict[str, Any]:
         """Keyword arguments of :func:`sioux_marl.parallel_env` besides scenario and mode."""
@@ -193,9 +215,12 @@ def build_model(args: Args, agents: list[str], layout, action_spaces) -> ActorCr
 
 
 def build_optimizer(args: Args, model: ActorCritic) -> torch.optim.Adam:
-    """One Adam over the stacked weights: being elementwise, it is exactly one Adam per agent net."""
+    """One Adam over the stacked weights: being elementwise, it is exactly one Adam per agent net.
+    The fused kernel makes no temporaries: over 14 M parameters the default loop's fresh buffers
+    cost more than the arithmetic."""
     return torch.optim.Adam([{"params": model.policy.parameters(), "lr": args.lr_policy},
-                             {"params": model.value.parameters(), "lr": args.lr_value}], betas=args.adam_betas, eps=args.adam_eps)
+                             {"params": model.value.parameters(), "lr": args.lr_value}], betas=args.adam_betas, eps=args.adam_eps,
+                            fused=True)
 
 
 def entropy_coefs(args: Args, agents: list[str]) -> torch.Tensor:
@@ -204,7 +229,7 @@ def entropy_coefs(args: Args, agents: list[str]) -> torch.Tensor:
 
 def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, batch: dict, beta: torch.Tensor):
     """One Adam step on Eqs. 13-16 for every agent's nets; returns the new value-LSTM state and stats."""
-    logits, values, _, value_state = model(batch["x"], batch["policy_state"], batch["value_state"])
+    logits, values, _, value_state = model(batch["x"], batch["policy_state"], batch["value_state"], args.precision == "bfloat16")
     with torch.no_grad():
         boot, _ = model.evaluate(batch["x_next"], value_state)
         boot = boot[:, 0] * (0.0 if batch["terminal"] else 1.0)  # truncation: bootstrap with V(final obs)
@@ -228,6 +253,9 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
                 beta: torch.Tensor, seeds: list[int]) -> tuple[np.ndarray, list[dict]]:
     """Train through one episode of every env; returns per-env, per-agent summed local rewards and stats."""
     agents, n_envs = vec.possible_agents, vec.n_envs
+    # Updates have every core (the env workers wait); acting only those the workers leave free, as
+    # idle OpenMP threads spin and would take CPU from the workers while they step.
+    act_threads = args.threads if n_envs == 1 else max(1, args.threads - n_envs)
     obs, _ = vec.reset(seeds)
     policy_state = value_state = model.zero_state(n_envs)  # LSTM memory starts empty each episode
     local = np.zeros((n_envs, len(agents)))
@@ -235,6 +263,7 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
     while not done:
         batch = {"policy_state": policy_state, "value_state": value_state, "terminal": False}
         xs, actions, rewards = [], [], []
+        torch.set_num_threads(act_threads)
         with torch.no_grad():
             while len(xs) < args.n_steps and not done:
                 x = inputs.pack(obs)
@@ -251,6 +280,7 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
         batch["x_next"] = inputs.pack(obs)
         batch["actions"] = torch.as_tensor(np.stack(actions))
         batch["rewards"] = torch.as_tensor(np.stack(rewards), dtype=torch.float32).transpose(1, 2)
+        torch.set_num_threads(args.threads)
         value_state, s = update(model, optimizer, args, batch, beta)
         stats.append(s)
     return local, stats
@@ -271,7 +301,7 @@ def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimize
 
 def train(args: Args) -> Path:
     """Train MAA2C as ``args`` says (or continue ``args.resume``); returns the run directory."""
-    torch.set_num_threads(1)  # the env workers need the cores; the nets are batched anyway
+    torch.set_num_threads(args.threads)
     out = Path(args.resume or args.out)
     checkpoint = read_checkpoint(out) if args.resume else None  # a bad run dir fails before any worker starts
     make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())

@@ -110,6 +110,7 @@ class StackedLSTM(torch.autograd.Function):
     """
 
     @staticmethod
+    @torch.amp.custom_fwd(device_type="cpu", cast_inputs=torch.float32)  # the recurrence stays float32 under autocast
     def forward(ctx, gx: Tensor, w_hh: Tensor, h0: Tensor, c0: Tensor):  # type: ignore[override]
         gx = gx.transpose(0, 1).contiguous()  # time-first, so each step's slices are contiguous
         steps, n, n_envs, four = gx.shape
@@ -131,6 +132,7 @@ class StackedLSTM(torch.autograd.Function):
         return hs[1:].transpose(0, 1).contiguous(), hs[-1].clone(), cs[-1].clone()
 
     @staticmethod
+    @torch.amp.custom_bwd(device_type="cpu")
     def backward(ctx, d_out: Tensor, d_h: Tensor, d_c: Tensor):  # type: ignore[override]
         gates, hs, cs, w_hh = ctx.saved_tensors
         steps, n, n_envs, four = gates.shape
@@ -194,31 +196,39 @@ def _stack(parts: Sequence[Tensor]) -> Tensor:
 
 
 def run_towers(towers: Sequence[Tower], layouts: Sequence[KindLayout], xs: Mapping[str, Tensor],
-               state: State) -> tuple[Tensor, State]:
+               state: State, bfloat16: bool = False) -> tuple[Tensor, State]:
     """LSTM outputs of several towers at once, stacked ``[tower 0 agents, tower 1 agents, ...]``.
 
     ``xs[kind]``: padded inputs (n_kind, T, E, width); ``state``: (h, c) stacked like the output.
-    Returns hidden states (n_towers * n_agents, T, E, L) and the final state.
+    Returns hidden states (n_towers * n_agents, T, E, L) and the final state. ``bfloat16`` runs the
+    FC layers and the LSTM input projection (the big GEMMs over all T) in bfloat16 with float32
+    weights (autocast); the recurrence, heads and losses stay float32.
     """
     k = len(towers)
     gate_parts: dict[str, Tensor] = {}
-    for lay in layouts:
-        x = xs[lay.kind]
-        n, steps, n_envs, _ = x.shape
-        x = _stack([x.reshape(n, steps * n_envs, -1)] * k)
-        feats, start = [], 0
-        for j, pad in enumerate(lay.pads):
-            w = _stack([t.fc[lay.kind][j].weight for t in towers])
-            b = _stack([t.fc[lay.kind][j].bias for t in towers])
-            feats.append(torch.relu(affine(x[..., start : start + pad], w, b)))  # pad 0: ReLU(bias), a zero input
-            start += pad
-        ih = [t.ih[lay.kind] for t in towers]
-        gates = affine(torch.cat(feats, dim=-1), _stack([m.weight for m in ih]), _stack([m.bias for m in ih]))
-        gate_parts[lay.kind] = gates.reshape(k * n, steps, n_envs, -1)
+    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bfloat16):
+        for lay in layouts:
+            gate_parts[lay.kind] = _input_gates(towers, lay, xs[lay.kind])
     # Reorder from per-kind stacks to tower-major agent order (kinds are contiguous in agent order).
     gx = _stack([gate_parts[lay.kind][i * len(lay.agents) : (i + 1) * len(lay.agents)] for i in range(k) for lay in layouts])
-    out, h, c = StackedLSTM.apply(gx, _stack([t.hh.weight for t in towers]), *state)
+    out, h, c = StackedLSTM.apply(gx.float(), _stack([t.hh.weight for t in towers]), *state)
     return out, (h, c)
+
+
+def _input_gates(towers: Sequence[Tower], lay: KindLayout, x: Tensor) -> Tensor:
+    """FC1-FC4 then the LSTM input projection of one agent kind, for every tower: (k * n, T, E, 4L)."""
+    k = len(towers)
+    n, steps, n_envs, _ = x.shape
+    x = _stack([x.reshape(n, steps * n_envs, -1)] * k)
+    feats, start = [], 0
+    for j, pad in enumerate(lay.pads):
+        w = _stack([t.fc[lay.kind][j].weight for t in towers])
+        b = _stack([t.fc[lay.kind][j].bias for t in towers])
+        feats.append(torch.relu(affine(x[..., start : start + pad], w, b)))  # pad 0: ReLU(bias), a zero input
+        start += pad
+    ih = [t.ih[lay.kind] for t in towers]
+    gates = affine(torch.cat(feats, dim=-1), _stack([m.weight for m in ih]), _stack([m.bias for m in ih]))
+    return gates.reshape(k * n, steps, n_envs, -1)
 
 
 class ActorCritic(nn.Module):
@@ -260,10 +270,12 @@ class ActorCritic(nn.Module):
         h, state = run_towers([self.value], self.layouts, xs, state)
         return self._values(h), state
 
-    def forward(self, xs: Mapping[str, Tensor], policy_state: State, value_state: State) -> tuple[Tensor, Tensor, State, State]:
-        """Both towers in one stack: logits, values and each tower's final state."""
+    def forward(self, xs: Mapping[str, Tensor], policy_state: State, value_state: State,
+                bfloat16: bool = False) -> tuple[Tensor, Tensor, State, State]:
+        """Both towers in one stack: logits, values and each tower's final state (``bfloat16``: see
+        :func:`run_towers`)."""
         state = tuple(torch.cat(pair) for pair in zip(policy_state, value_state))
-        h, (hn, cn) = run_towers([self.policy, self.value], self.layouts, xs, state)
+        h, (hn, cn) = run_towers([self.policy, self.value], self.layouts, xs, state, bfloat16)
         n = self.n_agents
         return self._logits(h[:n]), self._values(h[n:]), (hn[:n], cn[:n]), (hn[n:], cn[n:])
 

@@ -118,6 +118,8 @@ def test_tensorboard_asked_for_but_missing_is_a_clear_error(tmp_path, monkeypatc
     (["train", "--n-envs", "zero"], "'zero' is not an integer"),
     (["evaluate", "{tmp}/missing"], "a training run directory holding checkpoint.pt"),
     (["train", "--resume", "{tmp}/missing"], "a training run directory holding args.json"),
+    (["train", "--precision", "float16"], "invalid choice: 'float16'"),
+    (["train", "--torch-threads", "-1"], "-1 is invalid; allowed: an integer >= 0"),
 ])
 def test_cli_bad_input_is_a_clear_error_with_status_2(argv, message, tmp_path, capsys):
     argv = [a.format(tmp=tmp_path) for a in argv]
@@ -141,3 +143,13 @@ def test_cli_train_resume_and_evaluate_write_reports(tmp_path, capsys):
     assert report["summary"]["arrived"]["n"] == 2 and len(report["episodes"]) == 2
     assert report["episodes"][0]["seed"] == eval_seeds(1)[0]
     assert "| maa2c joint |" in (tmp_path / "ev.md").read_text()
+
+
+def test_bfloat16_training_runs_and_args_reject_unknown_precisions(tmp_path):
+    out = train(replace(SHORT, total_steps=20, precision="bfloat16", torch_threads=1, out=str(tmp_path / "bf16")))
+    assert Args.load(out).precision == "bfloat16" and (out / "checkpoint.pt").is_file()
+    with pytest.raises(ConfigError, match="precision"):
+        Args(precision="float16")
+    with pytest.raises(ConfigError, match="torch_threads"):
+        Args(torch_threads=-1)
+    assert Args(torch_threads=3).threads == 3 and Args().threads >= 1

@@ -241,3 +241,20 @@ def test_policy_only_and_value_only_runs_match_the_joint_forward(n_envs):
         v, vs2 = model.evaluate(xs, model.zero_state(n_envs))
     assert torch.allclose(lg, logits, atol=1e-6) and torch.allclose(v, values, atol=1e-6)
     assert all(torch.allclose(a, b, atol=1e-6) for a, b in zip((*ps, *vs), (*ps2, *vs2)))
+
+
+def test_bfloat16_input_projections_stay_close_to_float32_and_train_the_float32_weights():
+    model, inputs = make_model()
+    obs = random_obs(np.random.default_rng(4), steps=6, n_envs=2)
+    packed = [inputs.pack(step) for step in obs]
+    xs = {k: torch.cat([p[k] for p in packed], dim=1) for k in packed[0]}
+    zero = model.zero_state(2)
+    logits32, values32, _, _ = model(xs, zero, zero)
+    logits16, values16, (h, c), _ = model(xs, zero, zero, bfloat16=True)
+    assert logits16.dtype == values16.dtype == h.dtype == torch.float32  # recurrence and heads in float32
+    finite = torch.isfinite(logits32)
+    assert torch.allclose(logits16[finite], logits32[finite], atol=2e-2) and torch.allclose(values16, values32, atol=5e-2)
+    assert not torch.equal(values16, values32)  # the GEMMs really ran in bfloat16
+    (logits16[finite].sum() + values16.sum()).backward()
+    grads = [p.grad for p in model.parameters()]
+    assert all(g is not None and g.dtype == torch.float32 and torch.isfinite(g).all() for g in grads)
