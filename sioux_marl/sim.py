@@ -70,7 +70,6 @@ class _HotCalls:
         self.distance = pick("vehicle_getDistance", api.vehicle.getDistance)
         self.edge_vehicles = pick("edge_getLastStepVehicleIDs", api.edge.getLastStepVehicleIDs)
         self.edge_count = pick("edge_getLastStepVehicleNumber", api.edge.getLastStepVehicleNumber)
-        self.set_route = pick("vehicle_setRoute", api.vehicle.setRoute)
         self.set_route_id = pick("vehicle_setRouteID", api.vehicle.setRouteID)
         self.lane_count = pick("lane_getLastStepVehicleNumber", api.lane.getLastStepVehicleNumber)
         self.lane_vehicles = pick("lane_getLastStepVehicleIDs", api.lane.getLastStepVehicleIDs)
@@ -234,7 +233,8 @@ class Simulation:
         return out
 
     def set_route(self, vehicle: str, edges: Sequence[str]) -> None:
-        self._hot.set_route(vehicle, edges)
+        """Give a vehicle a route by its edges (the first must be the one it is on)."""
+        self.api.vehicle.setRoute(vehicle, list(edges))
 
     def add_route(self, route_id: str, edges: Sequence[str]) -> None:
         """Register a route (its first edge is where vehicles switched to it must be)."""

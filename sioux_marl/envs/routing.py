@@ -4,11 +4,11 @@ Vehicle ids are ``<od>.<k>`` (see :mod:`.demand`), so a vehicle's OD is read off
 control step every compliant vehicle of an RA's OD on its upstream edge gets the chosen route's
 remaining edges; non-compliant vehicles keep the pre-defined route. The tails are registered with
 SUMO once per episode and vehicles switched to them by id (half the cost of sending edge lists),
-and a vehicle already given that route by the same agent is not sent it again: a vehicle spends many
-control steps on a long upstream edge, and re-sending an unchanged route changes nothing in SUMO
-(a test compares whole episodes against sending every edge list every step). *arrival* counts the compliant
-vehicles of the OD on the upstream edge (the ones the RA decides for); *down* counts all vehicles on
-each downstream edge.
+and a vehicle already given that route by the same agent is not sent it again: a vehicle spends
+many control steps on a long upstream edge, and re-sending an unchanged route changes nothing in
+SUMO (a test compares whole episodes against sending every edge list every step). *arrival* counts
+the compliant vehicles of the OD on the upstream edge (the ones the RA decides for); *down* counts
+all vehicles on each downstream edge.
 """
 
 from __future__ import annotations
