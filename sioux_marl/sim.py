@@ -148,6 +148,8 @@ class Simulation:
             self.api, self.backend = traci.getConnection(label), "traci"
         self._hot = _HotCalls(self.api)
         self._alive: dict[str, None] = {}  # departed, not arrived; a dict keeps a deterministic order
+        self._arrived_total = 0
+        self._trips: TripStats | None = None  # SUMO's trip averages as of _arrived_total arrivals
 
     def close(self) -> None:
         """Idempotent: closing a closed simulation does nothing."""
@@ -186,6 +188,7 @@ class Simulation:
                 del alive[v]
             departed += len(new)
             arrived += gone
+            self._arrived_total += len(gone)
             vehicle_seconds += len(alive)
             teleports += teleported()
             rows.append(list(map(halting, lanes)))
@@ -248,11 +251,16 @@ class Simulation:
         return tuple(self.api.vehicle.getRoute(vehicle))
 
     def trip_stats(self) -> TripStats:
-        p = self._hot.parameter
-        count = int(float(p("", "device.tripinfo.count")))
-        if count == 0:
-            return TripStats(0, 0.0, 0.0)
-        return TripStats(count, float(p("", "device.tripinfo.timeLoss")), float(p("", "device.tripinfo.routeLength")))
+        """Read from SUMO only when a vehicle arrived since the last read (they change only then;
+        SUMO's getParameter formats and parses strings, several microseconds a call)."""
+        if self._trips is None or self._trips.count != self._arrived_total:
+            p = self._hot.parameter
+            count = int(float(p("", "device.tripinfo.count")))
+            if count == 0:
+                self._trips = TripStats(0, 0.0, 0.0)
+            else:
+                self._trips = TripStats(count, float(p("", "device.tripinfo.timeLoss")), float(p("", "device.tripinfo.routeLength")))
+        return self._trips
 
     def running_distance(self) -> float:
         """Metres driven so far by the vehicles departed and not yet arrived (teleporting ones too,
