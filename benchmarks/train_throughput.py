@@ -1,13 +1,15 @@
 """MAA2C training throughput: where the wall time goes, against raw SUMO for the same simulated time.
 
-    python benchmarks/train_throughput.py [--scenario sioux_falls] [--batches 5] [--n-envs 1 2]
+    python benchmarks/train_throughput.py [--scenario sioux_falls] [--batches 5] [--n-envs 1 2] [--pipeline on off]
 
 For each ``n_envs`` it trains ``batches`` x 144-step batches of joint control (the default, 5, is
 one whole 3600 s episode, so the busy middle of the demand profile is in the average) with the real
 trainer (:func:`sioux_marl.agents.maa2c.run_episode`, fresh nets) and splits the wall time into:
-waiting for the envs (``VectorEnv.reset/step``: SUMO, the env's own work, inter-process transfer),
-the networks' forward when acting, the updates (forward + backward + Adam over each batch), and the
-rest (packing observations, sampling, dicts). Raw SUMO time: the trainer's actions are recorded and
+waiting for the envs (``VectorEnv.reset/step_async/step_wait``: SUMO, the env's own work,
+inter-process transfer), the networks' forward when acting, the updates (forward + backward + Adam
+over each batch), and the rest (packing observations, sampling, dicts). With ``--pipeline on`` (the
+trainer's default for ``n_envs >= 2``) half the envs step while the nets act for the other half, so
+acting overlaps SUMO and "waiting" is only the time the trainer is blocked. Raw SUMO time: the trainer's actions are recorded and
 replayed through ``benchmarks/env_step.py``'s raw libsumo loop with the same seeds (the same traffic:
 a fresh, near-random policy jams the network, which makes SUMO about 3x slower than under the
 fixed-time plan), every env's episode one after another.
@@ -52,10 +54,11 @@ class Clock:
         return timed
 
 
-def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32") -> dict:
+def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
+            pipeline: bool = True) -> dict:
     horizon = batches * 144 * 5
     args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False, torch_threads=threads,
-                      precision=precision)
+                      precision=precision, pipeline=pipeline)
     torch.set_num_threads(args.threads)
     vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs)
     clock = Clock()
@@ -65,12 +68,12 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
         optimizer, beta = maa2c.build_optimizer(args, model), maa2c.entropy_coefs(args, agents)
         plans: list[list[dict]] = [[] for _ in range(n_envs)]
 
-        def step(actions, fingerprints=None, _step=vec.step):
-            for plan, a in zip(plans, actions):
-                plan.append(a)
-            return _step(actions, fingerprints)
+        def step_async(actions, fingerprints=None, envs=None, _step=vec.step_async):
+            for i, a in zip(range(n_envs) if envs is None else envs, actions):
+                plans[i].append(a)
+            return _step(actions, fingerprints, envs)
 
-        vec.reset, vec.step = clock.wrap("env", vec.reset), clock.wrap("env", step)
+        vec.reset, vec.step_async, vec.step_wait = (clock.wrap("env", f) for f in (vec.reset, step_async, vec.step_wait))
         model.act = clock.wrap("act", model.act)
         update, maa2c.update = maa2c.update, clock.wrap("update", maa2c.update)
         seeds = [maa2c.train_seed(seed, i) for i in range(n_envs)]
@@ -88,7 +91,7 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     raw = sum(dt for dt, _ in replays)
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
-    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
+    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1, "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
             "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
             "wall_over_sumo": wall / raw, "projected_500k_min": 500_000 / (steps / wall) / 60,
@@ -103,14 +106,18 @@ def main() -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--torch-threads", type=int, nargs="+", default=[0], help="nets' intra-op threads (0: every core); each is measured")
     p.add_argument("--precision", nargs="+", default=["float32"], choices=PRECISIONS, help="training arithmetic; each is measured")
+    p.add_argument("--pipeline", nargs="+", default=["on"], choices=["on", "off"],
+                   help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     results = []
-    for n, threads, precision in [(n, t, x) for n in a.n_envs for t in a.torch_threads for x in a.precision]:
-        r = measure(a.scenario, n, a.batches, a.seed, threads, precision)
+    runs = [(n, t, x, pipe == "on") for n in a.n_envs for t in a.torch_threads for x in a.precision
+            for pipe in (a.pipeline if n > 1 else a.pipeline[:1])]  # one env: nothing to pipeline
+    for n, threads, precision, pipeline in runs:
+        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline)
         results.append(r)
         w = r["wall_s"]
-        print(f"{a.scenario} joint, n_envs={n}, torch threads={r['torch_threads']}, {precision}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
+        print(f"{a.scenario} joint, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
         print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
               f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")
         print(f"  raw SUMO replaying the same actions: {r['raw_sumo_s']:.1f} s (arrived {r['arrived']}, raw {r['raw_arrived']})")

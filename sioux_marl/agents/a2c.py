@@ -80,12 +80,18 @@ def clip_grad_norm_per_net_(params: Iterable[tuple[Tensor, Tensor]], n_nets: int
     return norms
 
 
-def select_actions(logits: Tensor, rng: np.random.Generator, greedy: bool) -> tuple[np.ndarray, np.ndarray]:
+def select_actions(logits: Tensor, rng: np.random.Generator | None, greedy: bool,
+                   noise: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Actions (...) and probabilities (..., n_actions) from masked logits (..., n_actions).
 
     Sampling is Gumbel-max, ``argmax(log pi + Gumbel noise)``, with numpy's generator (a checkpoint
     can save its state); padded actions (logit ``-inf``) are never chosen. Greedy: ``argmax pi``.
+    ``noise``: Gumbel noise of the logits' shape drawn beforehand (a trainer acting for groups of
+    envs draws it once for all, so the grouping does not change the draws); None: drawn from ``rng``.
     """
     logp = torch.log_softmax(logits, dim=-1).numpy()
-    scores = logp if greedy else logp + rng.gumbel(size=logp.shape)
+    if greedy:
+        scores = logp
+    else:
+        scores = logp + (rng.gumbel(size=logp.shape) if noise is None else noise)
     return scores.argmax(-1), np.exp(logp)

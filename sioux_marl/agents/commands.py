@@ -54,8 +54,7 @@ def _train(ns: argparse.Namespace) -> int:
     from sioux_marl.agents.maa2c import Args, train
 
     given = {k: getattr(ns, k) for k in _TRAIN_OPTIONS if getattr(ns, k) is not None}
-    if ns.tensorboard is not None:
-        given["tensorboard"] = ns.tensorboard
+    given.update({k: getattr(ns, k) for k in ("tensorboard", "pipeline") if getattr(ns, k) is not None})
     if ns.resume:
         # The run's own Args, changed only where asked; train() rejects changes to run-shaping fields.
         args = dataclasses.replace(Args.load(ns.resume), resume=ns.resume, progress=not ns.no_progress, **given)
@@ -94,6 +93,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     tb = tr.add_mutually_exclusive_group()
     tb.add_argument("--tensorboard", dest="tensorboard", action="store_true", default=None, help="log to OUT/tb (needs tensorboard)")
     tb.add_argument("--no-tensorboard", dest="tensorboard", action="store_false", help="do not log to TensorBoard")
+    tr.add_argument("--no-pipeline", dest="pipeline", action="store_false", default=None,
+                    help="with --n-envs >= 2, step all envs together instead of acting for one half while the other steps")
     tr.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     tr.set_defaults(func=_train)
 

@@ -16,7 +16,9 @@ the 58 nets run as a handful of batched ops). The loop, per env of a :class:`Vec
    the final observation, not zero (the traffic goes on; only the simulation stops);
 3. at the episode end log, maybe checkpoint, reset the envs and the LSTM states.
 
-Speed: the env workers wait while the nets compute (A2C is synchronous), so updates use every core
+Speed: with ``n_envs >= 2`` the envs run in two halves (``pipeline``): while one half steps, the
+nets act for the other, so neither the nets nor the slowest worker leave a core idle. The env
+workers wait while the nets learn (A2C is synchronous), so updates use every core
 (``torch_threads``) and acting the cores the workers leave free; Adam is the fused kernel;
 ``precision="bfloat16"`` runs the training pass's FC layers and LSTM input projections in bfloat16
 (mixed precision, float32 weights and recurrence), which CPUs with AMX do several times faster.
@@ -76,6 +78,11 @@ class Args:
     """Seeds the nets' initialisation, the action sampling and the training episodes' env seeds."""
     n_envs: int = 1
     """Envs stepped in parallel, one worker process each; 1 runs in-process (the paper's schedule)."""
+    pipeline: bool = True
+    """With ``n_envs >= 2``, the nets act for one half of the envs while the other half steps, so the
+    cores are not left idle while the nets act or the slowest worker finishes; False: all envs step,
+    then the nets act for all. Same random draws, so the same run up to the floating-point rounding
+    of forwards batched over fewer envs."""
     n_steps: int = 144
     """Control steps per batch ``n``; a batch also ends at an episode end."""
     gamma: float = 0.99
@@ -163,7 +170,8 @@ class Args:
                   ("horizon_s", self.horizon_s is None or integer(self.horizon_s, 1), "None or an integer >= 1 (s)"),
                   ("env", isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
                    "a dict of env settings other than mode and horizon_s (Args fields)"),
-                  ("tensorboard", self.tensorboard in (None, True, False), "None, True or False")]
+                  ("tensorboard", self.tensorboard in (None, True, False), "None, True or False"),
+                  ("pipeline", isinstance(self.pipeline, bool), "True or False")]
         for name, ok, allowed in checks:
             if not ok:
                 raise ConfigError(name, getattr(self, name), allowed)
@@ -249,37 +257,75 @@ def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, bat
     return tuple(s.detach() for s in value_state), stats
 
 
+def env_groups(n_envs: int, pipeline: bool) -> list[slice]:
+    """The envs the nets act for together: all, or (pipelining) two halves, one stepping while the
+    nets act for the other."""
+    if not pipeline or n_envs == 1:
+        return [slice(0, n_envs)]
+    half = (n_envs + 1) // 2
+    return [slice(0, half), slice(half, n_envs)]
+
+
 def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, inputs: Inputs, rng: np.random.Generator,
                 beta: torch.Tensor, seeds: list[int]) -> tuple[np.ndarray, list[dict]]:
-    """Train through one episode of every env; returns per-env, per-agent summed local rewards and stats."""
-    agents, n_envs = vec.possible_agents, vec.n_envs
+    """Train through one episode of every env; returns per-env, per-agent summed local rewards and stats.
+
+    Each control step, for each env group in turn: collect the group's previous step, act, start its
+    next step (``VectorEnv.step_async``). With two groups one steps while the nets act for the other.
+    """
+    agents, n_envs, n_max = vec.possible_agents, vec.n_envs, model.action_mask.shape[1]
+    groups = env_groups(n_envs, args.pipeline)
     # Updates have every core (the env workers wait); acting only those the workers leave free, as
     # idle OpenMP threads spin and would take CPU from the workers while they step.
     act_threads = args.threads if n_envs == 1 else max(1, args.threads - n_envs)
     obs, _ = vec.reset(seeds)
-    policy_state = value_state = model.zero_state(n_envs)  # LSTM memory starts empty each episode
+    zero = model.zero_state(n_envs)  # LSTM memory starts empty each episode
+    policy_state, value_state = [tuple(s[:, g] for s in zero) for g in groups], zero
     local = np.zeros((n_envs, len(agents)))
-    stats, done = [], False
-    while not done:
-        batch = {"policy_state": policy_state, "value_state": value_state, "terminal": False}
-        xs, actions, rewards = [], [], []
+    ended, terminated = np.zeros(n_envs, dtype=bool), np.zeros(n_envs, dtype=bool)
+    stats = []
+    while not ended.any():
+        batch = {"policy_state": tuple(torch.cat(part, dim=1) for part in zip(*policy_state)), "value_state": value_state}
+        xs: list[list[dict[str, torch.Tensor]]] = []  # per step, per group
+        actions = np.zeros((args.n_steps, len(agents), n_envs), dtype=np.int64)
+        rewards = np.zeros((args.n_steps, n_envs, len(agents)))
+
+        def collect(g: slice, t: int) -> None:  # the results of step t of the envs of g
+            obs[g], rew, terms, truncs, infos = vec.step_wait(range(g.start, g.stop))
+            rewards[t, g] = [[r[a] for a in agents] for r in rew]
+            local[g] += [[info[a]["local_reward"] for a in agents] for info in infos]
+            ended[g] = [all(te.values()) or all(tr.values()) for te, tr in zip(terms, truncs)]
+            terminated[g] = [all(te.values()) for te in terms]
+
         torch.set_num_threads(act_threads)
         with torch.no_grad():
-            while len(xs) < args.n_steps and not done:
-                x = inputs.pack(obs)
-                logits, policy_state = model.act(x, policy_state)
-                act, probs = a2c.select_actions(logits[:, 0], rng, greedy=False)
-                obs, rew, terms, truncs, infos = vec.step(inputs.actions(act), inputs.fingerprints(probs))
-                xs.append(x)
-                actions.append(act)
-                rewards.append([[r[a] for a in agents] for r in rew])
-                local += [[info[a]["local_reward"] for a in agents] for info in infos]
-                done = all(all(t.values()) or all(u.values()) for t, u in zip(terms, truncs))
-                batch["terminal"] = all(all(t.values()) for t in terms)
-        batch["x"] = {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]}
+            while True:
+                t, parts, noise = len(xs), [], None
+                for k, g in enumerate(groups):
+                    if t:
+                        collect(g, t - 1)
+                    if t == args.n_steps or ended[g].any():  # a batch also ends at the episode's end
+                        continue
+                    if noise is None:  # one draw for all envs: the same as without groups
+                        noise = rng.gumbel(size=(len(agents), n_envs, n_max))
+                    x = inputs.pack(obs[g])
+                    logits, policy_state[k] = model.act(x, policy_state[k])
+                    act, probs = a2c.select_actions(logits[:, 0], None, greedy=False, noise=noise[:, g])
+                    vec.step_async(inputs.actions(act), inputs.fingerprints(probs), envs=range(g.start, g.stop))
+                    actions[t, :, g] = act
+                    parts.append(x)
+                if ended.any() and not ended.all():
+                    raise RuntimeError(f"envs {np.flatnonzero(ended).tolist()} ended before the others: the envs of a "
+                                       "VectorEnv must run episodes of one length")
+                if not parts:
+                    break
+                xs.append(parts)
+        steps = len(xs)
+        batch["terminal"] = bool(terminated.all())  # truncation: bootstrap with V(final obs)
+        batch["x"] = {kind: torch.cat([torch.cat([x[kind] for x in step], dim=2) for step in xs], dim=1) for kind in xs[0][0]}
         batch["x_next"] = inputs.pack(obs)
-        batch["actions"] = torch.as_tensor(np.stack(actions))
-        batch["rewards"] = torch.as_tensor(np.stack(rewards), dtype=torch.float32).transpose(1, 2)
+        batch["actions"] = torch.as_tensor(actions[:steps])
+        batch["rewards"] = torch.as_tensor(rewards[:steps], dtype=torch.float32).transpose(1, 2)
         torch.set_num_threads(args.threads)
         value_state, s = update(model, optimizer, args, batch, beta)
         stats.append(s)

@@ -112,16 +112,18 @@ class StackedLSTM(torch.autograd.Function):
     @staticmethod
     @torch.amp.custom_fwd(device_type="cpu", cast_inputs=torch.float32)  # the recurrence stays float32 under autocast
     def forward(ctx, gx: Tensor, w_hh: Tensor, h0: Tensor, c0: Tensor):  # type: ignore[override]
-        gx = gx.transpose(0, 1).contiguous()  # time-first, so each step's slices are contiguous
-        steps, n, n_envs, four = gx.shape
+        n, steps, n_envs, four = gx.shape
         size = four // 4
-        gates = torch.empty_like(gx)
-        hs = gx.new_empty(steps + 1, n, n_envs, size)
-        cs = gx.new_empty(steps + 1, n, n_envs, size)
+        ctx.gx_dtype = gx.dtype
+        # Time-first float32 buffers, so each step's slices are contiguous; gx (maybe bfloat16) is
+        # read one step at a time, never transposed or cast as a whole.
+        gates = h0.new_empty(steps, n, n_envs, four)
+        hs = h0.new_empty(steps + 1, n, n_envs, size)
+        cs = h0.new_empty(steps + 1, n, n_envs, size)
         hs[0], cs[0] = h0, c0
         for t in range(steps):
             g = gates[t]
-            torch.baddbmm(gx[t], hs[t], w_hh, out=g)
+            g.copy_(gx[:, t]).baddbmm_(hs[t], w_hh)
             g[..., : 2 * size].sigmoid_()
             g[..., 2 * size : 3 * size].tanh_()
             g[..., 3 * size :].sigmoid_()
@@ -136,25 +138,25 @@ class StackedLSTM(torch.autograd.Function):
     def backward(ctx, d_out: Tensor, d_h: Tensor, d_c: Tensor):  # type: ignore[override]
         gates, hs, cs, w_hh = ctx.saved_tensors
         steps, n, n_envs, four = gates.shape
-        d_out = d_out.transpose(0, 1)
-        d_gates = torch.empty_like(gates)
-        w_t = w_hh.transpose(1, 2)
+        d_gates = gates.new_empty(n, steps, n_envs, four)  # laid out as gx: no transposed copy upstream
+        w_t = w_hh.transpose(1, 2).contiguous()  # once: bmm would copy the transposed view at every step
         for t in reversed(range(steps)):
-            d_h = d_h + d_out[t]
+            d_h = d_h + d_out[:, t]
             i, f, g, o = gates[t].chunk(4, dim=-1)
             tanh_c = torch.tanh(cs[t + 1])
             d_c = d_c + d_h * o * (1 - tanh_c * tanh_c)
-            di, df, dg, do = d_gates[t].chunk(4, dim=-1)
+            dg_t = d_gates[:, t]
+            di, df, dg, do = dg_t.chunk(4, dim=-1)
             torch.mul(d_c * g, i * (1 - i), out=di)
             torch.mul(d_c * cs[t], f * (1 - f), out=df)
             torch.mul(d_c * i, 1 - g * g, out=dg)
             torch.mul(d_h * tanh_c, o * (1 - o), out=do)
             d_c = d_c * f
-            d_h = torch.bmm(d_gates[t], w_t)
+            d_h = torch.bmm(dg_t, w_t)
         # One GEMM over all steps, sum_t h_{t-1}^T dgates_t, instead of one per step.
         h_prev = hs[:steps].transpose(0, 1).reshape(n, steps * n_envs, -1)
-        d_w = torch.bmm(h_prev.transpose(1, 2), d_gates.transpose(0, 1).reshape(n, steps * n_envs, four))
-        return d_gates.transpose(0, 1), d_w, d_h, d_c
+        d_w = torch.bmm(h_prev.transpose(1, 2), d_gates.reshape(n, steps * n_envs, four))
+        return d_gates.to(ctx.gx_dtype), d_w, d_h, d_c
 
 
 class Tower(nn.Module):
@@ -211,7 +213,7 @@ def run_towers(towers: Sequence[Tower], layouts: Sequence[KindLayout], xs: Mappi
             gate_parts[lay.kind] = _input_gates(towers, lay, xs[lay.kind])
     # Reorder from per-kind stacks to tower-major agent order (kinds are contiguous in agent order).
     gx = _stack([gate_parts[lay.kind][i * len(lay.agents) : (i + 1) * len(lay.agents)] for i in range(k) for lay in layouts])
-    out, h, c = StackedLSTM.apply(gx.float(), _stack([t.hh.weight for t in towers]), *state)
+    out, h, c = StackedLSTM.apply(gx, _stack([t.hh.weight for t in towers]), *state)
     return out, (h, c)
 
 

@@ -8,8 +8,10 @@ Usage::
         obs, infos = venv.reset(seeds=[0, 1])              # lists: one dict per env
         obs, rewards, terms, truncs, infos = venv.step([{a: 0 for a in venv.possible_agents}] * 2)
 
-All workers run each call concurrently. ``n_envs=1`` runs the env in this process (no worker), so it
-reproduces the plain env exactly. Workers start with ``"spawn"`` by default (libsumo state never
+All workers run each call concurrently. ``step_async(actions, envs=[...])`` starts some envs' step
+and returns at once, ``step_wait(envs=[...])`` collects it: a trainer can act for one half of the
+envs while the other half steps (:mod:`~sioux_marl.agents.maa2c` does). ``n_envs=1`` runs the env in
+this process (no worker, its step runs in ``step_wait``), so it reproduces the plain env exactly. Workers start with ``"spawn"`` by default (libsumo state never
 leaks through ``fork``): a script needs the usual ``if __name__ == "__main__":`` guard.
 
 A package error (:mod:`sioux_marl.errors`) in a worker is re-raised here with its type, message and
@@ -108,6 +110,7 @@ class VectorEnv:
 
     def __init__(self, make_env: Callable[[], SiouxParallelEnv], n_envs: int, start_method: str = "spawn"):
         self._closed, self._procs, self._conns = True, [], []
+        self._pending: set[int] = set()  # envs whose step was started and not yet collected
         if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
             raise ConfigError("n_envs", n_envs, "an integer >= 1")
         if start_method not in mp.get_all_start_methods():
@@ -163,31 +166,58 @@ class VectorEnv:
         except (EOFError, OSError):
             raise self._died(index) from None
 
-    def _call(self, messages: Sequence[tuple[str, Any]]) -> list[Any]:
-        """Send to every worker first, then receive from every one, so they all work concurrently."""
+    def _send(self, indices: Sequence[int], messages: Sequence[tuple[str, Any]]) -> None:
         try:
-            for i, (conn, msg) in enumerate(zip(self._conns, messages)):
+            for i, msg in zip(indices, messages):
                 try:
-                    conn.send(msg)
+                    self._conns[i].send(msg)
                 except OSError:
                     raise self._died(i) from None
-            replies = [self._recv(i) for i in range(self.n_envs)]  # drain all, so the pipes stay in step
+        except BaseException:
+            self.close()
+            raise
+
+    def _receive(self, indices: Sequence[int]) -> list[Any]:
+        """Every reply of ``indices`` is read before any error is raised, so the pipes stay in step."""
+        try:
+            replies = [self._recv(i) for i in indices]
         except BaseException:  # e.g. Ctrl-C mid-call: unread replies would answer the next call
             self.close()
             raise
-        for i, (ok, value) in enumerate(replies):
+        for i, (ok, value) in zip(indices, replies):
             if not ok:
                 raise _rebuild_error(i, value)
         return [value for _, value in replies]
 
-    def _check(self, field: str, items: Sequence[Any] | None) -> None:
+    def _call(self, messages: Sequence[tuple[str, Any]]) -> list[Any]:
+        """Send to every worker first, then receive from every one, so they all work concurrently."""
+        everyone = range(self.n_envs)
+        self._send(everyone, messages)
+        return self._receive(everyone)
+
+    def _check(self, field: str, items: Sequence[Any] | None, n: int | None = None) -> None:
         if self._closed:
             raise RuntimeError("the vector env is closed")
-        if items is not None and len(items) != self.n_envs:
-            raise InvalidActionError(f"{field}: expected {self.n_envs} items (one per env), got {len(items)}")
+        n = self.n_envs if n is None else n
+        if items is not None and len(items) != n:
+            raise InvalidActionError(f"{field}: expected {n} items (one per env), got {len(items)}")
+
+    def _idle(self, call: str) -> None:
+        if self._pending:
+            raise RuntimeError(f"{call}: envs {sorted(self._pending)} are still stepping; call step_wait first")
+
+    def _envs(self, envs: Sequence[int] | None) -> list[int]:
+        if envs is None:
+            return list(range(self.n_envs))
+        out = list(envs)
+        if any(isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < self.n_envs for i in out) \
+                or len(set(out)) != len(out):
+            raise ConfigError("envs", envs, f"distinct env indices in [0, {self.n_envs - 1}]")
+        return [int(i) for i in out]
 
     def reset(self, seeds: Sequence[int]) -> tuple[list[dict[str, np.ndarray]], list[dict[str, dict]]]:
         self._check("seeds", None)
+        self._idle("reset")
         if len(seeds) != self.n_envs:
             raise ConfigError("seeds", seeds, f"{self.n_envs} seeds, one per env")
         if self._local is not None:
@@ -198,19 +228,44 @@ class VectorEnv:
 
     def step(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None
              ) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
-        self._check("actions", actions)
-        self._check("fingerprints", fingerprints)
-        fps = fingerprints or [None] * self.n_envs
+        self.step_async(actions, fingerprints)
+        return self.step_wait()
+
+    def step_async(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None,
+                   envs: Sequence[int] | None = None) -> None:
+        """Start stepping ``envs`` (indices; None: all) with one action dict (and fingerprints) each."""
+        self._check("envs", None)
+        envs = self._envs(envs)
+        self._check("actions", actions, len(envs))
+        self._check("fingerprints", fingerprints, len(envs))
+        if busy := sorted(self._pending & set(envs)):
+            raise RuntimeError(f"step_async: envs {busy} are still stepping; call step_wait first")
+        fps = fingerprints or [None] * len(envs)
         if self._local is not None:
-            if fps[0]:
-                self._local.set_fingerprints(fps[0])
-            return tuple([part] for part in self._local.step(actions[0]))  # type: ignore[return-value]
-        replies = self._call([("step", (a, fp)) for a, fp in zip(actions, fps)])
+            self._local_step = (actions[0], fps[0])
+        else:
+            self._send(envs, [("step", (a, fp)) for a, fp in zip(actions, fps)])
+        self._pending.update(envs)
+
+    def step_wait(self, envs: Sequence[int] | None = None) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
+        """The step results of ``envs`` (None: all), started by :meth:`step_async`, in that order."""
+        self._check("envs", None)
+        envs = self._envs(envs)
+        if idle := sorted(set(envs) - self._pending):
+            raise RuntimeError(f"step_wait: envs {idle} are not stepping; call step_async first")
+        self._pending.difference_update(envs)
+        if self._local is not None:
+            actions, fp = self._local_step
+            if fp:
+                self._local.set_fingerprints(fp)
+            return tuple([part] for part in self._local.step(actions))  # type: ignore[return-value]
+        replies = self._receive(envs)
         obs, rewards, terms, truncs, infos = (list(part) for part in zip(*replies))
         return [self._unpack(o) for o in obs], rewards, terms, truncs, infos
 
     def episode_metrics(self) -> list[dict[str, float]]:
         self._check("", None)
+        self._idle("episode_metrics")
         if self._local is not None:
             return [self._local.episode_metrics()]
         return self._call([("metrics", None)] * self.n_envs)

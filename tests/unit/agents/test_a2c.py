@@ -116,3 +116,13 @@ def test_select_actions_greedy_sampled_and_never_padded():
     draws, _ = a2c.select_actions(logits.expand(2, 4000, 3), rng, greedy=False)  # 4000 envs at once
     assert (draws[0] != 2).all()
     assert (draws[0] == 0).mean() == pytest.approx(1 / (1 + math.exp(-2.0)), abs=0.03)
+
+
+def test_noise_drawn_once_for_all_envs_gives_the_draws_of_one_call_per_group():
+    logits = torch.randn(3, 5, 4)  # (agents, envs, actions)
+    whole, _ = a2c.select_actions(logits, np.random.default_rng(7), greedy=False)
+    noise = np.random.default_rng(7).gumbel(size=(3, 5, 4))
+    parts = [a2c.select_actions(logits[:, g], None, greedy=False, noise=noise[:, g])[0] for g in (slice(0, 3), slice(3, 5))]
+    assert np.array_equal(np.concatenate(parts, axis=1), whole)
+    greedy, _ = a2c.select_actions(logits, None, greedy=True, noise=noise)  # greedy ignores noise
+    assert np.array_equal(greedy, logits.argmax(-1).numpy())

@@ -1,0 +1,24 @@
+"""Args validation and the env grouping of the pipelined rollout (no SUMO)."""
+
+import pytest
+
+from sioux_marl.agents.maa2c import Args, env_groups
+from sioux_marl.errors import ConfigError
+
+
+@pytest.mark.parametrize("n_envs, pipeline, groups", [
+    (1, True, [(0, 1)]),
+    (2, True, [(0, 1), (1, 2)]),
+    (3, True, [(0, 2), (2, 3)]),
+    (4, True, [(0, 2), (2, 4)]),
+    (4, False, [(0, 4)]),
+])
+def test_env_groups_are_two_contiguous_halves_when_pipelining(n_envs, pipeline, groups):
+    assert [(g.start, g.stop) for g in env_groups(n_envs, pipeline)] == groups
+
+
+@pytest.mark.parametrize("field, value", [("pipeline", 1), ("pipeline", "yes"), ("n_envs", 0), ("precision", "float16"),
+                                          ("torch_threads", -1), ("seed", 1000), ("gamma", 1.5), ("adam_betas", (0.9, 1.0))])
+def test_args_reject_bad_values_naming_the_field(field, value):
+    with pytest.raises(ConfigError, match=field):
+        Args(**{field: value})
