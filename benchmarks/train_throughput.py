@@ -1,20 +1,28 @@
 """MAA2C training throughput: where the wall time goes, against raw SUMO for the same simulated time.
 
     python benchmarks/train_throughput.py [--scenario sioux_falls] [--batches 5] [--n-envs 1 2] [--pipeline on off]
+                                          [--from-run RUN_DIR]
 
 For each ``n_envs`` it trains ``batches`` x 144-step batches of joint control (the default, 5, is
 one whole 3600 s episode, so the busy middle of the demand profile is in the average) with the real
-trainer (:func:`sioux_marl.agents.maa2c.run_episode`, fresh nets) and splits the wall time into:
+trainer (:func:`sioux_marl.agents.maa2c.run_episode`; fresh nets, or with ``--from-run`` the nets
+and Adam state of a joint training run's checkpoint, whose policy keeps the traffic flowing, so
+SUMO is faster and the nets a larger share) and splits the wall time into:
 waiting for the envs (``VectorEnv.reset/step_async/step_wait``: SUMO, the env's own work,
 inter-process transfer), the networks' forward when acting, the updates (forward + backward + Adam
 over each batch), and the rest (packing observations, sampling, dicts). With ``--pipeline on`` (the
-trainer's default for ``n_envs >= 2``) half the envs step while the nets act for the other half, so
-acting overlaps SUMO and "waiting" is only the time the trainer is blocked. Raw SUMO time: the trainer's actions are recorded and
-replayed through ``benchmarks/env_step.py``'s raw libsumo loop with the same seeds (the same traffic:
-a fresh, near-random policy jams the network, which makes SUMO about 3x slower than under the
-fixed-time plan), every env's episode one after another.
-Prints control steps per second, the shares, network time / raw SUMO time (target <= 0.15),
-wall / raw SUMO time, and the wall time projected for 500 000 control steps (target <= 45 min).
+trainer's default for ``n_envs >= 2``) half the envs step while the nets act for the other half,
+so acting overlaps SUMO and "waiting" is only the time the trainer is blocked.
+
+Raw SUMO time: the trainer's actions are recorded and replayed through ``benchmarks/env_step.py``'s
+raw libsumo loop with the same seeds (the same traffic: a fresh, near-random policy jams the
+network, which makes SUMO about 3x slower than under the fixed-time plan), every env's episode one
+after another.
+
+Prints control steps per second, the shares, network time / raw SUMO time (target <= 0.15; also
+with the nets' CPU time, which counts every thread of an update and leaves out the time an
+overlapped acting thread waits for a core), wall / raw SUMO time, and the wall time projected for
+500 000 control steps (target <= 45 min).
 """
 
 from __future__ import annotations
@@ -32,6 +40,7 @@ import torch
 import sioux_marl
 from sioux_marl.agents import PRECISIONS, maa2c
 from sioux_marl.agents.networks import Inputs
+from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.agents.vector import VectorEnv
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -39,23 +48,26 @@ from env_step import run_raw  # noqa: E402  (the raw libsumo loop, beside this f
 
 
 class Clock:
-    """Accumulates the time spent in the wrapped callables, by label."""
+    """Accumulates the wall time and this process's CPU time (all its threads) spent in the wrapped
+    callables, by label."""
 
     def __init__(self):
         self.total: dict[str, float] = {}
+        self.cpu: dict[str, float] = {}
 
     def wrap(self, label: str, fn):
         def timed(*args, **kwargs):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             try:
                 return fn(*args, **kwargs)
             finally:
                 self.total[label] = self.total.get(label, 0.0) + time.perf_counter() - t0
+                self.cpu[label] = self.cpu.get(label, 0.0) + time.process_time() - c0
         return timed
 
 
 def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
-            pipeline: bool = True) -> dict:
+            pipeline: bool = True, from_run: Path | None = None) -> dict:
     horizon = batches * 144 * 5
     args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False, torch_threads=threads,
                       precision=precision, pipeline=pipeline)
@@ -66,6 +78,13 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
         agents = vec.possible_agents
         model = maa2c.build_model(args, agents, vec.observation_layout, vec.action_spaces)
         optimizer, beta = maa2c.build_optimizer(args, model), maa2c.entropy_coefs(args, agents)
+        if from_run is not None:
+            state = read_checkpoint(from_run)
+            saved = maa2c.Args.from_dict(state["args"])
+            if (saved.scenario, saved.mode) != (scenario, "joint"):
+                raise SystemExit(f"--from-run {from_run}: a joint run on {scenario} is needed, not {saved.mode} on {saved.scenario}")
+            model.load_state_dict(state["model"])
+            optimizer.load_state_dict(state["optimizer"])
         plans: list[list[dict]] = [[] for _ in range(n_envs)]
 
         def step_async(actions, fingerprints=None, envs=None, _step=vec.step_async):
@@ -91,9 +110,12 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     raw = sum(dt for dt, _ in replays)
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
-    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1, "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
+    net_cpu = clock.cpu["act"] + clock.cpu["update"]
+    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1,
+            "from_run": None if from_run is None else str(from_run), "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
             "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
+            "network_cpu_s": net_cpu, "network_cpu_over_sumo": net_cpu / raw,
             "wall_over_sumo": wall / raw, "projected_500k_min": 500_000 / (steps / wall) / 60,
             "arrived": arrived, "raw_arrived": [n for _, n in replays]}
 
@@ -108,20 +130,21 @@ def main() -> None:
     p.add_argument("--precision", nargs="+", default=["float32"], choices=PRECISIONS, help="training arithmetic; each is measured")
     p.add_argument("--pipeline", nargs="+", default=["on"], choices=["on", "off"],
                    help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured")
+    p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this joint run's checkpoint instead of fresh nets")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     results = []
     runs = [(n, t, x, pipe == "on") for n in a.n_envs for t in a.torch_threads for x in a.precision
             for pipe in (a.pipeline if n > 1 else a.pipeline[:1])]  # one env: nothing to pipeline
     for n, threads, precision, pipeline in runs:
-        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline)
+        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run)
         results.append(r)
         w = r["wall_s"]
         print(f"{a.scenario} joint, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
         print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
               f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")
         print(f"  raw SUMO replaying the same actions: {r['raw_sumo_s']:.1f} s (arrived {r['arrived']}, raw {r['raw_arrived']})")
-        print(f"  network / raw SUMO = {r['network_over_sumo']:.2f} (target <= 0.15),"
+        print(f"  network / raw SUMO = {r['network_over_sumo']:.2f} (target <= 0.15; network CPU time: {r['network_cpu_over_sumo']:.2f}),"
               f" wall / SUMO = {r['wall_over_sumo']:.2f}")
         print(f"  projected wall time for 500 000 control steps: {r['projected_500k_min']:.0f} min (target <= 45)")
     if a.json:

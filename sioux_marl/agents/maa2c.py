@@ -3,6 +3,7 @@
     from sioux_marl.agents.maa2c import Args, train
     run_dir = train(Args(scenario="sioux_falls", mode="joint", total_steps=500_000, out="runs/joint"))
 
+Settings: :class:`Args` (:mod:`~sioux_marl.agents.maa2c_args`, every field documented there).
 Every agent has its own policy and value net (:mod:`~sioux_marl.agents.networks`, stacked so that
 the 58 nets run as a handful of batched ops). The loop, per env of a :class:`VectorEnv`:
 
@@ -38,10 +39,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import math
-import os
 import time
-from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -51,161 +49,13 @@ import torch
 from tqdm import tqdm
 
 import sioux_marl
-from sioux_marl.agents import PRECISIONS, a2c
+from sioux_marl.agents import a2c
 from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, summarise, write_report
+from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.networks import ActorCritic, Inputs
 from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint
 from sioux_marl.agents.vector import VectorEnv
-from sioux_marl.envs.config import MODES
 from sioux_marl.errors import ConfigError
-
-RUN_SEEDS, EPISODE_SEEDS = 1_000, 10_000  # run seeds 0..999; 10 000 distinct episode seeds per run, all < 10**7
-# Fields a resumed run may change; every other one shapes the run and must match the checkpoint.
-RESUMABLE = ("total_steps", "checkpoint_every", "out", "resume", "tensorboard", "progress", "eval_episodes", "greedy_eval", "start_method")
-
-
-@dataclass
-class Args:
-    """Every setting of a training run; defaults are the paper's (§5.1.2, Table B.3)."""
-
-    scenario: str = "sioux_falls"
-    """Bundled scenario name (``sioux_falls``, ``paper_example``) or a scenario folder."""
-    mode: str = "joint"
-    """``joint`` (SAs and RAs), ``signal`` (SAs only) or ``routing`` (RAs only, fixed-time signals)."""
-    total_steps: int = 500_000
-    """Control steps to train, summed over envs; training ends with the episode that reaches them."""
-    seed: int = 0
-    """Seeds the nets' initialisation, the action sampling and the training episodes' env seeds."""
-    n_envs: int = 1
-    """Envs stepped in parallel, one worker process each; 1 runs in-process (the paper's schedule)."""
-    pipeline: bool = True
-    """With ``n_envs >= 2``, the nets act for one half of the envs while the other half steps, so the
-    cores are not left idle while the nets act or the slowest worker finishes; False: all envs step,
-    then the nets act for all. Same random draws, so the same run up to the floating-point rounding
-    of forwards batched over fewer envs."""
-    n_steps: int = 144
-    """Control steps per batch ``n``; a batch also ends at an episode end."""
-    gamma: float = 0.99
-    """Discount factor."""
-    lr_policy: float = 2.5e-4
-    """Adam learning rate of the policy nets."""
-    lr_value: float = 2.5e-4
-    """Adam learning rate of the value nets."""
-    adam_betas: tuple[float, float] = (0.9, 0.999)
-    """Adam's exponential decay rates of the first and second moment estimates."""
-    adam_eps: float = 1e-8
-    """Adam's epsilon."""
-    entropy_signal: float = 0.05
-    """Entropy coefficient ``beta_en`` of the signal agents."""
-    entropy_route: float = 0.01
-    """Entropy coefficient ``beta_en`` of the routing agents."""
-    max_grad_norm: float = 30.0
-    """Gradient-norm threshold, applied to each agent's policy net and value net separately."""
-    signal_hidden: tuple[int, int, int, int] = (140, 60, 50, 70)
-    """SA FC widths for the wave, wait, arrival and fingerprint blocks (FC1-FC4)."""
-    route_hidden: tuple[int, int, int, int] = (20, 70, 200, 50)
-    """RA FC widths for the arrival, down, wave and fingerprint blocks (FC1-FC4)."""
-    lstm_size: int = 128
-    """LSTM units of every net."""
-    horizon_s: int | None = None
-    """Episode length (s, a multiple of the 5 s control step); None: the scenario's (3600)."""
-    env: dict[str, Any] = field(default_factory=dict)
-    """Further env settings (:func:`sioux_marl.parallel_env`), e.g. ``{"compliance": 0.7}``."""
-    checkpoint_every: int = 10
-    """Write ``out/checkpoint.pt`` every this many episodes, and at the end."""
-    out: str = "runs/maa2c"
-    """Run directory."""
-    resume: str | None = None
-    """Run directory to continue from its checkpoint (it is then the run directory)."""
-    tensorboard: bool | None = None
-    """Log to ``out/tb/``: True requires tensorboard, None uses it if installed, False never."""
-    progress: bool = True
-    """Show a progress bar."""
-    eval_episodes: int = 0
-    """After training, evaluate on this many held-out seeds into ``out/evaluation.{json,md}``."""
-    greedy_eval: bool = True
-    """That evaluation takes argmax actions (False: samples)."""
-    start_method: str = "spawn"
-    """multiprocessing start method of the env workers."""
-    precision: str = "float32"
-    """Arithmetic of the training forward/backward: ``float32``, or ``bfloat16`` for the FC layers and
-    the LSTM input projection (mixed precision: float32 weights, recurrence, losses and Adam; CPUs
-    with AMX run these GEMMs several times faster). Acting always runs in float32."""
-    torch_threads: int = 0
-    """Intra-op threads of the nets; 0: every core this process may use. A2C is synchronous (the env
-    workers wait while the nets act or learn), so the nets can have the cores to themselves. A resume
-    is bit-exact with the same thread count."""
-
-    def __post_init__(self) -> None:
-        for name in ("signal_hidden", "route_hidden", "adam_betas"):
-            if isinstance(getattr(self, name), list):  # as JSON gives them back
-                setattr(self, name, tuple(getattr(self, name)))
-        inf = float("inf")
-
-        def integer(v: Any, lo: int) -> bool:
-            return isinstance(v, int) and not isinstance(v, bool) and v >= lo
-
-        def real(v: Any, lo: float, hi: float = inf, open_lo: bool = False) -> bool:
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                return False
-            return (v > lo if open_lo else v >= lo) and v <= hi
-
-        def tuple_of(v: Any, n: int, ok) -> bool:
-            return isinstance(v, tuple) and len(v) == n and all(ok(x) for x in v)
-
-        checks = [("mode", self.mode in MODES, f"one of {MODES}"),
-                  ("precision", self.precision in PRECISIONS, f"one of {PRECISIONS}"),
-                  ("scenario", isinstance(self.scenario, str) and bool(self.scenario), "a scenario name or folder"),
-                  *((n, integer(getattr(self, n), lo), f"an integer >= {lo}") for n, lo in (
-                      ("total_steps", 1), ("n_envs", 1), ("n_steps", 1), ("lstm_size", 1), ("checkpoint_every", 1),
-                      ("eval_episodes", 0), ("torch_threads", 0))),
-                  ("seed", integer(self.seed, 0) and self.seed < RUN_SEEDS, f"an integer in [0, {RUN_SEEDS - 1}]"),
-                  ("gamma", real(self.gamma, 0.0, 1.0), "a number in [0, 1]"),
-                  *((n, real(getattr(self, n), 0.0, open_lo=True), "a finite number > 0") for n in (
-                      "lr_policy", "lr_value", "adam_eps", "max_grad_norm")),
-                  *((n, real(getattr(self, n), 0.0), "a finite number >= 0") for n in ("entropy_signal", "entropy_route")),
-                  ("adam_betas", tuple_of(self.adam_betas, 2, lambda b: real(b, 0.0, 1.0) and b < 1), "two numbers in [0, 1)"),
-                  *((n, tuple_of(getattr(self, n), 4, lambda w: integer(w, 1)), "four integers >= 1")
-                    for n in ("signal_hidden", "route_hidden")),
-                  ("horizon_s", self.horizon_s is None or integer(self.horizon_s, 1), "None or an integer >= 1 (s)"),
-                  ("env", isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
-                   "a dict of env settings other than mode and horizon_s (Args fields)"),
-                  ("tensorboard", self.tensorboard in (None, True, False), "None, True or False"),
-                  ("pipeline", isinstance(self.pipeline, bool), "True or False")]
-        for name, ok, allowed in checks:
-            if not ok:
-                raise ConfigError(name, getattr(self, name), allowed)
-
-    @property
-    def threads(self) -> int:
-        """``torch_threads`` resolved on this machine."""
-        if self.torch_threads:
-            return self.torch_threads
-        return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-
-    def env_config(self) -> dict[str, Any]:
-        """Keyword arguments of :func:`sioux_marl.parallel_env` besides scenario and mode."""
-        return {**self.env, **({} if self.horizon_s is None else {"horizon_s": self.horizon_s})}
-
-    def to_dict(self) -> dict[str, Any]:
-        return dataclasses.asdict(self)
-
-    @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> Args:
-        known = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - known)
-        if unknown:
-            raise ConfigError(unknown[0], data[unknown[0]], f"a field of Args: {sorted(known)}")
-        return cls(**data)
-
-    @classmethod
-    def load(cls, run_dir: str | Path) -> Args:
-        """The Args a run was started with (its ``args.json``)."""
-        path = Path(run_dir) / "args.json"
-        if not path.is_file():
-            raise ConfigError("run_dir", str(run_dir), "a training run directory holding args.json and checkpoint.pt")
-        return cls.from_dict(json.loads(path.read_text()))
-
 
 def train_seed(seed: int, episode: int) -> int:
     """Env seed of training episode ``episode`` (counted over all envs) of run seed ``seed``.

@@ -10,9 +10,10 @@ Usage::
 
 All workers run each call concurrently. ``step_async(actions, envs=[...])`` starts some envs' step
 and returns at once, ``step_wait(envs=[...])`` collects it: a trainer can act for one half of the
-envs while the other half steps (:mod:`~sioux_marl.agents.maa2c` does). ``n_envs=1`` runs the env in
-this process (no worker, its step runs in ``step_wait``), so it reproduces the plain env exactly. Workers start with ``"spawn"`` by default (libsumo state never
-leaks through ``fork``): a script needs the usual ``if __name__ == "__main__":`` guard.
+envs while the other half steps (:mod:`~sioux_marl.agents.maa2c` does). ``n_envs=1`` runs the env
+in this process (no worker; its step runs in ``step_wait``), so it reproduces the plain env exactly.
+Workers start with ``"spawn"`` by default (libsumo state never leaks through ``fork``): a script
+needs the usual ``if __name__ == "__main__":`` guard.
 
 A package error (:mod:`sioux_marl.errors`) in a worker is re-raised here with its type, message and
 attributes (worker traceback as a note), any other as RuntimeError with the worker's traceback; the
@@ -71,6 +72,7 @@ def _pack_obs(obs: dict[str, np.ndarray], order: list[str]) -> np.ndarray | dict
 
 def _worker(index: int, conn: Any, make_env: Callable[[], SiouxParallelEnv]) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is for the parent, which then closes us
+    conn.send((True, "ready"))  # the parent waits for this: past here a SIGINT cannot kill us half-started
     env, error = None, None
     try:
         env = make_env()
@@ -137,6 +139,8 @@ class VectorEnv:
                 proc.start()  # pickles make_env under spawn/forkserver (a lambda fails here)
                 self._procs.append(proc)
                 child.close()  # only the worker holds its end, so its death shows here as EOF
+            for i in range(n_envs):
+                self._recv(i)  # "ready": the worker now ignores SIGINT
         except BaseException:
             self.close()
             raise
@@ -234,7 +238,7 @@ class VectorEnv:
     def step_async(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None,
                    envs: Sequence[int] | None = None) -> None:
         """Start stepping ``envs`` (indices; None: all) with one action dict (and fingerprints) each."""
-        self._check("envs", None)
+        self._check("", None)
         envs = self._envs(envs)
         self._check("actions", actions, len(envs))
         self._check("fingerprints", fingerprints, len(envs))
@@ -249,7 +253,7 @@ class VectorEnv:
 
     def step_wait(self, envs: Sequence[int] | None = None) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
         """The step results of ``envs`` (None: all), started by :meth:`step_async`, in that order."""
-        self._check("envs", None)
+        self._check("", None)
         envs = self._envs(envs)
         if idle := sorted(set(envs) - self._pending):
             raise RuntimeError(f"step_wait: envs {idle} are not stepping; call step_async first")

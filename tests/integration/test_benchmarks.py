@@ -30,3 +30,14 @@ def test_train_throughput_benchmark_splits_the_wall_time(tmp_path):
     assert r["control_steps"] == 144 and r["arrived"] == r["raw_arrived"]  # the replay drove the same traffic
     parts = r["env_s"] + r["act_s"] + r["update_s"] + r["other_s"]
     assert abs(parts - r["wall_s"]) < 1e-6 and r["act_s"] > 0 and r["update_s"] > 0
+
+
+def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffic_from_a_run(tmp_path):
+    run = tmp_path / "run"
+    subprocess.run([sys.executable, "-m", "sioux_marl.cli", "train", "--scenario", "paper_example", "--horizon-s", "50", "--total-steps", "10",
+                    "--no-progress", "--no-tensorboard", "--out", str(run)], check=True, capture_output=True, timeout=300)
+    run_script("train_throughput.py", "--batches", "1", "--n-envs", "2", "--pipeline", "on", "off", "--from-run", str(run),
+               "--json", str(tmp_path / "t.json"))
+    on, off = json.loads((tmp_path / "t.json").read_text())
+    assert (on["pipeline"], off["pipeline"]) == (True, False) and on["from_run"] == str(run)
+    assert on["arrived"] == off["arrived"] == on["raw_arrived"] and on["control_steps"] == off["control_steps"] == 288

@@ -99,6 +99,38 @@ def test_two_envs_in_workers_run_distinct_training_seeds(tmp_path):
     assert len(seeds) == 30_000 and max(seeds) < eval_seeds(1)[0] and train_seed(999, 9_999) < eval_seeds(1)[0]
 
 
+@pytest.mark.parametrize("n_envs", [2, 3])
+def test_pipelined_rollout_drives_the_traffic_of_the_lockstep_one(tmp_path, n_envs):
+    """Acting for one half of the envs while the other half steps changes no draw: the same actions,
+    so the same traffic; the nets' numbers differ only by the rounding of smaller batched forwards."""
+    runs = {p: rows(train(replace(SHORT, n_envs=n_envs, total_steps=2 * n_envs * 20, pipeline=p, out=str(tmp_path / str(p)))))
+            for p in (True, False)}
+    traffic = ("episode", "global_step", "total_reward", "arrived", "departed", "average_delay_s", "teleports")
+    assert len(runs[True]) == 2 * n_envs
+    for piped, lockstep in zip(runs[True], runs[False]):
+        assert {k: piped[k] for k in traffic} == {k: lockstep[k] for k in traffic}
+        for k in ("policy_loss", "value_loss", "entropy"):
+            assert float(piped[k]) == pytest.approx(float(lockstep[k]), rel=1e-4, abs=1e-6)
+
+
+def test_pipelined_run_resumes_exactly(tmp_path):
+    two = replace(SHORT, n_envs=2, pipeline=True)
+    whole = train(replace(two, total_steps=2 * 2 * 20, out=str(tmp_path / "whole")))
+    part = train(replace(two, total_steps=2 * 20, out=str(tmp_path / "part")))
+    train(replace(Args.load(part), resume=str(part), total_steps=2 * 2 * 20))
+    a, b = read_checkpoint(whole), read_checkpoint(part)
+    assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"]) and a["numpy_rng"] == b["numpy_rng"]
+    assert [{k: v for k, v in r.items() if k != "wall_s"} for r in rows(whole)] == \
+           [{k: v for k, v in r.items() if k != "wall_s"} for r in rows(part)]
+
+
+def test_cli_no_pipeline_is_recorded_in_the_run(tmp_path):
+    out = tmp_path / "lockstep"
+    assert main(["train", "--scenario", "paper_example", "--horizon-s", "50", "--total-steps", "20", "--n-envs", "2", "--no-pipeline",
+                 "--no-progress", "--no-tensorboard", "--out", str(out)]) == 0
+    assert Args.load(out).pipeline is False and len(rows(out)) == 2
+
+
 def test_tensorboard_logs_when_installed(tmp_path):
     pytest.importorskip("tensorboard")
     run = train(replace(SHORT, total_steps=20, tensorboard=True, out=str(tmp_path / "tb")))

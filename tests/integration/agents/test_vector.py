@@ -136,6 +136,49 @@ def test_invalid_action_raises_typed_error_and_env_keeps_working(venv):
     assert len(obs) == 2 and set(rewards[1]) == set(venv.possible_agents)
 
 
+def test_env_subsets_stepped_async_in_turn_equal_plain_envs(venv):
+    """The trainer's pipelined schedule: collect one env's step, start its next, then the other's."""
+    steps = HORIZON // 5
+    probe = MAKE()
+    actions, fps = [action_plan(probe, steps, 20), action_plan(probe, steps, 21)], [fingerprint_plan(probe, steps, 22), None]
+    obs, infos = venv.reset([6, 7])
+    got = [[(obs[i], infos[i])] for i in range(2)]
+    for t in range(steps):
+        for i in range(2):
+            if t:
+                got[i].append(tuple(part[0] for part in venv.step_wait([i])))
+            venv.step_async([actions[i][t]], None if fps[i] is None else [fps[i][t]], envs=[i])
+    parts = venv.step_wait([1, 0])  # in the order asked
+    got[1].append(tuple(part[0] for part in parts))
+    got[0].append(tuple(part[1] for part in parts))
+    assert_same(got[0], plain_episode(6, actions[0], fps[0]))
+    assert_same(got[1], plain_episode(7, actions[1]))
+
+
+def test_async_misuse_is_a_clear_error_and_the_env_goes_on(venv):
+    probe = MAKE()
+    good = action_plan(probe, 2, 0)[0]
+    venv.reset([0, 1])
+    with pytest.raises(RuntimeError, match=r"envs \[0\] are not stepping; call step_async first"):
+        venv.step_wait([0])
+    venv.step_async([good], envs=[0])
+    with pytest.raises(RuntimeError, match=r"envs \[0\] are still stepping; call step_wait first"):
+        venv.step_async([good], envs=[0])
+    for call in (lambda: venv.reset([0, 1]), venv.episode_metrics):
+        with pytest.raises(RuntimeError, match="still stepping"):
+            call()
+    with pytest.raises(ConfigError, match=r"distinct env indices in \[0, 1\]"):
+        venv.step_async([good], envs=[2])
+    with pytest.raises(ConfigError, match="envs"):
+        venv.step_async([good, good], envs=[1, 1])
+    with pytest.raises(InvalidActionError, match="expected 1 items"):
+        venv.step_async([good, good], envs=[1])
+    obs, rewards, *_ = venv.step_wait([0])
+    assert len(obs) == 1 and set(rewards[0]) == set(venv.possible_agents)
+    obs, *_ = venv.step([good, good])  # both idle again: the plain call works
+    assert len(obs) == 2
+
+
 def test_single_env_runs_in_process_and_reproduces_plain_env():
     probe = MAKE()
     actions = action_plan(probe, 6, 5)
