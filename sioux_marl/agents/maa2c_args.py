@@ -92,8 +92,8 @@ class Args:
     with AMX run these GEMMs several times faster). Acting always runs in float32."""
     torch_threads: int = 0
     """Intra-op threads of the nets; 0: every core this process may use. A2C is synchronous (the env
-    workers wait while the nets act or learn), so the nets can have the cores to themselves. A resume
-    is bit-exact with the same thread count."""
+    workers wait while the nets learn), so updates can have the cores to themselves. A resume is
+    bit-exact with the same thread count."""
 
     def __post_init__(self) -> None:
         for name in ("signal_hidden", "route_hidden", "adam_betas"):
@@ -155,7 +155,8 @@ class Args:
         unknown = sorted(set(data) - known)
         if unknown:
             raise ConfigError(unknown[0], data[unknown[0]], f"a field of Args: {sorted(known)}")
-        return cls(**data)
+        # Runs saved before ``pipeline`` existed stepped all envs together: resume them that way.
+        return cls(**{"pipeline": False, **data})
 
     @classmethod
     def load(cls, run_dir: str | Path) -> Args:

@@ -22,3 +22,10 @@ def test_env_groups_are_two_contiguous_halves_when_pipelining(n_envs, pipeline, 
 def test_args_reject_bad_values_naming_the_field(field, value):
     with pytest.raises(ConfigError, match=field):
         Args(**{field: value})
+
+
+def test_runs_saved_before_pipelining_existed_load_with_their_lockstep_schedule():
+    saved = Args(n_envs=4).to_dict()
+    assert Args.from_dict(saved).pipeline is True
+    del saved["pipeline"]
+    assert Args.from_dict(saved).pipeline is False
