@@ -125,6 +125,7 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
     """
     agents, n_envs, n_max = vec.possible_agents, vec.n_envs, model.action_mask.shape[1]
     groups = env_groups(n_envs, args.pipeline)
+    members = [range(g.start, g.stop) for g in groups]  # the same groups as env indices, for the VectorEnv
     # Updates have every core (the env workers wait); acting only those the workers leave free, as
     # idle OpenMP threads spin and would take CPU from the workers while they step.
     act_threads = args.threads if n_envs == 1 else max(1, args.threads - n_envs)
@@ -140,8 +141,9 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
         actions = np.zeros((args.n_steps, len(agents), n_envs), dtype=np.int64)
         rewards = np.zeros((args.n_steps, n_envs, len(agents)))
 
-        def collect(g: slice, t: int) -> None:  # the results of step t of the envs of g
-            obs[g], rew, terms, truncs, infos = vec.step_wait(range(g.start, g.stop))
+        def collect(k: int, t: int) -> None:  # the results of step t of the envs of group k
+            g = groups[k]
+            obs[g], rew, terms, truncs, infos = vec.step_wait(members[k])
             rewards[t, g] = [[r[a] for a in agents] for r in rew]
             local[g] += [[info[a]["local_reward"] for a in agents] for info in infos]
             ended[g] = [all(te.values()) or all(tr.values()) for te, tr in zip(terms, truncs)]
@@ -153,7 +155,7 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
                 t, parts, noise = len(xs), [], None
                 for k, g in enumerate(groups):
                     if t:
-                        collect(g, t - 1)
+                        collect(k, t - 1)
                     if t == args.n_steps or ended[g].any():  # a batch also ends at the episode's end
                         continue
                     if noise is None:  # one draw for all envs: the same as without groups
@@ -161,7 +163,7 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
                     x = inputs.pack(obs[g])
                     logits, policy_state[k] = model.act(x, policy_state[k])
                     act, probs = a2c.select_actions(logits[:, 0], None, greedy=False, noise=noise[:, g])
-                    vec.step_async(inputs.actions(act), inputs.fingerprints(probs), envs=range(g.start, g.stop))
+                    vec.step_async(inputs.actions(act), inputs.fingerprints(probs), envs=members[k])
                     actions[t, :, g] = act
                     parts.append(x)
                 if ended.any() and not ended.all():

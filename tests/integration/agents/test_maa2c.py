@@ -68,9 +68,10 @@ def test_checkpoint_round_trip_gives_the_same_outputs(learned):
     assert evaluate(a, make_env, [7]) == evaluate(b, make_env, [7])
 
 
-def test_resume_equals_an_uninterrupted_run(tmp_path):
-    whole = train(replace(SHORT, total_steps=4 * 20, out=str(tmp_path / "whole")))
-    part = train(replace(SHORT, total_steps=2 * 20, out=str(tmp_path / "part")))
+@pytest.mark.parametrize("n_envs", [1, 2])  # 2: pipelined workers
+def test_resume_equals_an_uninterrupted_run(tmp_path, n_envs):
+    whole = train(replace(SHORT, n_envs=n_envs, total_steps=4 * 20, out=str(tmp_path / "whole")))
+    part = train(replace(SHORT, n_envs=n_envs, total_steps=2 * 20, out=str(tmp_path / "part")))
     resumed = train(replace(Args.load(part), resume=str(part), total_steps=4 * 20))
     assert resumed == part
     a, b = read_checkpoint(whole), read_checkpoint(part)
@@ -111,17 +112,6 @@ def test_pipelined_rollout_drives_the_traffic_of_the_lockstep_one(tmp_path, n_en
         assert {k: piped[k] for k in traffic} == {k: lockstep[k] for k in traffic}
         for k in ("policy_loss", "value_loss", "entropy"):
             assert float(piped[k]) == pytest.approx(float(lockstep[k]), rel=1e-4, abs=1e-6)
-
-
-def test_pipelined_run_resumes_exactly(tmp_path):
-    two = replace(SHORT, n_envs=2, pipeline=True)
-    whole = train(replace(two, total_steps=2 * 2 * 20, out=str(tmp_path / "whole")))
-    part = train(replace(two, total_steps=2 * 20, out=str(tmp_path / "part")))
-    train(replace(Args.load(part), resume=str(part), total_steps=2 * 2 * 20))
-    a, b = read_checkpoint(whole), read_checkpoint(part)
-    assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"]) and a["numpy_rng"] == b["numpy_rng"]
-    assert [{k: v for k, v in r.items() if k != "wall_s"} for r in rows(whole)] == \
-           [{k: v for k, v in r.items() if k != "wall_s"} for r in rows(part)]
 
 
 def test_cli_no_pipeline_is_recorded_in_the_run(tmp_path):
