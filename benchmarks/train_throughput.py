@@ -1,7 +1,7 @@
 """MAA2C training throughput: where the wall time goes, against raw SUMO for the same simulated time.
 
     python benchmarks/train_throughput.py [--scenario sioux_falls] [--batches 5] [--n-envs 1 2] [--pipeline on off]
-                                          [--from-run RUN_DIR]
+                                          [--pin on off] [--from-run RUN_DIR]
 
 For each ``n_envs`` it trains ``batches`` x 144-step batches of joint control (the default, 5, is
 one whole 3600 s episode, so the busy middle of the demand profile is in the average) with the real
@@ -67,12 +67,12 @@ class Clock:
 
 
 def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
-            pipeline: bool = True, from_run: Path | None = None) -> dict:
+            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = True) -> dict:
     horizon = batches * 144 * 5
     args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False, torch_threads=threads,
-                      precision=precision, pipeline=pipeline)
+                      precision=precision, pipeline=pipeline, pin_cpus=pin_cpus)
     torch.set_num_threads(args.threads)
-    vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs)
+    vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs, pin_cpus=pin_cpus)
     clock = Clock()
     try:
         agents = vec.possible_agents
@@ -111,7 +111,7 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
     net_cpu = clock.cpu["act"] + clock.cpu["update"]
-    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1,
+    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1, "pin_cpus": pin_cpus and n_envs > 1,
             "from_run": None if from_run is None else str(from_run), "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
             "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
@@ -130,17 +130,21 @@ def main() -> None:
     p.add_argument("--precision", nargs="+", default=["float32"], choices=PRECISIONS, help="training arithmetic; each is measured")
     p.add_argument("--pipeline", nargs="+", default=["on"], choices=["on", "off"],
                    help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured")
+    p.add_argument("--pin", nargs="+", default=["on"], choices=["on", "off"],
+                   help="n_envs >= 2: pin env worker i to the i-th CPU (on, the default) or let the OS place them; each is measured")
     p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this joint run's checkpoint instead of fresh nets")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     results = []
-    runs = [(n, t, x, pipe == "on") for n in a.n_envs for t in a.torch_threads for x in a.precision
-            for pipe in (a.pipeline if n > 1 else a.pipeline[:1])]  # one env: nothing to pipeline
-    for n, threads, precision, pipeline in runs:
-        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run)
+    runs = [(n, t, x, pipe == "on", pin == "on") for n in a.n_envs for t in a.torch_threads for x in a.precision
+            for pipe in (a.pipeline if n > 1 else a.pipeline[:1])  # one env: nothing to pipeline or pin
+            for pin in (a.pin if n > 1 else a.pin[:1])]
+    for n, threads, precision, pipeline, pin in runs:
+        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin)
         results.append(r)
         w = r["wall_s"]
-        print(f"{a.scenario} joint, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
+        print(f"{a.scenario} joint, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
+              f"pinned {'yes' if r['pin_cpus'] else 'no'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
         print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
               f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")
         print(f"  raw SUMO replaying the same actions: {r['raw_sumo_s']:.1f} s (arrived {r['arrived']}, raw {r['raw_arrived']})")

@@ -54,7 +54,7 @@ def _train(ns: argparse.Namespace) -> int:
     from sioux_marl.agents.maa2c import Args, train
 
     given = {k: getattr(ns, k) for k in _TRAIN_OPTIONS if getattr(ns, k) is not None}
-    given.update({k: getattr(ns, k) for k in ("tensorboard", "pipeline") if getattr(ns, k) is not None})
+    given.update({k: getattr(ns, k) for k in ("tensorboard", "pipeline", "pin_cpus") if getattr(ns, k) is not None})
     if ns.resume:
         # The run's own Args, changed only where asked; train() rejects changes to run-shaping fields.
         args = dataclasses.replace(Args.load(ns.resume), resume=ns.resume, progress=not ns.no_progress, **given)
@@ -95,6 +95,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     tb.add_argument("--no-tensorboard", dest="tensorboard", action="store_false", help="do not log to TensorBoard")
     tr.add_argument("--no-pipeline", dest="pipeline", action="store_false", default=None,
                     help="with --n-envs >= 2, step all envs together instead of acting for one half while the other steps")
+    tr.add_argument("--no-pin-cpus", dest="pin_cpus", action="store_false", default=None,
+                    help="let the OS place the env workers instead of pinning worker i to the i-th allowed CPU")
     tr.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     tr.set_defaults(func=_train)
 

@@ -203,7 +203,7 @@ def train(args: Args) -> Path:
     out = Path(args.resume or args.out)
     checkpoint = read_checkpoint(out) if args.resume else None  # a bad run dir fails before any worker starts
     make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())
-    vec = VectorEnv(make_env, args.n_envs, args.start_method)
+    vec = VectorEnv(make_env, args.n_envs, args.start_method, args.pin_cpus)
     try:
         agents = vec.possible_agents
         inputs = Inputs(agents, vec.observation_layout, vec.action_spaces)

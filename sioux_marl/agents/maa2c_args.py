@@ -20,7 +20,8 @@ from sioux_marl.errors import ConfigError
 
 RUN_SEEDS, EPISODE_SEEDS = 1_000, 10_000  # run seeds 0..999; 10 000 distinct episode seeds per run, all < 10**7
 # Fields a resumed run may change; every other one shapes the run and must match the checkpoint.
-RESUMABLE = ("total_steps", "checkpoint_every", "out", "resume", "tensorboard", "progress", "eval_episodes", "greedy_eval", "start_method")
+RESUMABLE = ("total_steps", "checkpoint_every", "out", "resume", "tensorboard", "progress", "eval_episodes", "greedy_eval", "start_method",
+             "pin_cpus")
 
 
 @dataclass
@@ -86,6 +87,10 @@ class Args:
     """That evaluation takes argmax actions (False: samples)."""
     start_method: str = "spawn"
     """multiprocessing start method of the env workers."""
+    pin_cpus: bool = True
+    """Pin env worker i to this process's i-th allowed CPU (cycling; see
+    :class:`~sioux_marl.agents.vector.VectorEnv`). Only scheduling: the run is the same either way.
+    Give two concurrent runs disjoint CPU sets (``taskset``) or set False."""
     precision: str = "float32"
     """Arithmetic of the training forward/backward: ``float32``, or ``bfloat16`` for the FC layers and
     the LSTM input projection (mixed precision: float32 weights, recurrence, losses and Adam; CPUs
@@ -130,7 +135,7 @@ class Args:
                   ("env", isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
                    "a dict of env settings other than mode and horizon_s (Args fields)"),
                   ("tensorboard", self.tensorboard in (None, True, False), "None, True or False"),
-                  ("pipeline", isinstance(self.pipeline, bool), "True or False")]
+                  *((n, isinstance(getattr(self, n), bool), "True or False") for n in ("pipeline", "pin_cpus"))]
         for name, ok, allowed in checks:
             if not ok:
                 raise ConfigError(name, getattr(self, name), allowed)

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import sioux_marl
-from sioux_marl.agents.vector import VectorEnv, _pack_error, _rebuild_error
+from sioux_marl.agents.vector import VectorEnv, _pack_error, _rebuild_error, worker_cpus
 from sioux_marl.errors import ConfigError, InvalidActionError, ScenarioError
 
 SCENARIO = "paper_example"
@@ -72,6 +72,23 @@ def assert_same(a: list, b: list) -> None:
 def venv():
     with VectorEnv(MAKE, n_envs=2) as v:
         yield v
+
+
+needs_affinity = pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason="this OS has no CPU affinity")
+
+
+@needs_affinity
+def test_workers_are_pinned_to_the_allowed_cpus_in_turn(venv):
+    allowed = sorted(os.sched_getaffinity(0))
+    assert venv.worker_cpus == [allowed[i % len(allowed)] for i in range(2)] == worker_cpus(2)
+    assert [os.sched_getaffinity(p.pid) for p in venv._procs] == [{c} for c in venv.worker_cpus]
+
+
+@needs_affinity
+def test_unpinned_workers_keep_the_parents_cpus():
+    with VectorEnv(MAKE, n_envs=2, pin_cpus=False) as v:
+        assert v.worker_cpus is None
+        assert [os.sched_getaffinity(p.pid) for p in v._procs] == [os.sched_getaffinity(0)] * 2
 
 
 def test_exposes_probe_env(venv):
@@ -234,6 +251,8 @@ def test_error_transport_keeps_package_types():
         VectorEnv(MAKE, n_envs=0)
     with pytest.raises(ConfigError):
         VectorEnv(MAKE, n_envs=2, start_method="threads")
+    with pytest.raises(ConfigError, match="pin_cpus"):
+        VectorEnv(MAKE, n_envs=2, pin_cpus="yes")
 
 
 class FailInWorker:

@@ -17,7 +17,7 @@ def test_env_groups_are_two_contiguous_halves_when_pipelining(n_envs, pipeline, 
     assert [(g.start, g.stop) for g in env_groups(n_envs, pipeline)] == groups
 
 
-@pytest.mark.parametrize("field, value", [("pipeline", 1), ("pipeline", "yes"), ("n_envs", 0), ("precision", "float16"),
+@pytest.mark.parametrize("field, value", [("pipeline", 1), ("pipeline", "yes"), ("pin_cpus", 0), ("n_envs", 0), ("precision", "float16"),
                                           ("torch_threads", -1), ("seed", 1000), ("gamma", 1.5), ("adam_betas", (0.9, 1.0))])
 def test_args_reject_bad_values_naming_the_field(field, value):
     with pytest.raises(ConfigError, match=field):
