@@ -67,7 +67,7 @@ class Clock:
 
 
 def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
-            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = True) -> dict:
+            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = False) -> dict:
     horizon = batches * 144 * 5
     args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False, torch_threads=threads,
                       precision=precision, pipeline=pipeline, pin_cpus=pin_cpus)
@@ -130,8 +130,8 @@ def main() -> None:
     p.add_argument("--precision", nargs="+", default=["float32"], choices=PRECISIONS, help="training arithmetic; each is measured")
     p.add_argument("--pipeline", nargs="+", default=["on"], choices=["on", "off"],
                    help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured")
-    p.add_argument("--pin", nargs="+", default=["on"], choices=["on", "off"],
-                   help="n_envs >= 2: pin env worker i to the i-th CPU (on, the default) or let the OS place them; each is measured")
+    p.add_argument("--pin", nargs="+", default=["off"], choices=["on", "off"],
+                   help="n_envs >= 2: pin env worker i to the i-th CPU (on) or let the OS place them (off, the default); each is measured")
     p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this joint run's checkpoint instead of fresh nets")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()

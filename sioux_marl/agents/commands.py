@@ -95,8 +95,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     tb.add_argument("--no-tensorboard", dest="tensorboard", action="store_false", help="do not log to TensorBoard")
     tr.add_argument("--no-pipeline", dest="pipeline", action="store_false", default=None,
                     help="with --n-envs >= 2, step all envs together instead of acting for one half while the other steps")
-    tr.add_argument("--no-pin-cpus", dest="pin_cpus", action="store_false", default=None,
-                    help="let the OS place the env workers instead of pinning worker i to the i-th allowed CPU")
+    tr.add_argument("--pin-cpus", dest="pin_cpus", action="store_true", default=None,
+                    help="pin env worker i to the i-th allowed CPU instead of letting the OS place the workers")
     tr.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     tr.set_defaults(func=_train)
 

@@ -87,10 +87,10 @@ class Args:
     """That evaluation takes argmax actions (False: samples)."""
     start_method: str = "spawn"
     """multiprocessing start method of the env workers."""
-    pin_cpus: bool = True
+    pin_cpus: bool = False
     """Pin env worker i to this process's i-th allowed CPU (cycling; see
-    :class:`~sioux_marl.agents.vector.VectorEnv`). Only scheduling: the run is the same either way.
-    Give two concurrent runs disjoint CPU sets (``taskset``) or set False."""
+    :class:`~sioux_marl.agents.vector.VectorEnv`). Only scheduling: the run is the same either way;
+    on 2 cores it measured no faster. Two pinned runs on one machine need disjoint CPU sets."""
     precision: str = "float32"
     """Arithmetic of the training forward/backward: ``float32``, or ``bfloat16`` for the FC layers and
     the LSTM input projection (mixed precision: float32 weights, recurrence, losses and Adam; CPUs

@@ -15,12 +15,10 @@ in this process (no worker; its step runs in ``step_wait``), so it reproduces th
 Workers start with ``"spawn"`` by default (libsumo state never leaks through ``fork``): a script
 needs the usual ``if __name__ == "__main__":`` guard.
 
-``pin_cpus=True`` (the default) pins worker i to the i-th CPU (cycling) of the CPUs this process may
-use (``os.sched_getaffinity``): the kernel otherwise wakes a worker on the CPU of the parent that
-woke it, so workers pile up on one core and migrate back every step — on a 2-core machine pinned
-workers step 10-20 % faster. Two runs on one machine should then get disjoint CPU sets
-(``taskset -c 0-3 …``, ``taskset -c 4-7 …``), or ``pin_cpus=False``. Where the OS has no CPU
-affinity (macOS, Windows) it does nothing.
+``pin_cpus=True`` pins worker i to this process's i-th allowed CPU, cycling, so the kernel cannot
+wake a worker on the parent's core and migrate it back; it is off by default, as MAA2C training
+measured no gain from it (README, Speed), and two pinned runs on one machine need disjoint CPU
+sets (``taskset``). Without CPU affinity (macOS, Windows) it does nothing.
 
 A package error (:mod:`sioux_marl.errors`) in a worker is re-raised here with its type, message and
 attributes (worker traceback as a note), any other as RuntimeError with the worker's traceback; the
@@ -129,7 +127,7 @@ class VectorEnv:
     """``n_envs`` envs from ``make_env``; every call takes and returns one item per env."""
 
     def __init__(self, make_env: Callable[[], SiouxParallelEnv], n_envs: int, start_method: str = "spawn",
-                 pin_cpus: bool = True):
+                 pin_cpus: bool = False):
         self._closed, self._procs, self._conns = True, [], []
         self._pending: set[int] = set()  # envs whose step was started and not yet collected
         if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:

@@ -73,8 +73,8 @@ def test_resume_equals_an_uninterrupted_run(tmp_path, n_envs):
     whole = train(replace(SHORT, n_envs=n_envs, total_steps=4 * 20, out=str(tmp_path / "whole")))
     part = train(replace(SHORT, n_envs=n_envs, total_steps=2 * 20, out=str(tmp_path / "part")))
     # Pinning the workers is scheduling only: a resume may change it and still equal the whole run.
-    resumed = train(replace(Args.load(part), resume=str(part), total_steps=4 * 20, pin_cpus=False))
-    assert resumed == part and Args.load(part).pin_cpus is True
+    resumed = train(replace(Args.load(part), resume=str(part), total_steps=4 * 20, pin_cpus=True))
+    assert resumed == part and Args.load(part).pin_cpus is False
     a, b = read_checkpoint(whole), read_checkpoint(part)
     assert a["episode"] == b["episode"] == 4 and a["global_step"] == b["global_step"] == 80
     assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
@@ -118,9 +118,9 @@ def test_pipelined_rollout_drives_the_traffic_of_the_lockstep_one(tmp_path, n_en
 def test_cli_schedule_flags_are_recorded_in_the_run(tmp_path):
     out = tmp_path / "lockstep"
     assert main(["train", "--scenario", "paper_example", "--horizon-s", "50", "--total-steps", "20", "--n-envs", "2", "--no-pipeline",
-                 "--no-pin-cpus", "--no-progress", "--no-tensorboard", "--out", str(out)]) == 0
+                 "--pin-cpus", "--no-progress", "--no-tensorboard", "--out", str(out)]) == 0
     args = Args.load(out)
-    assert args.pipeline is False and args.pin_cpus is False and len(rows(out)) == 2
+    assert args.pipeline is False and args.pin_cpus is True and len(rows(out)) == 2
 
 
 def test_tensorboard_logs_when_installed(tmp_path):

@@ -78,17 +78,18 @@ needs_affinity = pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason
 
 
 @needs_affinity
-def test_workers_are_pinned_to_the_allowed_cpus_in_turn(venv):
+def test_pinned_workers_get_the_allowed_cpus_in_turn():
     allowed = sorted(os.sched_getaffinity(0))
-    assert venv.worker_cpus == [allowed[i % len(allowed)] for i in range(2)] == worker_cpus(2)
-    assert [os.sched_getaffinity(p.pid) for p in venv._procs] == [{c} for c in venv.worker_cpus]
+    with VectorEnv(MAKE, n_envs=3, pin_cpus=True) as v:
+        assert v.worker_cpus == [allowed[i % len(allowed)] for i in range(3)] == worker_cpus(3)
+        assert [os.sched_getaffinity(p.pid) for p in v._procs] == [{c} for c in v.worker_cpus]
+        v.reset([0, 1, 2])  # pinned workers still run their envs
 
 
 @needs_affinity
-def test_unpinned_workers_keep_the_parents_cpus():
-    with VectorEnv(MAKE, n_envs=2, pin_cpus=False) as v:
-        assert v.worker_cpus is None
-        assert [os.sched_getaffinity(p.pid) for p in v._procs] == [os.sched_getaffinity(0)] * 2
+def test_unpinned_workers_keep_the_parents_cpus(venv):
+    assert venv.worker_cpus is None
+    assert [os.sched_getaffinity(p.pid) for p in venv._procs] == [os.sched_getaffinity(0)] * 2
 
 
 def test_exposes_probe_env(venv):
