@@ -72,7 +72,7 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False, torch_threads=threads,
                       precision=precision, pipeline=pipeline, pin_cpus=pin_cpus)
     torch.set_num_threads(args.threads)
-    vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs, pin_cpus=pin_cpus)
+    vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs, pin_cpus=args.pin_cpus)
     clock = Clock()
     try:
         agents = vec.possible_agents
@@ -111,8 +111,9 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
     net_cpu = clock.cpu["act"] + clock.cpu["update"]
-    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1, "pin_cpus": pin_cpus and n_envs > 1,
-            "from_run": None if from_run is None else str(from_run), "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
+    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1,
+            "pin_cpus": vec.worker_cpus is not None, "from_run": None if from_run is None else str(from_run),
+            "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
             "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
             "network_cpu_s": net_cpu, "network_cpu_over_sumo": net_cpu / raw,

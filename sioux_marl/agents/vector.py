@@ -144,19 +144,19 @@ class VectorEnv:
         self.config = probe.config
         self._sizes = [(a, int(self.observation_spaces[a].shape[0])) for a in self.possible_agents]
         self._local = probe if n_envs == 1 else None
-        self.worker_cpus: list[int] | None = None  # the CPU each worker is pinned to
+        # the CPU each worker is pinned to (None: not pinned, or no workers)
+        self.worker_cpus = worker_cpus(n_envs) if pin_cpus and n_envs > 1 else None
         self._closed = False
         if n_envs == 1:
             return
         probe.close()
         ctx = mp.get_context(start_method)
-        cpus = self.worker_cpus = worker_cpus(n_envs) if pin_cpus else None
         try:
             for i in range(n_envs):
                 parent, child = ctx.Pipe()
                 self._conns.append(parent)
                 # daemon: workers die with the parent even if close() is never reached
-                cpu = None if cpus is None else cpus[i]
+                cpu = None if self.worker_cpus is None else self.worker_cpus[i]
                 proc = ctx.Process(target=_worker, args=(i, child, make_env, cpu), name=f"sioux_marl-vector-{i}", daemon=True)
                 proc.start()  # pickles make_env under spawn/forkserver (a lambda fails here)
                 self._procs.append(proc)
