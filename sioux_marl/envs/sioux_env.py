@@ -81,6 +81,7 @@ import tempfile
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 from gymnasium import spaces
@@ -97,6 +98,11 @@ from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario
 from sioux_marl.sim import Simulation
+
+
+def _in_range(p: np.ndarray) -> np.ndarray:
+    return (p >= 0) & (p <= 1)
+
 
 RENDER_MODES = ("human", "rgb_array")
 # Exact types, so bools (a subclass of int) take the checked path and are refused there.
@@ -206,14 +212,19 @@ class SiouxParallelEnv(ParallelEnv):
 
         Call before :meth:`step`; agents left out fall back to the one-hot of their action.
         """
-        checked = {}
-        for agent, p in probabilities.items():
-            n = self.action_space(agent).n
-            p = np.asarray(p, dtype=np.float64)
-            if p.shape != (n,) or not np.all(np.isfinite(p)) or np.any(p < 0) or np.any(p > 1):
-                raise InvalidActionError(f"fingerprint of {agent!r} must be {n} probabilities in [0, 1], got {p!r}")
-            checked[agent] = p
+        checked = {agent: np.asarray(p, dtype=np.float64) for agent, p in probabilities.items()}
+        for agent, p in checked.items():
+            if p.shape != (self.action_space(agent).n,):
+                self._bad_fingerprint(agent, p)
+        # Every agent's values in one vectorised pass, as this runs every control step; NaN fails
+        # both comparisons, so this also rejects non-finite values.
+        if checked and not np.all(_in_range(np.concatenate(list(checked.values())))):
+            self._bad_fingerprint(*next((a, p) for a, p in checked.items() if not np.all(_in_range(p))))
         self._fingerprints = checked
+
+    def _bad_fingerprint(self, agent: str, p: np.ndarray) -> NoReturn:
+        n = self.action_space(agent).n
+        raise InvalidActionError(f"fingerprint of {agent!r} must be {n} probabilities in [0, 1], got {p!r}")
 
     def _actions(self, actions) -> np.ndarray:
         if not self.agents:

@@ -286,6 +286,11 @@ def test_bad_fingerprints_and_unknown_spaces(live_env):
         env.set_fingerprints({"signal_2": np.full(n, np.nan)})
     with pytest.raises(InvalidActionError, match=r"unknown agent 'route_9'"):
         env.set_fingerprints({"route_9": [0.5, 0.5]})
+    # among many valid fingerprints (checked in one pass), the error names the one bad agent
+    uniform = {a: np.full(env.action_space(a).n, 1.0 / env.action_space(a).n) for a in env.agents}
+    bad = env.agents[-1]
+    with pytest.raises(InvalidActionError, match=rf"fingerprint of '{bad}'"):
+        env.set_fingerprints({**uniform, bad: np.r_[np.inf, np.zeros(env.action_space(bad).n - 1)]})
     with pytest.raises(InvalidActionError, match=r"unknown agent 'nope'.*signal_1"):
         env.observation_space("nope")
     with pytest.raises(InvalidActionError, match=r"unknown agent 'nope'"):
