@@ -23,18 +23,26 @@ Prints control steps per second, the shares, network time / raw SUMO time (targe
 with the nets' CPU time, which counts every thread of an update and leaves out the time an
 overlapped acting thread waits for a core), wall / raw SUMO time, and the wall time projected for
 500 000 control steps (target <= 45 min).
+
+It also prints the CPU budget of the training loop (psutil): the CPU time of the env workers
+(SUMO, the env's own work, their side of the transfers; with one env it runs in the trainer) and of
+the trainer process (nets, packing, sampling), and the share of this process's CPUs left idle.
+Their sum over the cores is the wall time the run would take if no core ever waited, so the
+projection "at full use of the cores" is a floor for this machine at the measured per-step costs.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from functools import partial
 from pathlib import Path
 
 import numpy as np
+import psutil
 import torch
 
 import sioux_marl
@@ -64,6 +72,21 @@ class Clock:
                 self.total[label] = self.total.get(label, 0.0) + time.perf_counter() - t0
                 self.cpu[label] = self.cpu.get(label, 0.0) + time.process_time() - c0
         return timed
+
+
+def allowed_cpus() -> list[int]:
+    return sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(psutil.cpu_count()))
+
+
+def cpu_seconds(pids: list[int], cpus: list[int]) -> tuple[float, float, float]:
+    """(CPU time of the processes ``pids``, idle and total time of the CPUs ``cpus``), in seconds."""
+    workers = sum(sum(psutil.Process(pid).cpu_times()[:2]) for pid in pids)  # user + system
+    per_cpu = psutil.cpu_times(percpu=True)
+    times = [per_cpu[c] for c in cpus]
+    idle = sum(t.idle + getattr(t, "iowait", 0.0) for t in times)
+    # Linux counts guest time in user time as well
+    total = sum(sum(t) - getattr(t, "guest", 0.0) - getattr(t, "guest_nice", 0.0) for t in times)
+    return workers, idle, total
 
 
 def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
@@ -96,13 +119,16 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
         model.act = clock.wrap("act", model.act)
         update, maa2c.update = maa2c.update, clock.wrap("update", maa2c.update)
         seeds = [maa2c.train_seed(seed, i) for i in range(n_envs)]
-        t0 = time.perf_counter()
+        cpus = allowed_cpus()
+        w0, idle0, total0 = cpu_seconds(vec.worker_pids, cpus)
+        t0, c0 = time.perf_counter(), time.process_time()
         try:
             maa2c.run_episode(vec, model, optimizer, args, Inputs(agents, vec.observation_layout, vec.action_spaces),
                               np.random.default_rng(seed), beta, seeds)
         finally:
             maa2c.update = update
-        wall = time.perf_counter() - t0
+        wall, trainer_cpu = time.perf_counter() - t0, time.process_time() - c0
+        w1, idle1, total1 = cpu_seconds(vec.worker_pids, cpus)
         arrived = [m["arrived"] for m in vec.episode_metrics()]
     finally:
         vec.close()
@@ -118,6 +144,9 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
             "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
             "network_cpu_s": net_cpu, "network_cpu_over_sumo": net_cpu / raw,
             "wall_over_sumo": wall / raw, "projected_500k_min": 500_000 / (steps / wall) / 60,
+            "cores": len(cpus), "workers_cpu_s": w1 - w0, "trainer_cpu_s": trainer_cpu,
+            "workers_cpu_over_sumo": (w1 - w0) / raw, "idle_share": (idle1 - idle0) / max(total1 - total0, 1e-9),
+            "projected_500k_min_full_use": 500_000 / steps * (w1 - w0 + trainer_cpu) / len(cpus) / 60,
             "arrived": arrived, "raw_arrived": [n for _, n in replays]}
 
 
@@ -152,6 +181,9 @@ def main() -> None:
         print(f"  network / raw SUMO = {r['network_over_sumo']:.2f} (target <= 0.15; network CPU time: {r['network_cpu_over_sumo']:.2f}),"
               f" wall / SUMO = {r['wall_over_sumo']:.2f}")
         print(f"  projected wall time for 500 000 control steps: {r['projected_500k_min']:.0f} min (target <= 45)")
+        print(f"  CPU budget: env workers {r['workers_cpu_s']:.1f} s ({r['workers_cpu_over_sumo']:.2f} x raw SUMO), trainer "
+              f"{r['trainer_cpu_s']:.1f} s (nets {r['network_cpu_s']:.1f} s), {r['idle_share']:.0%} of {r['cores']} cores idle; "
+              f"at full use of the cores: {r['projected_500k_min_full_use']:.0f} min for 500 000 steps")
     if a.json:
         a.json.write_text(json.dumps(results, indent=2))
 

@@ -71,9 +71,27 @@ def _rebuild_error(index: int, payload: tuple) -> BaseException:
     return exc
 
 
-def _pack_obs(obs: dict[str, np.ndarray], order: list[str]) -> np.ndarray | dict[str, np.ndarray]:
-    # Usual case (every agent, in order): one array pickles ~20x faster than one per agent.
-    return np.concatenate([obs[a] for a in order]) if list(obs) == order and order else obs
+Sizes = list[tuple[str, int]]  # (agent, length of its array), in possible_agents order
+
+
+def _pack(parts: Mapping[str, Any], sizes: Sizes) -> np.ndarray | Mapping[str, Any]:
+    """Per-agent arrays (observations, fingerprints) for the pipe. Usual case, every agent in order
+    with an array of its own size: one array, which pickles 5-20x faster than one per agent.
+    Anything else goes as it is, for the env to judge."""
+    if sizes and list(parts) == [a for a, _ in sizes] and all(
+            isinstance(p, np.ndarray) and p.shape == (n,) for p, (_, n) in zip(parts.values(), sizes)):
+        return np.concatenate(list(parts.values()))
+    return parts
+
+
+def _unpack(packed: np.ndarray | Mapping[str, Any], sizes: Sizes) -> Mapping[str, Any]:
+    if not isinstance(packed, np.ndarray):
+        return packed
+    out, start = {}, 0
+    for agent, size in sizes:  # views into the one array
+        out[agent], start = packed[start : start + size], start + size
+    return out
+
 
 
 def worker_cpus(n_envs: int) -> list[int] | None:
@@ -92,7 +110,8 @@ def _worker(index: int, conn: Any, make_env: Callable[[], SiouxParallelEnv], cpu
     env, error = None, None
     try:
         env = make_env()
-        order = list(env.possible_agents)
+        obs_sizes = [(a, int(env.observation_space(a).shape[0])) for a in env.possible_agents]
+        fp_sizes = [(a, int(env.action_space(a).n)) for a in env.possible_agents]
     except Exception as exc:
         error = _pack_error(exc)
     try:
@@ -107,10 +126,10 @@ def _worker(index: int, conn: Any, make_env: Callable[[], SiouxParallelEnv], cpu
                 if cmd == "metrics":
                     reply: Any = env.episode_metrics()
                 else:
-                    if cmd == "step" and data[1]:
-                        env.set_fingerprints(data[1])
+                    if cmd == "step" and data[1] is not None:
+                        env.set_fingerprints(_unpack(data[1], fp_sizes))
                     obs, *rest = env.step(data[0]) if cmd == "step" else env.reset(seed=data)
-                    reply = (_pack_obs(obs, order), *rest)
+                    reply = (_pack(obs, obs_sizes), *rest)
             except Exception as exc:
                 conn.send((False, _pack_error(exc)))
             else:
@@ -142,7 +161,8 @@ class VectorEnv:
         self.observation_layout = probe.observation_layout
         self.observation_spaces, self.action_spaces = probe.observation_spaces, probe.action_spaces
         self.config = probe.config
-        self._sizes = [(a, int(self.observation_spaces[a].shape[0])) for a in self.possible_agents]
+        self._obs_sizes = [(a, int(self.observation_spaces[a].shape[0])) for a in self.possible_agents]
+        self._fp_sizes = [(a, int(self.action_spaces[a].n)) for a in self.possible_agents]
         self._local = probe if n_envs == 1 else None
         # the CPU each worker is pinned to (None: not pinned, or no workers)
         self.worker_cpus = worker_cpus(n_envs) if pin_cpus and n_envs > 1 else None
@@ -167,13 +187,10 @@ class VectorEnv:
             self.close()
             raise
 
-    def _unpack(self, obs: np.ndarray | dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        if not isinstance(obs, np.ndarray):
-            return obs
-        out, start = {}, 0
-        for agent, size in self._sizes:  # views into the one array, in possible_agents order
-            out[agent], start = obs[start : start + size], start + size
-        return out
+    @property
+    def worker_pids(self) -> list[int]:
+        """The worker processes' ids, env order (empty with ``n_envs=1``): to watch their CPU use."""
+        return [proc.pid for proc in self._procs]
 
     def _died(self, index: int) -> RuntimeError:
         proc = self._procs[index]
@@ -250,7 +267,7 @@ class VectorEnv:
             obs, infos = self._local.reset(seed=seeds[0])
             return [obs], [infos]
         replies = self._call([("reset", seed) for seed in seeds])
-        return [self._unpack(o) for o, _ in replies], [infos for _, infos in replies]
+        return [_unpack(o, self._obs_sizes) for o, _ in replies], [infos for _, infos in replies]
 
     def step(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None
              ) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
@@ -270,7 +287,7 @@ class VectorEnv:
         if self._local is not None:
             self._local_step = (actions[0], fps[0])
         else:
-            self._send(envs, [("step", (a, fp)) for a, fp in zip(actions, fps)])
+            self._send(envs, [("step", (a, None if fp is None else _pack(fp, self._fp_sizes))) for a, fp in zip(actions, fps)])
         self._pending.update(envs)
 
     def step_wait(self, envs: Sequence[int] | None = None) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
@@ -287,7 +304,7 @@ class VectorEnv:
             return tuple([part] for part in self._local.step(actions))  # type: ignore[return-value]
         replies = self._receive(envs)
         obs, rewards, terms, truncs, infos = (list(part) for part in zip(*replies))
-        return [self._unpack(o) for o in obs], rewards, terms, truncs, infos
+        return [_unpack(o, self._obs_sizes) for o in obs], rewards, terms, truncs, infos
 
     def episode_metrics(self) -> list[dict[str, float]]:
         self._check("", None)

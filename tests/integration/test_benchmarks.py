@@ -30,6 +30,10 @@ def test_train_throughput_benchmark_splits_the_wall_time(tmp_path):
     assert r["control_steps"] == 144 and r["arrived"] == r["raw_arrived"]  # the replay drove the same traffic
     parts = r["env_s"] + r["act_s"] + r["update_s"] + r["other_s"]
     assert abs(parts - r["wall_s"]) < 1e-6 and r["act_s"] > 0 and r["update_s"] > 0
+    # one env runs in the trainer: no worker CPU; the CPU that was used fits in the wall time on the cores
+    assert r["workers_cpu_s"] == 0 and r["trainer_cpu_s"] >= r["network_cpu_s"] > 0 and 0 <= r["idle_share"] <= 1
+    assert r["projected_500k_min_full_use"] == 500_000 / 144 * r["trainer_cpu_s"] / r["cores"] / 60
+    assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.01
 
 
 def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffic_from_a_run(tmp_path):
@@ -41,3 +45,6 @@ def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffi
     on, off = json.loads((tmp_path / "t.json").read_text())
     assert (on["pipeline"], off["pipeline"]) == (True, False) and on["from_run"] == str(run)
     assert on["arrived"] == off["arrived"] == on["raw_arrived"] and on["control_steps"] == off["control_steps"] == 288
+    for r in (on, off):  # the env workers' CPU time is counted, and it all fits in the wall time on the cores
+        assert r["workers_cpu_s"] > 0 and r["workers_cpu_over_sumo"] == r["workers_cpu_s"] / r["raw_sumo_s"]
+        assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.01

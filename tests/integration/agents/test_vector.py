@@ -82,14 +82,14 @@ def test_pinned_workers_get_the_allowed_cpus_in_turn():
     allowed = sorted(os.sched_getaffinity(0))
     with VectorEnv(MAKE, n_envs=3, pin_cpus=True) as v:
         assert v.worker_cpus == [allowed[i % len(allowed)] for i in range(3)] == worker_cpus(3)
-        assert [os.sched_getaffinity(p.pid) for p in v._procs] == [{c} for c in v.worker_cpus]
+        assert [os.sched_getaffinity(pid) for pid in v.worker_pids] == [{c} for c in v.worker_cpus]
         v.reset([0, 1, 2])  # pinned workers still run their envs
 
 
 @needs_affinity
 def test_unpinned_workers_keep_the_parents_cpus(venv):
     assert venv.worker_cpus is None
-    assert [os.sched_getaffinity(p.pid) for p in venv._procs] == [os.sched_getaffinity(0)] * 2
+    assert [os.sched_getaffinity(pid) for pid in venv.worker_pids] == [os.sched_getaffinity(0)] * 2
 
 
 def test_exposes_probe_env(venv):
@@ -136,6 +136,20 @@ def test_fingerprints_reach_the_observation(venv):
     agent = next(a for a in venv.possible_agents if lay[a]["fingerprint"].stop > lay[a]["fingerprint"].start)
     block = lay[agent]["fingerprint"]
     assert not np.array_equal(got[0][-1][0][agent][block], got[1][-1][0][agent][block])
+
+
+def test_fingerprints_sent_as_one_array_only_when_every_size_is_right(venv):
+    probe = MAKE()
+    good = action_plan(probe, 1, 0)[0]
+    fps = fingerprint_plan(probe, 1, 1)[0]
+    venv.reset([0, 1])
+    a0, a1 = venv.possible_agents[:2]
+    # one value moved from a1's fingerprint to a0's: the total length is right, the split is not
+    shifted = {**fps, a0: np.r_[fps[a0], 0.0], a1: fps[a1][:-1]}
+    with pytest.raises(InvalidActionError, match=f"fingerprint of '{a0}'"):
+        venv.step([good, good], [shifted, None])
+    obs, *_ = venv.step([good, good], [{a1: fps[a1]}, fps])  # some agents only: the rest show one-hots
+    assert len(obs) == 2
 
 
 def test_invalid_action_raises_typed_error_and_env_keeps_working(venv):
@@ -204,7 +218,7 @@ def test_single_env_runs_in_process_and_reproduces_plain_env():
     before = set(multiprocessing.active_children())  # the module fixture's workers
     with VectorEnv(MAKE, n_envs=1) as v:
         got = vector_episodes(v, [9], [actions], [fps])
-        assert set(multiprocessing.active_children()) == before and v._procs == []
+        assert set(multiprocessing.active_children()) == before and v.worker_pids == []
     assert_same(got[0], plain_episode(9, actions, fps))
 
 
@@ -212,7 +226,7 @@ def test_killed_worker_raises_runtime_error_not_hang():
     v = VectorEnv(MAKE, n_envs=2)
     try:
         v.reset([0, 1])
-        os.kill(v._procs[1].pid, signal.SIGKILL)
+        os.kill(v.worker_pids[1], signal.SIGKILL)
         start = time.monotonic()
         with pytest.raises(RuntimeError, match="worker 1 died"):
             v.step([{a: 0 for a in v.possible_agents}] * 2)
