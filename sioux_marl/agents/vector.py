@@ -93,7 +93,6 @@ def _unpack(packed: np.ndarray | Mapping[str, Any], sizes: Sizes) -> Mapping[str
     return out
 
 
-
 def worker_cpus(n_envs: int) -> list[int] | None:
     """The CPU each worker is pinned to: this process's allowed CPUs in turn; None without affinity."""
     if not hasattr(os, "sched_setaffinity"):

@@ -212,9 +212,14 @@ class SiouxParallelEnv(ParallelEnv):
 
         Call before :meth:`step`; agents left out fall back to the one-hot of their action.
         """
-        checked = {agent: np.asarray(p, dtype=np.float64) for agent, p in probabilities.items()}
-        for agent, p in checked.items():
-            if p.shape != (self.action_space(agent).n,):
+        checked = {}
+        for agent, p in probabilities.items():
+            n = self.action_space(agent).n  # an unknown agent is an InvalidActionError
+            try:
+                checked[agent] = np.asarray(p, dtype=np.float64)
+            except (TypeError, ValueError):
+                self._bad_fingerprint(agent, p)
+            if checked[agent].shape != (n,):
                 self._bad_fingerprint(agent, p)
         # Every agent's values in one vectorised pass, as this runs every control step; NaN fails
         # both comparisons, so this also rejects non-finite values.
@@ -222,7 +227,7 @@ class SiouxParallelEnv(ParallelEnv):
             self._bad_fingerprint(*next((a, p) for a, p in checked.items() if not np.all(_in_range(p))))
         self._fingerprints = checked
 
-    def _bad_fingerprint(self, agent: str, p: np.ndarray) -> NoReturn:
+    def _bad_fingerprint(self, agent: str, p) -> NoReturn:
         n = self.action_space(agent).n
         raise InvalidActionError(f"fingerprint of {agent!r} must be {n} probabilities in [0, 1], got {p!r}")
 

@@ -284,6 +284,8 @@ def test_bad_fingerprints_and_unknown_spaces(live_env):
         env.set_fingerprints({"signal_2": np.r_[-0.5, 1.5, np.zeros(n - 2)]})
     with pytest.raises(InvalidActionError, match="fingerprint of 'signal_2'"):
         env.set_fingerprints({"signal_2": np.full(n, np.nan)})
+    with pytest.raises(InvalidActionError, match="fingerprint of 'signal_2'"):
+        env.set_fingerprints({"signal_2": ["high"] * n})  # not numbers
     with pytest.raises(InvalidActionError, match=r"unknown agent 'route_9'"):
         env.set_fingerprints({"route_9": [0.5, 0.5]})
     # among many valid fingerprints (checked in one pass), the error names the one bad agent
