@@ -5,6 +5,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
+import sioux_marl
+from sioux_marl.agents import maa2c
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -48,3 +53,21 @@ def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffi
     for r in (on, off):  # the env workers' CPU time is counted, and it all fits in the wall time on the cores
         assert r["workers_cpu_s"] > 0 and r["workers_cpu_over_sumo"] == r["workers_cpu_s"] / r["raw_sumo_s"]
         assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.01
+
+
+def test_acting_floor_benchmark_relates_the_weight_read_to_sumo(tmp_path):
+    throughput = [{"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None},
+                  {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": False, "from_run": None}]
+    (tmp_path / "t.json").write_text(json.dumps(throughput))
+    stdout = run_script("acting_floor.py", "--repeats", "3", "--n-envs", "1", "2", "--throughput-json", str(tmp_path / "t.json"),
+                        "--json", str(tmp_path / "f.json"))
+    r = json.loads((tmp_path / "f.json").read_text())
+    env = sioux_marl.parallel_env("paper_example")
+    model = maa2c.build_model(maa2c.Args(scenario="paper_example"), env.possible_agents, env.observation_layout, env.action_spaces)
+    assert r["policy_bytes"] == 4 * sum(p.numel() for p in model.policy.parameters())
+    assert r["read_ms"] > 0 and set(r["act_ms"]) == {"1", "2"} and min(r["act_ms"].values()) > 0
+    pipelined, lockstep = r["against_sumo"]
+    sumo_ms = pipelined["sumo_ms_per_step"]
+    assert sumo_ms == lockstep["sumo_ms_per_step"] == pytest.approx(10.0)  # 1.44 s over 144 steps of both envs
+    assert pipelined["floor_over_sumo"] == 2 * r["read_ms"] / sumo_ms and lockstep["floor_over_sumo"] == r["read_ms"] / sumo_ms
+    assert "floor / SUMO" in stdout
