@@ -38,7 +38,7 @@ def test_train_throughput_benchmark_splits_the_wall_time(tmp_path):
     # one env runs in the trainer: no worker CPU; the CPU that was used fits in the wall time on the cores
     assert r["workers_cpu_s"] == 0 and r["trainer_cpu_s"] >= r["network_cpu_s"] > 0 and 0 <= r["idle_share"] <= 1
     assert r["projected_500k_min_full_use"] == 500_000 / 144 * r["trainer_cpu_s"] / r["cores"] / 60
-    assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.01
+    assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.05  # psutil counts 10 ms ticks
 
 
 def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffic_from_a_run(tmp_path):
@@ -52,7 +52,7 @@ def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffi
     assert on["arrived"] == off["arrived"] == on["raw_arrived"] and on["control_steps"] == off["control_steps"] == 288
     for r in (on, off):  # the env workers' CPU time is counted, and it all fits in the wall time on the cores
         assert r["workers_cpu_s"] > 0 and r["workers_cpu_over_sumo"] == r["workers_cpu_s"] / r["raw_sumo_s"]
-        assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.01
+        assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.05  # psutil counts 10 ms ticks
 
 
 def test_acting_floor_benchmark_relates_the_weight_read_to_sumo(tmp_path):
