@@ -4,8 +4,10 @@
 # drifting in speed shows. FLAG is --no-pipeline (all envs step together; the default) or
 # --pin-cpus (each env worker pinned to a CPU). Without RUN_DIR the episodes are a fresh run's
 # first 16 (a near-random policy jams the network); with RUN_DIR, a copy of that 4-env bfloat16 run
-# is resumed for 16 more (its trained policy keeps the traffic flowing). Both options are
-# scheduling only, so A and B drive the same traffic (the arrivals printed must agree).
+# is resumed for 16 more (its trained policy keeps the traffic flowing) — --pin-cpus only, as a run
+# refuses to resume with another pipeline setting (it rounds differently; A/B that with
+# `train_throughput.py --pipeline on off off on --from-run RUN_DIR`). Both options make the same
+# random draws, so A and B drive the same traffic (the arrivals printed must agree).
 #     bash benchmarks/rollout_schedule_ab.sh [FLAG] [PYTHON_BIN_DIR] [RUN_DIR]   (defaults: --no-pipeline, .venv/bin)
 set -euo pipefail
 flag=${1:---no-pipeline}
@@ -15,6 +17,11 @@ case "$flag" in
   --no-pipeline|--pin-cpus) ;;
   *) echo "FLAG must be --no-pipeline or --pin-cpus, not $flag" >&2; exit 2 ;;
 esac
+if [ -n "$from" ] && [ "$flag" = --no-pipeline ]; then
+  echo "RUN_DIR needs --pin-cpus: a run cannot resume with another pipeline setting; use" \
+       "python benchmarks/train_throughput.py --pipeline on off off on --from-run $from" >&2
+  exit 2
+fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for run in A B B A; do

@@ -78,8 +78,8 @@ def _pack(parts: Mapping[str, Any], sizes: Sizes) -> np.ndarray | Mapping[str, A
     """Per-agent arrays (observations, fingerprints) for the pipe. Usual case, every agent in order
     with an array of its own size: one array, which pickles 5-20x faster than one per agent.
     Anything else goes as it is, for the env to judge."""
-    if sizes and list(parts) == [a for a, _ in sizes] and all(
-            isinstance(p, np.ndarray) and p.shape == (n,) for p, (_, n) in zip(parts.values(), sizes)):
+    if sizes and len(parts) == len(sizes) and all(
+            agent == name and isinstance(p, np.ndarray) and p.shape == (n,) for (agent, p), (name, n) in zip(parts.items(), sizes)):
         return np.concatenate(list(parts.values()))
     return parts
 
@@ -91,6 +91,13 @@ def _unpack(packed: np.ndarray | Mapping[str, Any], sizes: Sizes) -> Mapping[str
     for agent, size in sizes:  # views into the one array
         out[agent], start = packed[start : start + size], start + size
     return out
+
+
+def _sizes(env) -> tuple[Sizes, Sizes]:
+    """Per agent: the length of its observation and of its fingerprint (its number of actions)."""
+    agents = env.possible_agents
+    return ([(a, int(env.observation_spaces[a].shape[0])) for a in agents],
+            [(a, int(env.action_spaces[a].n)) for a in agents])
 
 
 def worker_cpus(n_envs: int) -> list[int] | None:
@@ -109,8 +116,7 @@ def _worker(index: int, conn: Any, make_env: Callable[[], SiouxParallelEnv], cpu
     env, error = None, None
     try:
         env = make_env()
-        obs_sizes = [(a, int(env.observation_space(a).shape[0])) for a in env.possible_agents]
-        fp_sizes = [(a, int(env.action_space(a).n)) for a in env.possible_agents]
+        obs_sizes, fp_sizes = _sizes(env)
     except Exception as exc:
         error = _pack_error(exc)
     try:
@@ -160,8 +166,7 @@ class VectorEnv:
         self.observation_layout = probe.observation_layout
         self.observation_spaces, self.action_spaces = probe.observation_spaces, probe.action_spaces
         self.config = probe.config
-        self._obs_sizes = [(a, int(self.observation_spaces[a].shape[0])) for a in self.possible_agents]
-        self._fp_sizes = [(a, int(self.action_spaces[a].n)) for a in self.possible_agents]
+        self._obs_sizes, self._fp_sizes = _sizes(probe)
         self._local = probe if n_envs == 1 else None
         # the CPU each worker is pinned to (None: not pinned, or no workers)
         self.worker_cpus = worker_cpus(n_envs) if pin_cpus and n_envs > 1 else None
