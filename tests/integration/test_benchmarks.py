@@ -56,18 +56,24 @@ def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffi
 
 
 def test_acting_floor_benchmark_relates_the_weight_read_to_sumo(tmp_path):
-    throughput = [{"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None},
-                  {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": False, "from_run": None}]
+    throughput = [{"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None, "act_s": 0.576},
+                  {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": False, "from_run": None, "act_s": 0.432}]
     (tmp_path / "t.json").write_text(json.dumps(throughput))
-    stdout = run_script("acting_floor.py", "--repeats", "3", "--n-envs", "1", "2", "--throughput-json", str(tmp_path / "t.json"),
-                        "--json", str(tmp_path / "f.json"))
+    stdout = run_script("acting_floor.py", "--repeats", "3", "--n-envs", "1", "2", "--evict-mb", "8", "--throughput-json",
+                        str(tmp_path / "t.json"), "--json", str(tmp_path / "f.json"))
     r = json.loads((tmp_path / "f.json").read_text())
     env = sioux_marl.parallel_env("paper_example")
     model = maa2c.build_model(maa2c.Args(scenario="paper_example"), env.possible_agents, env.observation_layout, env.action_spaces)
     assert r["policy_bytes"] == 4 * sum(p.numel() for p in model.policy.parameters())
-    assert r["read_ms"] > 0 and set(r["act_ms"]) == {"1", "2"} and min(r["act_ms"].values()) > 0
+    assert r["evict_mb"] == 8 and r["read_ms"] > 0 and r["cold_read_ms"] > 0
+    assert set(r["act_ms"]) == set(r["cold_act_ms"]) == {"1", "2"} and min(r["act_ms"].values()) > 0 and min(r["cold_act_ms"].values()) > 0
+    assert r["cold_read_gb_s"] == r["policy_bytes"] / r["cold_read_ms"] / 1e6
     pipelined, lockstep = r["against_sumo"]
     sumo_ms = pipelined["sumo_ms_per_step"]
     assert sumo_ms == lockstep["sumo_ms_per_step"] == pytest.approx(10.0)  # 1.44 s over 144 steps of both envs
     assert pipelined["floor_over_sumo"] == 2 * r["read_ms"] / sumo_ms and lockstep["floor_over_sumo"] == r["read_ms"] / sumo_ms
-    assert "floor / SUMO" in stdout
+    assert pipelined["cold_floor_over_sumo"] == 2 * r["cold_read_ms"] / sumo_ms
+    assert lockstep["cold_floor_over_sumo"] == r["cold_read_ms"] / sumo_ms
+    # 144 control steps of each env: 288 acting calls pipelined, 144 in lockstep
+    assert pipelined["training_act_ms"] == pytest.approx(2.0) and lockstep["training_act_ms"] == pytest.approx(3.0)
+    assert "floor / SUMO" in stdout and "cold" in stdout
