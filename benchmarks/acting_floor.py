@@ -103,6 +103,8 @@ def main() -> None:
     p.add_argument("--throughput-json", type=Path, help="a benchmarks/train_throughput.py JSON to relate the floor to")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
+    if a.evict_mb < 1:
+        p.error(f"--evict-mb must be at least 1 (MB), got {a.evict_mb}")
     r = measure(a.scenario, a.n_envs, a.repeats, a.evict_mb)
     print(f"{a.scenario}: policy nets {r['policy_bytes'] / 1e6:.1f} MB; fastest read, one thread: warm {r['read_ms']:.3f} ms "
           f"({r['read_gb_s']:.1f} GB/s), cold {r['cold_read_ms']:.3f} ms ({r['cold_read_gb_s']:.1f} GB/s)")

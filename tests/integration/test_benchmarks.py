@@ -77,3 +77,9 @@ def test_acting_floor_benchmark_relates_the_weight_read_to_sumo(tmp_path):
     # 144 control steps of each env: 288 acting calls pipelined, 144 in lockstep
     assert pipelined["training_act_ms"] == pytest.approx(2.0) and lockstep["training_act_ms"] == pytest.approx(3.0)
     assert "floor / SUMO" in stdout and "cold" in stdout
+
+
+def test_acting_floor_benchmark_rejects_an_empty_eviction_buffer():
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "acting_floor.py"), "--evict-mb", "0"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2 and "--evict-mb must be at least 1 (MB), got 0" in out.stderr
