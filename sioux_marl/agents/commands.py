@@ -76,7 +76,9 @@ def _evaluate(ns: argparse.Namespace) -> int:
     summary = summarise(results)
     how = "sampled" if ns.sampled else "greedy"
     json_path, md_path = write_report(summary, ns.out or Path(ns.run_dir) / "evaluation.json", results,
-                                      title=f"MAA2C ({how}), {policy.mode} control, {policy.scenario}", label=f"maa2c {policy.mode}")
+                                      title=f"MAA2C ({how}), {policy.mode} control, {policy.scenario}", label=f"maa2c {policy.mode}",
+                                      about={"run_dir": str(ns.run_dir), "scenario": policy.scenario, "mode": policy.mode,
+                                             "greedy": not ns.sampled})
     print(f"{ns.episodes} held-out episodes ({how} actions), mean ± 95% CI:\n")
     print(markdown_table({f"maa2c {policy.mode}": summary}))
     print(f"written: {json_path}, {md_path}")

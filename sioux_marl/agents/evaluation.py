@@ -144,12 +144,13 @@ def markdown_table(summaries: Mapping[str, Mapping[str, Mapping[str, float | Non
 
 
 def write_report(summary: Mapping[str, Any], path: str | Path, results: Sequence[Mapping] = (), title: str = "evaluation",
-                 label: str = "maa2c") -> tuple[Path, Path]:
+                 label: str = "maa2c", about: Mapping[str, Any] | None = None) -> tuple[Path, Path]:
     """Write ``summary`` (and the per-episode ``results``) as JSON to ``path`` and a Markdown table
-    beside it (same name, ``.md``); returns both paths."""
+    beside it (same name, ``.md``); returns both paths. ``about`` (e.g. the run, its mode and
+    whether actions were greedy) goes into the JSON as fields, so that a reader need not parse the title."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps({"title": title, "summary": summary, "episodes": list(results)}, indent=2))
+    path.write_text(json.dumps({"title": title, **(about or {}), "summary": summary, "episodes": list(results)}, indent=2))
     md = path.with_suffix(".md")
     n = max((s["n"] for s in summary.values()), default=0)
     md.write_text(f"## {title}\n\n{n} episodes, mean ± 95% CI (Student t)\n\n" + markdown_table({label: summary}))

@@ -246,7 +246,8 @@ def train(args: Args) -> Path:
     if args.eval_episodes:
         results = evaluate(load_policy(out, greedy=args.greedy_eval), make_env, eval_seeds(args.eval_episodes))
         write_report(summarise(results), out / "evaluation.json", results, title=f"MAA2C, {args.mode} control, {args.scenario}",
-                     label=f"maa2c {args.mode}")
+                     label=f"maa2c {args.mode}",
+                     about={"run_dir": str(out), "scenario": args.scenario, "mode": args.mode, "greedy": args.greedy_eval})
     return out
 
 

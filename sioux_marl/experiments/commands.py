@@ -5,15 +5,23 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sioux_marl.errors import ConfigError
 from sioux_marl.experiments.parallel import add_parallel_args, parallel_kwargs
 
 
 def _table2(ns: argparse.Namespace) -> int:
-    from sioux_marl.experiments.table2 import MODES, default_baselines, table2
+    from sioux_marl.experiments.table2 import MODES, default_baselines, table2, table2_from_evaluations
 
-    report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
-                    baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(ns.modes or MODES), horizon_s=ns.horizon_s,
-                    train=not ns.no_train, greedy=not ns.sampled, **parallel_kwargs(ns))
+    if ns.baselines_from and not ns.from_evaluations:
+        raise ConfigError("baselines_from", ns.baselines_from, "only with --from-evaluations (otherwise the baselines are simulated)")
+    if ns.from_evaluations:
+        report = table2_from_evaluations(ns.scenario, Path(ns.runs_dir), Path(ns.out), ns.from_evaluations, seeds=ns.seeds,
+                                         total_steps=ns.total_steps, greedy=not ns.sampled, modes=tuple(ns.modes or MODES),
+                                         baselines_from=Path(ns.baselines_from) if ns.baselines_from else None, baselines=ns.baselines)
+    else:
+        report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
+                        baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(ns.modes or MODES),
+                        horizon_s=ns.horizon_s, train=not ns.no_train, greedy=not ns.sampled, **parallel_kwargs(ns))
     print((Path(ns.out) / "table2.md").read_text())
     return 0 if report else 1
 
@@ -59,6 +67,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
     t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")
     t2.add_argument("--sampled", action="store_true", help="sample MAA2C actions instead of argmax")
+    t2.add_argument("--from-evaluations", metavar="NAME",
+                    help="train and simulate nothing: read each run's evaluation file NAME (what 'sioux-marl evaluate --out' wrote)")
+    t2.add_argument("--baselines-from", metavar="CSV", help="with --from-evaluations: baseline episodes from an earlier table's episodes.csv")
     add_parallel_args(t2).set_defaults(func=_table2)
 
     cv = cmds.add_parser("curves", help="Figs. 8-10 from the runs' progress.csv")

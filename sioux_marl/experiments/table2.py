@@ -9,6 +9,14 @@ the same held-out seeds, each episode a task for :func:`~sioux_marl.experiments.
 MAA2C rows pool all seeds' episodes; their CI is also reported across training seeds (the
 spread that matters when comparing algorithms). Written to ``--out``: ``episodes.csv``,
 ``table2.json``, ``table2.md`` (with the paper's numbers beside ours) and ``table2.png``.
+
+Runs that ``sioux-marl evaluate`` already evaluated need not be evaluated again:
+
+    sioux-marl experiment table2 --runs-dir results/full_budget --seeds 0 1 --sampled \
+        --from-evaluations evaluation_sampled.json --baselines-from results/table2/episodes.csv
+
+builds the same table from each run's evaluation file and an earlier table's baseline episodes
+(:func:`table2_from_evaluations`); it trains and simulates nothing.
 """
 
 from __future__ import annotations
@@ -99,11 +107,84 @@ def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_step
              for m in modes for s in seeds for e in eval_seeds]
     tasks += [EpisodeTask(b, f"baseline:{b}", scenario, e, env=env, extra={"train_seed": -1}) for b in baselines for e in eval_seeds]
     rows = run_tasks(run_episode, tasks, workers=workers, ray_address=ray_address, desc="evaluation episodes")
+    write_episodes(rows, out)
+    return write_report(rows, out, scenario=scenario, seeds=seeds, total_steps=total_steps, greedy=greedy, modes=modes)
+
+
+def write_episodes(rows: list[dict], out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     with (out / "episodes.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, list(rows[0]), lineterminator="\n")
         w.writeheader()
         w.writerows(rows)
+
+
+def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, ...], seeds: list[int], total_steps: int,
+                    greedy: bool) -> list[dict]:
+    """Table 2's MAA2C episode rows from the ``name`` file that ``sioux-marl evaluate --out`` wrote
+    in each ``runs/<mode>_s<seed>``; each run must be of that mode and scenario and trained to
+    ``total_steps``, and its evaluation must have used the actions asked for (where it says)."""
+    from sioux_marl.agents.maa2c_args import Args
+
+    rows = []
+    for m in modes:
+        for s in seeds:
+            path = run_dir(runs, m, s)
+            file = path / name
+            if not file.is_file():
+                how = "--sampled" if not greedy else "--greedy"
+                raise ConfigError("from_evaluations", str(file), f"an existing file: write it with 'sioux-marl evaluate {path} {how} --out {file}'")
+            args = Args.load(path)
+            if (args.mode, args.scenario) != (m, scenario):
+                raise ConfigError("runs_dir", str(path), f"a {m} run on scenario {scenario!r} (it is a {args.mode} run on {args.scenario!r})")
+            if trained_steps(path) < total_steps:
+                raise ConfigError("total_steps", total_steps, f"at most the {trained_steps(path)} control steps that {path} trained")
+            try:
+                report = json.loads(file.read_text())
+                episodes = report["episodes"]
+            except (json.JSONDecodeError, KeyError, TypeError) as exc:
+                raise ConfigError("from_evaluations", str(file), f"a JSON report of 'sioux-marl evaluate' ({exc!r})") from None
+            if report.get("greedy", greedy) != greedy:
+                kinds = ("sampled", "argmax") if greedy else ("argmax", "sampled")
+                raise ConfigError("from_evaluations", str(file), f"an evaluation with {kinds[1]} actions (it used {kinds[0]} actions)")
+            rows += [{"label": f"maa2c {m}", "policy": f"maa2c:{path}", "mode": m, "train_seed": s, **e} for e in episodes]
+    return rows
+
+
+def baseline_rows(path: Path, baselines: list[str] | None) -> list[dict]:
+    """The baseline episodes of an earlier table's ``episodes.csv``: those named, or all of them."""
+    if not path.is_file():
+        raise ConfigError("baselines_from", str(path), "an episodes.csv that 'sioux-marl experiment table2' wrote")
+    rows = [r for r in read_episodes(path) if not str(r["label"]).startswith("maa2c ")]
+    found = sorted({r["label"] for r in rows})
+    if baselines is None:
+        return rows
+    missing = sorted(set(baselines) - set(found))
+    if missing:
+        raise ConfigError("baselines", missing, f"baselines that {path} holds: {found}")
+    return [r for r in rows if r["label"] in baselines]
+
+
+def table2_from_evaluations(scenario: str, runs: Path, out: Path, name: str, *, seeds: list[int], total_steps: int, greedy: bool,
+                            modes: tuple[str, ...] = MODES, baselines_from: Path | None = None,
+                            baselines: list[str] | None = None) -> dict:
+    """Table 2 from evaluations already written, without training or simulating: every run's
+    ``name`` file plus, from ``baselines_from``, the baseline episodes (all, or those named). Every
+    policy must have been evaluated on the same held-out seeds, so that the rows compare."""
+    if baselines and baselines_from is None:
+        raise ConfigError("baselines", baselines, "none without --baselines-from (the CSV to take their episodes from)")
+    rows = evaluation_rows(runs, name, scenario=scenario, modes=modes, seeds=seeds, total_steps=total_steps, greedy=greedy)
+    if baselines_from is not None:
+        rows += baseline_rows(baselines_from, baselines)
+    by_policy: dict[tuple, list[int]] = {}
+    for r in rows:
+        by_policy.setdefault((r["label"], r["train_seed"]), []).append(int(r["seed"]))
+    first, want = next(iter(by_policy.items()))
+    for key, got in by_policy.items():
+        if sorted(got) != sorted(want):
+            raise ConfigError("evaluation seeds", f"{key[0]} (train seed {int(key[1])}): {sorted(got)}",
+                              f"the held-out seeds of {first[0]} (train seed {int(first[1])}): {sorted(want)}")
+    write_episodes(rows, out)
     return write_report(rows, out, scenario=scenario, seeds=seeds, total_steps=total_steps, greedy=greedy, modes=modes)
 
 

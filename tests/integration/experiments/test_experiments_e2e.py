@@ -42,6 +42,68 @@ def test_table2_reuses_complete_runs(table):
     assert (table / "runs" / "joint_s0" / "checkpoint.pt").stat().st_mtime == before
 
 
+@pytest.fixture(scope="module")
+def evaluated(table):
+    """The joint runs evaluated by ``sioux-marl evaluate`` (greedy, the table's 2 held-out seeds)."""
+    for seed in (0, 1):
+        run = table / "runs" / f"joint_s{seed}"
+        assert main(["evaluate", str(run), "--episodes", "2", "--out", str(run / "ev.json"), "--no-progress"]) == 0
+    return table
+
+
+def from_evaluations(root, out, *extra):
+    return main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(root / "runs"), "--out", str(root / out),
+                 "--seeds", "0", "1", "--modes", "joint", "--total-steps", "40", "--from-evaluations", "ev.json", *extra])
+
+
+def test_table2_from_evaluations_equals_the_simulated_table(evaluated):
+    assert json.loads((evaluated / "runs" / "joint_s0" / "ev.json").read_text())["greedy"] is True
+    assert from_evaluations(evaluated, "t2c", "--baselines-from", str(evaluated / "t2" / "episodes.csv")) == 0
+    simulated = json.loads((evaluated / "t2" / "table2.json").read_text())["summary"]
+    reused = json.loads((evaluated / "t2c" / "table2.json").read_text())
+    assert set(reused["summary"]) == {"maa2c joint", "fixed_time", "max_pressure"}
+    for label, summary in reused["summary"].items():
+        for key, stats in summary.items():
+            assert stats["mean"] == pytest.approx(simulated[label][key]["mean"]), (label, key)
+            assert stats["n"] == simulated[label][key]["n"]
+    assert reused["summary"]["maa2c joint"]["arrived"]["ci95_across_seeds"] == pytest.approx(
+        simulated["maa2c joint"]["arrived"]["ci95_across_seeds"])
+    assert from_evaluations(evaluated, "t2d", "--baselines", "max_pressure", "--baselines-from", str(evaluated / "t2" / "episodes.csv")) == 0
+    assert set(json.loads((evaluated / "t2d" / "table2.json").read_text())["summary"]) == {"maa2c joint", "max_pressure"}
+
+
+@pytest.mark.parametrize(("extra", "expected"), [
+    (["--sampled"], "argmax"),                                  # the files hold greedy evaluations
+    (["--total-steps", "1000"], "total_steps"),                 # the runs trained 40 steps
+    (["--modes", "signal"], "sioux-marl evaluate"),             # no ev.json in the signal runs
+    (["--baselines", "actuated"], "--baselines-from"),
+    (["--baselines", "actuated", "--baselines-from", "t2/episodes.csv"], "fixed_time"),  # names what the file holds
+    (["--baselines-from", "nowhere.csv"], "baselines_from"),
+])
+def test_table2_from_evaluations_bad_input_is_a_clear_error(evaluated, capsys, monkeypatch, extra, expected):
+    monkeypatch.chdir(evaluated)
+    assert from_evaluations(evaluated, "bad", *extra) == 2
+    assert expected in capsys.readouterr().err
+    assert not (evaluated / "bad").exists()
+
+
+def test_table2_from_evaluations_needs_the_same_held_out_seeds(evaluated, capsys):
+    ev = evaluated / "runs" / "joint_s1" / "ev.json"
+    report = json.loads(ev.read_text())
+    short = evaluated / "runs" / "joint_s1" / "ev_short.json"
+    short.write_text(json.dumps(report | {"episodes": report["episodes"][:1]}))
+    (evaluated / "runs" / "joint_s0" / "ev_short.json").write_text((evaluated / "runs" / "joint_s0" / "ev.json").read_text())
+    code = main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(evaluated / "runs"), "--out", str(evaluated / "bad2"),
+                 "--seeds", "0", "1", "--modes", "joint", "--total-steps", "40", "--from-evaluations", "ev_short.json"])
+    assert code == 2 and "evaluation seeds" in capsys.readouterr().err
+
+
+def test_baselines_from_needs_from_evaluations(table, capsys):
+    assert main(["experiment", "table2", "--runs-dir", str(table / "runs"), "--out", str(table / "bad3"),
+                 "--baselines-from", str(table / "t2" / "episodes.csv")]) == 2
+    assert "--from-evaluations" in capsys.readouterr().err and not (table / "bad3").exists()
+
+
 def test_curves_and_sweeps(table):
     assert main(["experiment", "curves", "--runs-dir", str(table / "runs"), "--out", str(table / "fig")]) == 0
     for name in ("fig8_total_reward.png", "fig9_agent_rewards.png", "fig10_modes.png", "fig10_joint.csv"):
