@@ -137,8 +137,9 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
             args = Args.load(path)
             if (args.mode, args.scenario) != (m, scenario):
                 raise ConfigError("runs_dir", str(path), f"a {m} run on scenario {scenario!r} (it is a {args.mode} run on {args.scenario!r})")
-            if trained_steps(path) < total_steps:
-                raise ConfigError("total_steps", total_steps, f"at most the {trained_steps(path)} control steps that {path} trained")
+            steps = trained_steps(path)
+            if steps < total_steps:
+                raise ConfigError("total_steps", total_steps, f"at most the {steps} control steps that {path} trained")
             try:
                 report = json.loads(file.read_text())
                 episodes = report["episodes"]
