@@ -67,7 +67,7 @@ def _train(ns: argparse.Namespace) -> int:
 
 def _evaluate(ns: argparse.Namespace) -> int:
     import sioux_marl
-    from sioux_marl.agents.evaluation import eval_seeds, evaluate, markdown_table, summarise, write_report
+    from sioux_marl.agents.evaluation import eval_seeds, evaluate, markdown_table, policy_about, summarise, write_report
     from sioux_marl.agents.maa2c import load_policy
 
     policy = load_policy(ns.run_dir, greedy=not ns.sampled)
@@ -77,8 +77,7 @@ def _evaluate(ns: argparse.Namespace) -> int:
     how = "sampled" if ns.sampled else "greedy"
     json_path, md_path = write_report(summary, ns.out or Path(ns.run_dir) / "evaluation.json", results,
                                       title=f"MAA2C ({how}), {policy.mode} control, {policy.scenario}", label=f"maa2c {policy.mode}",
-                                      about={"run_dir": str(ns.run_dir), "scenario": policy.scenario, "mode": policy.mode,
-                                             "greedy": not ns.sampled})
+                                      about=policy_about(policy, ns.run_dir))
     print(f"{ns.episodes} held-out episodes ({how} actions), mean ± 95% CI:\n")
     print(markdown_table({f"maa2c {policy.mode}": summary}))
     print(f"written: {json_path}, {md_path}")

@@ -43,14 +43,16 @@ class MAA2CPolicy:
 
     ``act`` carries the LSTM state through the episode, takes argmax (``greedy``) or sampled
     actions and passes the action probabilities to the env as next step's fingerprints.
+    ``trained_steps`` is the control steps the nets were trained for (None where unknown).
     """
 
     name = "maa2c"
 
     def __init__(self, model: ActorCritic, agents: Sequence[str], greedy: bool = True, *, mode: str, scenario: str,
-                 env_config: Mapping[str, Any] | None = None):
+                 env_config: Mapping[str, Any] | None = None, trained_steps: int | None = None):
         self.model, self.agents, self.greedy = model.eval(), list(agents), greedy
         self.mode, self.scenario, self.env_config = mode, scenario, dict(env_config or {})
+        self.trained_steps = trained_steps
 
     def reset(self, env, seed: int) -> None:
         if list(env.possible_agents) != self.agents:
@@ -141,6 +143,12 @@ def markdown_table(summaries: Mapping[str, Mapping[str, Mapping[str, float | Non
             cells.append("" if s is None else f"{s['mean']:.4g}" + ("" if s["ci95"] is None else f" ± {s['ci95']:.3g}"))
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def policy_about(policy: MAA2CPolicy, run_dir: str | Path) -> dict[str, Any]:
+    """What an evaluation report records about the policy it evaluated (see :func:`write_report`)."""
+    return {"run_dir": str(run_dir), "scenario": policy.scenario, "mode": policy.mode, "greedy": policy.greedy,
+            "trained_steps": policy.trained_steps}
 
 
 def write_report(summary: Mapping[str, Any], path: str | Path, results: Sequence[Mapping] = (), title: str = "evaluation",

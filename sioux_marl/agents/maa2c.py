@@ -50,7 +50,7 @@ from tqdm import tqdm
 
 import sioux_marl
 from sioux_marl.agents import a2c
-from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, summarise, write_report
+from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, policy_about, summarise, write_report
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.networks import ActorCritic, Inputs
 from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint
@@ -244,10 +244,10 @@ def train(args: Args) -> Path:
     finally:
         vec.close()
     if args.eval_episodes:
-        results = evaluate(load_policy(out, greedy=args.greedy_eval), make_env, eval_seeds(args.eval_episodes))
+        policy = load_policy(out, greedy=args.greedy_eval)
+        results = evaluate(policy, make_env, eval_seeds(args.eval_episodes))
         write_report(summarise(results), out / "evaluation.json", results, title=f"MAA2C, {args.mode} control, {args.scenario}",
-                     label=f"maa2c {args.mode}",
-                     about={"run_dir": str(out), "scenario": args.scenario, "mode": args.mode, "greedy": args.greedy_eval})
+                     label=f"maa2c {args.mode}", about=policy_about(policy, out))
     return out
 
 
@@ -258,4 +258,5 @@ def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
     env = sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config())  # no reset: no SUMO starts
     model = build_model(args, env.possible_agents, env.observation_layout, env.action_spaces)
     model.load_state_dict(state["model"])
-    return MAA2CPolicy(model, env.possible_agents, greedy, mode=args.mode, scenario=args.scenario, env_config=args.env_config())
+    return MAA2CPolicy(model, env.possible_agents, greedy, mode=args.mode, scenario=args.scenario, env_config=args.env_config(),
+                       trained_steps=int(state["global_step"]))

@@ -67,6 +67,15 @@ def trained_steps(path: Path) -> int:
     return int(read_checkpoint(path)["global_step"])
 
 
+def logged_steps(path: Path) -> int:
+    """Control steps of a run's last logged episode (0 without ``progress.csv``)."""
+    log = path / "progress.csv"
+    if not log.is_file():
+        return 0
+    with log.open() as fh:
+        return max((int(row["global_step"]) for row in csv.DictReader(fh)), default=0)
+
+
 def train_task(task: TrainTask) -> str:
     """Train (or resume) one run to ``task.total_steps``; returns its directory."""
     import dataclasses
@@ -137,14 +146,16 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
             args = Args.load(path)
             if (args.mode, args.scenario) != (m, scenario):
                 raise ConfigError("runs_dir", str(path), f"a {m} run on scenario {scenario!r} (it is a {args.mode} run on {args.scenario!r})")
-            steps = trained_steps(path)
-            if steps < total_steps:
-                raise ConfigError("total_steps", total_steps, f"at most the {steps} control steps that {path} trained")
             try:
                 report = json.loads(file.read_text())
                 episodes = report["episodes"]
             except (json.JSONDecodeError, KeyError, TypeError) as exc:
                 raise ConfigError("from_evaluations", str(file), f"a JSON report of 'sioux-marl evaluate' ({exc!r})") from None
+            # Checkpoints are too big to keep with the results, so the evaluation's own record
+            # counts; older reports lack it, and then the run's log does.
+            steps = report.get("trained_steps") or logged_steps(path)
+            if steps < total_steps:
+                raise ConfigError("total_steps", total_steps, f"at most the {steps} control steps that {file} evaluated")
             if report.get("greedy", greedy) != greedy:
                 kinds = ("sampled", "argmax") if greedy else ("argmax", "sampled")
                 raise ConfigError("from_evaluations", str(file), f"an evaluation with {kinds[1]} actions (it used {kinds[0]} actions)")

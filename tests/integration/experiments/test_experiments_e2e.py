@@ -87,6 +87,23 @@ def test_table2_from_evaluations_bad_input_is_a_clear_error(evaluated, capsys, m
     assert not (evaluated / "bad").exists()
 
 
+def test_table2_from_evaluations_needs_no_checkpoint(evaluated, tmp_path):
+    """Committed results keep args.json, progress.csv and evaluations, not the checkpoints; reports
+    written before they recorded ``trained_steps`` take it from progress.csv."""
+    for seed in (0, 1):
+        run, copy = evaluated / "runs" / f"joint_s{seed}", tmp_path / "runs" / f"joint_s{seed}"
+        copy.mkdir(parents=True)
+        for name in ("args.json", "progress.csv"):
+            (copy / name).write_text((run / name).read_text())
+        report = json.loads((run / "ev.json").read_text())
+        assert report.pop("trained_steps") == 40
+        (copy / "ev.json").write_text(json.dumps(report))
+    assert from_evaluations(tmp_path, "t2") == 0
+    reused = json.loads((tmp_path / "t2" / "table2.json").read_text())["summary"]["maa2c joint"]["arrived"]["mean"]
+    assert reused == pytest.approx(json.loads((evaluated / "t2" / "table2.json").read_text())["summary"]["maa2c joint"]["arrived"]["mean"])
+    assert from_evaluations(tmp_path, "t3", "--total-steps", "41") == 2
+
+
 def test_table2_from_evaluations_needs_the_same_held_out_seeds(evaluated, capsys):
     ev = evaluated / "runs" / "joint_s1" / "ev.json"
     report = json.loads(ev.read_text())
