@@ -51,9 +51,9 @@ def evaluated(table):
     return table
 
 
-def from_evaluations(root, out, *extra):
+def from_evaluations(root, out, *extra, name="ev.json"):
     return main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(root / "runs"), "--out", str(root / out),
-                 "--seeds", "0", "1", "--modes", "joint", "--total-steps", "40", "--from-evaluations", "ev.json", *extra])
+                 "--seeds", "0", "1", "--modes", "joint", "--total-steps", "40", "--from-evaluations", name, *extra])
 
 
 def test_table2_from_evaluations_equals_the_simulated_table(evaluated):
@@ -110,8 +110,7 @@ def test_table2_from_evaluations_needs_the_same_held_out_seeds(evaluated, capsys
     short = evaluated / "runs" / "joint_s1" / "ev_short.json"
     short.write_text(json.dumps(report | {"episodes": report["episodes"][:1]}))
     (evaluated / "runs" / "joint_s0" / "ev_short.json").write_text((evaluated / "runs" / "joint_s0" / "ev.json").read_text())
-    code = main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(evaluated / "runs"), "--out", str(evaluated / "bad2"),
-                 "--seeds", "0", "1", "--modes", "joint", "--total-steps", "40", "--from-evaluations", "ev_short.json"])
+    code = from_evaluations(evaluated, "bad2", name="ev_short.json")
     assert code == 2 and "evaluation seeds" in capsys.readouterr().err
 
 
