@@ -19,15 +19,17 @@ import argparse
 import json
 import tempfile
 import time
+from functools import partial
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 from tqdm import tqdm
 
 import sioux_marl
 from sioux_marl.envs.demand import departures, write_routes
-from sioux_marl.envs.signals import SignalBank
-from sioux_marl.sim import sumo_command
+from sioux_marl.envs.signals import SignalBank, install_programs
+from sioux_marl.sim import install_program, sumo_command
 
 
 def action_plan(env, steps: int, seed: int = 0) -> list[dict[str, int]]:
@@ -54,10 +56,14 @@ def run_env(scenario: str, plan, seed: int) -> tuple[float, float]:
 STATISTICS_OPTION = "--duration-log.statistics"  # followed by its value on the command line
 
 
-def run_raw(scenario: str, plan, seed: int, bare: bool = False) -> tuple[float, float]:
+def run_raw(scenario: str, plan, seed: int, bare: bool = False, mode: str = "joint") -> tuple[float, float]:
+    """Seconds and arrivals of ``plan`` (one action dict per control step, the agents of ``mode``)
+    driven through raw libsumo: in routing mode the signals run the env's default fixed-time
+    programs, in signal mode vehicles keep their pre-defined routes, as in the env."""
     import libsumo
 
     sc = sioux_marl.load_scenario(scenario)
+    sets_signals, reroutes = mode != "routing", mode != "signal"
     with tempfile.TemporaryDirectory(prefix="bench_") as tmp:
         routes = write_routes(sc, departures(sc, seed), Path(tmp) / "routes.rou.xml")
         cmd = sumo_command(sc.net_file, routes, seed=seed)
@@ -66,14 +72,17 @@ def run_raw(scenario: str, plan, seed: int, bare: bool = False) -> tuple[float, 
             del cmd[at : at + 2]
         libsumo.start(cmd)  # SUMO has read the routes once started
     bank = SignalBank(sc.signals, 5, 5)
-    for j, state in bank.reset():
-        libsumo.trafficlight.setRedYellowGreenState(j, state)
-    ras = sc.route_agents
+    if sets_signals:
+        for j, state in bank.reset():
+            libsumo.trafficlight.setRedYellowGreenState(j, state)
+    else:
+        install_programs(SimpleNamespace(install_program=partial(install_program, libsumo)), sc, "fixed")
+    ras = sc.route_agents if reroutes else []
     tails = [ra.remaining_edges(sc.od(ra.od)) for ra in ras]
     arrived = 0
     t0 = time.perf_counter()
     for actions in plan:
-        schedule = bank.plan([actions[s] for s in sc.signal_ids])
+        schedule = bank.plan([actions[s] for s in sc.signal_ids]) if sets_signals else [()] * bank.control_step_s
         for i, ra in enumerate(ras):
             for v in libsumo.edge.getLastStepVehicleIDs(ra.upstream):
                 if int(v.split(".")[0]) == ra.od:

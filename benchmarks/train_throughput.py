@@ -1,13 +1,14 @@
 """MAA2C training throughput: where the wall time goes, against raw SUMO for the same simulated time.
 
-    python benchmarks/train_throughput.py [--scenario sioux_falls] [--batches 5] [--n-envs 1 2] [--pipeline on off]
-                                          [--pin on off] [--from-run RUN_DIR]
+    python benchmarks/train_throughput.py [--scenario sioux_falls] [--mode joint] [--batches 5] [--n-envs 1 2]
+                                          [--pipeline on off] [--pin on off] [--from-run RUN_DIR]
 
-For each ``n_envs`` it trains ``batches`` x 144-step batches of joint control (the default, 5, is
-one whole 3600 s episode, so the busy middle of the demand profile is in the average) with the real
-trainer (:func:`sioux_marl.agents.maa2c.run_episode`; fresh nets, or with ``--from-run`` the nets
-and Adam state of a joint training run's checkpoint, whose policy keeps the traffic flowing, so
-SUMO is faster and the nets a larger share) and splits the wall time into:
+For each ``n_envs`` it trains ``batches`` x 144-step batches of ``--mode`` control (joint by
+default; the default 5 batches are one whole 3600 s episode, so the busy middle of the demand
+profile is in the average) with the real trainer (:func:`sioux_marl.agents.maa2c.run_episode`;
+fresh nets, or with ``--from-run`` the nets and Adam state of a training run's checkpoint, of that
+run's mode: a trained joint policy keeps the traffic flowing, so SUMO is faster and the nets a
+larger share) and splits the wall time into:
 waiting for the envs (``VectorEnv.reset/step_async/step_wait``: SUMO, the env's own work,
 inter-process transfer), the networks' forward when acting, the updates (forward + backward + Adam
 over each batch), and the rest (packing observations, sampling, dicts). With ``--pipeline on`` (the
@@ -50,6 +51,7 @@ from sioux_marl.agents import PRECISIONS, maa2c
 from sioux_marl.agents.networks import Inputs
 from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.agents.vector import VectorEnv
+from sioux_marl.envs.config import MODES
 
 sys.path.insert(0, str(Path(__file__).parent))
 from env_step import run_raw  # noqa: E402  (the raw libsumo loop, beside this file)
@@ -89,13 +91,21 @@ def cpu_seconds(pids: list[int], cpus: list[int]) -> tuple[float, float, float]:
     return workers, idle, total
 
 
+def run_mode(from_run: Path | None, mode: str | None) -> str:
+    """The mode to measure: ``mode``, else the run's, else joint; a run of another mode is an error."""
+    saved = None if from_run is None else maa2c.Args.from_dict(read_checkpoint(from_run)["args"]).mode
+    if saved is not None and mode not in (None, saved):
+        raise SystemExit(f"--mode {mode}: --from-run {from_run} is a {saved} run; leave --mode out or give --mode {saved}")
+    return mode or saved or "joint"
+
+
 def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
-            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = False) -> dict:
+            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = False, mode: str = "joint") -> dict:
     horizon = batches * 144 * 5
-    args = maa2c.Args(scenario=scenario, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False, torch_threads=threads,
-                      precision=precision, pipeline=pipeline, pin_cpus=pin_cpus)
+    args = maa2c.Args(scenario=scenario, mode=mode, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False,
+                      torch_threads=threads, precision=precision, pipeline=pipeline, pin_cpus=pin_cpus)
     torch.set_num_threads(args.threads)
-    vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, horizon_s=horizon), n_envs, pin_cpus=args.pin_cpus)
+    vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, mode=mode, **args.env_config()), n_envs, pin_cpus=args.pin_cpus)
     clock = Clock()
     try:
         agents = vec.possible_agents
@@ -104,8 +114,8 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
         if from_run is not None:
             state = read_checkpoint(from_run)
             saved = maa2c.Args.from_dict(state["args"])
-            if (saved.scenario, saved.mode) != (scenario, "joint"):
-                raise SystemExit(f"--from-run {from_run}: a joint run on {scenario} is needed, not {saved.mode} on {saved.scenario}")
+            if (saved.scenario, saved.mode) != (scenario, mode):
+                raise SystemExit(f"--from-run {from_run}: a {mode} run on {scenario} is needed, not {saved.mode} on {saved.scenario}")
             model.load_state_dict(state["model"])
             optimizer.load_state_dict(state["optimizer"])
         plans: list[list[dict]] = [[] for _ in range(n_envs)]
@@ -132,12 +142,12 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
         arrived = [m["arrived"] for m in vec.episode_metrics()]
     finally:
         vec.close()
-    replays = [run_raw(scenario, plan, s) for plan, s in zip(plans, seeds)]
+    replays = [run_raw(scenario, plan, s, mode=mode) for plan, s in zip(plans, seeds)]
     raw = sum(dt for dt, _ in replays)
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
     net_cpu = clock.cpu["act"] + clock.cpu["update"]
-    return {"n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1,
+    return {"mode": mode, "n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1,
             "pin_cpus": vec.worker_cpus is not None, "from_run": None if from_run is None else str(from_run),
             "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
@@ -153,6 +163,7 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sioux_falls")
+    p.add_argument("--mode", choices=MODES, help="what the agents control (default: the --from-run run's mode, else joint)")
     p.add_argument("--batches", type=int, default=5, help="144-step batches per env (5 = one 3600 s episode)")
     p.add_argument("--n-envs", type=int, nargs="+", default=[1, 2])
     p.add_argument("--seed", type=int, default=0)
@@ -162,18 +173,19 @@ def main() -> None:
                    help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured")
     p.add_argument("--pin", nargs="+", default=["off"], choices=["on", "off"],
                    help="n_envs >= 2: pin env worker i to the i-th CPU (on) or let the OS place them (off, the default); each is measured")
-    p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this joint run's checkpoint instead of fresh nets")
+    p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this run's checkpoint instead of fresh nets")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
+    mode = run_mode(a.from_run, a.mode)
     results = []
     runs = [(n, t, x, pipe == "on", pin == "on") for n in a.n_envs for t in a.torch_threads for x in a.precision
             for pipe in (a.pipeline if n > 1 else a.pipeline[:1])  # one env: nothing to pipeline or pin
             for pin in (a.pin if n > 1 else a.pin[:1])]
     for n, threads, precision, pipeline, pin in runs:
-        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin)
+        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin, mode)
         results.append(r)
         w = r["wall_s"]
-        print(f"{a.scenario} joint, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
+        print(f"{a.scenario} {mode}, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
               f"pinned {'yes' if r['pin_cpus'] else 'no'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
         print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
               f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")

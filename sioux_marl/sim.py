@@ -274,13 +274,8 @@ class Simulation:
 
     def install_program(self, junction: str, program_id: str, phases: Sequence[tuple[float, str]], *,
                         bounds: Sequence[tuple[float, float]] | None = None, actuated: bool = False) -> None:
-        """Install and switch to a program of (duration, state) phases; ``actuated`` makes SUMO extend
-        greens within ``bounds`` (min, max) using detectors it places itself."""
-        tl = self.api.trafficlight
-        spans = bounds or [(d, d) for d, _ in phases]
-        logic = tl.Logic(program_id, 3 if actuated else 0, 0, [tl.Phase(d, s, lo, hi) for (d, s), (lo, hi) in zip(phases, spans)])
-        tl.setProgramLogic(junction, logic)
-        tl.setProgram(junction, program_id)
+        """See :func:`install_program`."""
+        install_program(self.api, junction, program_id, phases, bounds=bounds, actuated=actuated)
 
     def edge_travel_times(self, edges: Sequence[str]) -> np.ndarray:
         """SUMO's current travel-time estimate of each edge (length / mean speed now)."""
@@ -288,3 +283,16 @@ class Simulation:
 
     def set_signal_state(self, junction: str, state: str) -> None:
         self._hot.set_signal_state(junction, state)
+
+
+def install_program(api, junction: str, program_id: str, phases: Sequence[tuple[float, str]], *,
+                    bounds: Sequence[tuple[float, float]] | None = None, actuated: bool = False) -> None:
+    """Install and switch to a program of (duration, state) phases on a started ``api`` (libsumo or a
+    TraCI connection); ``actuated`` makes SUMO extend greens within ``bounds`` (min, max) using
+    detectors it places itself. A function of the api, so a raw-libsumo baseline installs the very
+    programs the env does."""
+    tl = api.trafficlight
+    spans = bounds or [(d, d) for d, _ in phases]
+    logic = tl.Logic(program_id, 3 if actuated else 0, 0, [tl.Phase(d, s, lo, hi) for (d, s), (lo, hi) in zip(phases, spans)])
+    tl.setProgramLogic(junction, logic)
+    tl.setProgram(junction, program_id)

@@ -55,6 +55,26 @@ def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffi
         assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.05  # psutil counts 10 ms ticks
 
 
+@pytest.mark.parametrize("mode", ["signal", "routing"])
+def test_train_throughput_benchmark_replays_each_mode_with_the_same_traffic(tmp_path, mode):
+    # signal mode: vehicles keep their routes; routing mode: the fixed-time programs run the signals
+    run_script("train_throughput.py", "--mode", mode, "--batches", "1", "--n-envs", "1", "--json", str(tmp_path / "t.json"))
+    (r,) = json.loads((tmp_path / "t.json").read_text())
+    assert r["mode"] == mode and r["control_steps"] == 144 and r["arrived"] == r["raw_arrived"]
+
+
+def test_train_throughput_benchmark_takes_the_mode_of_its_run_and_refuses_another(tmp_path):
+    run = tmp_path / "run"
+    subprocess.run([sys.executable, "-m", "sioux_marl.cli", "train", "--scenario", "paper_example", "--mode", "signal", "--horizon-s", "50",
+                    "--total-steps", "10", "--no-progress", "--no-tensorboard", "--out", str(run)], check=True, capture_output=True, timeout=300)
+    run_script("train_throughput.py", "--batches", "1", "--n-envs", "1", "--from-run", str(run), "--json", str(tmp_path / "t.json"))
+    (r,) = json.loads((tmp_path / "t.json").read_text())
+    assert r["mode"] == "signal" and r["from_run"] == str(run) and r["arrived"] == r["raw_arrived"]
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "train_throughput.py"), "--scenario", "paper_example", "--mode", "joint",
+                          "--from-run", str(run)], capture_output=True, text=True, timeout=300)
+    assert out.returncode != 0 and "--from-run" in out.stderr and "is a signal run" in out.stderr and "--mode signal" in out.stderr
+
+
 def test_acting_floor_benchmark_relates_the_weight_read_to_sumo(tmp_path):
     throughput = [{"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None, "act_s": 0.576},
                   {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": False, "from_run": None, "act_s": 0.432}]
