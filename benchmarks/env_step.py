@@ -56,10 +56,11 @@ def run_env(scenario: str, plan, seed: int) -> tuple[float, float]:
 STATISTICS_OPTION = "--duration-log.statistics"  # followed by its value on the command line
 
 
-def run_raw(scenario: str, plan, seed: int, bare: bool = False, mode: str = "joint") -> tuple[float, float]:
+def run_raw(scenario: str, plan, seed: int, bare: bool = False, mode: str = "joint", before_steps=None) -> tuple[float, float]:
     """Seconds and arrivals of ``plan`` (one action dict per control step, the agents of ``mode``)
     driven through raw libsumo: in routing mode the signals run the env's default fixed-time
-    programs, in signal mode vehicles keep their pre-defined routes, as in the env."""
+    programs, in signal mode vehicles keep their pre-defined routes, as in the env. ``before_steps``
+    is called once SUMO is ready, just before the timed steps (e.g. a barrier of concurrent runs)."""
     import libsumo
 
     sc = sioux_marl.load_scenario(scenario)
@@ -80,6 +81,8 @@ def run_raw(scenario: str, plan, seed: int, bare: bool = False, mode: str = "joi
     ras = sc.route_agents if reroutes else []
     tails = [ra.remaining_edges(sc.od(ra.od)) for ra in ras]
     arrived = 0
+    if before_steps is not None:
+        before_steps()
     t0 = time.perf_counter()
     for actions in plan:
         schedule = bank.plan([actions[s] for s in sc.signal_ids]) if sets_signals else [()] * bank.control_step_s

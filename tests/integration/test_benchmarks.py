@@ -103,3 +103,19 @@ def test_acting_floor_benchmark_rejects_an_empty_eviction_buffer():
     out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "acting_floor.py"), "--evict-mb", "0"],
                          capture_output=True, text=True, timeout=120)
     assert out.returncode == 2 and "--evict-mb must be at least 1 (MB), got 0" in out.stderr
+
+
+def test_parallel_sumo_benchmark_relates_concurrent_runs_to_one_alone(tmp_path):
+    stdout = run_script("parallel_sumo.py", "--procs", "2", "1", "--repeats", "1", "--json", str(tmp_path / "p.json"))
+    r = json.loads((tmp_path / "p.json").read_text())
+    one, two = r["rounds"]
+    assert (one["procs"], two["procs"]) == (1, 2) and r["steps"] == 720 and r["alone_s"] == one["run_s"] > 0
+    assert one["arrived"] == two["arrived"] > 0  # the same episode in every process
+    assert two["speedup"] == 2 * one["run_s"] / two["wall_s"] and two["slowdown"] == two["run_s"] / one["run_s"]
+    assert two["wall_s"] >= two["run_s"] > 0 and "2 at once" in stdout
+
+
+def test_parallel_sumo_benchmark_rejects_zero_processes():
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "parallel_sumo.py"), "--procs", "0", "1"],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2 and "--procs" in out.stderr and "[0, 1]" in out.stderr
