@@ -40,8 +40,13 @@ from env_step import action_plan, run_raw  # noqa: E402  (the raw libsumo loop, 
 
 def _one(scenario: str, plan, seed: int, mode: str, barrier, results) -> None:
     starts = []
-    dt, arrived = run_raw(scenario, plan, seed, mode=mode, before_steps=lambda: (barrier.wait(), starts.append(time.perf_counter())))
-    results.put((starts[0], time.perf_counter(), dt, arrived))  # perf_counter is system-wide (CLOCK_MONOTONIC) on Linux
+
+    def start_together() -> None:
+        barrier.wait()
+        starts.append(time.perf_counter())  # system-wide (CLOCK_MONOTONIC) on Linux: comparable across processes
+
+    dt, arrived = run_raw(scenario, plan, seed, mode=mode, before_steps=start_together)
+    results.put((starts[0], time.perf_counter(), dt, arrived))
 
 
 def round_of(k: int, scenario: str, plan, seed: int, mode: str) -> dict:

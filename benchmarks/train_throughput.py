@@ -93,7 +93,7 @@ def cpu_seconds(pids: list[int], cpus: list[int]) -> tuple[float, float, float]:
 
 def run_mode(from_run: Path | None, mode: str | None) -> str:
     """The mode to measure: ``mode``, else the run's, else joint; a run of another mode is an error."""
-    saved = None if from_run is None else maa2c.Args.from_dict(read_checkpoint(from_run)["args"]).mode
+    saved = None if from_run is None else maa2c.Args.load(from_run).mode
     if saved is not None and mode not in (None, saved):
         raise SystemExit(f"--mode {mode}: --from-run {from_run} is a {saved} run; leave --mode out or give --mode {saved}")
     return mode or saved or "joint"
