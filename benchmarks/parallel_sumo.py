@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing as mp
+import queue
 import sys
 import time
 from pathlib import Path
@@ -55,11 +56,17 @@ def round_of(k: int, scenario: str, plan, seed: int, mode: str) -> dict:
     procs = [ctx.Process(target=_one, args=(scenario, plan, seed, mode, barrier, results)) for _ in range(k)]
     for p in procs:
         p.start()
-    runs = [results.get(timeout=3600) for _ in procs]
+    runs = []
+    while len(runs) < k:  # a run that dies never reports, and leaves the others at the barrier
+        try:
+            runs.append(results.get(timeout=1.0))
+        except queue.Empty:
+            if failed := [p.exitcode for p in procs if p.exitcode]:
+                for p in procs:
+                    p.terminate()
+                raise SystemExit(f"a raw SUMO run failed (exit code {failed[0]})") from None
     for p in procs:
         p.join()
-        if p.exitcode:
-            raise SystemExit(f"a raw SUMO run failed (exit code {p.exitcode})")
     arrived = sorted({a for *_, a in runs})
     if len(arrived) != 1:
         raise SystemExit(f"concurrent runs of the same episode ended with different arrivals {arrived}; the comparison is void")
