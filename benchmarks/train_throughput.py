@@ -1,14 +1,15 @@
 """MAA2C training throughput: where the wall time goes, against raw SUMO for the same simulated time.
 
     python benchmarks/train_throughput.py [--scenario sioux_falls] [--mode joint] [--batches 5] [--n-envs 1 2]
-                                          [--pipeline on off] [--pin on off] [--from-run RUN_DIR]
+                                          [--pipeline on off] [--pin on off] [--from-run RUN_DIR] [--device cpu]
 
 For each ``n_envs`` it trains ``batches`` x 144-step batches of ``--mode`` control (joint by
 default; the default 5 batches are one whole 3600 s episode, so the busy middle of the demand
 profile is in the average) with the real trainer (:func:`sioux_marl.agents.maa2c.run_episode`;
 fresh nets, or with ``--from-run`` the nets and Adam state of a training run's checkpoint, of that
 run's mode: a trained joint policy keeps the traffic flowing, so SUMO is faster and the nets a
-larger share) and splits the wall time into:
+larger share), the nets on ``--device`` (a GPU: ``cuda``; the env workers stay on the CPU), and
+splits the wall time into:
 waiting for the envs (``VectorEnv.reset/step_async/step_wait``: SUMO, the env's own work,
 inter-process transfer), the networks' forward when acting, the updates (forward + backward + Adam
 over each batch), and the rest (packing observations, sampling, dicts). With ``--pipeline on`` (the
@@ -52,6 +53,7 @@ from sioux_marl.agents.networks import Inputs
 from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.agents.vector import VectorEnv
 from sioux_marl.envs.config import MODES
+from sioux_marl.errors import ConfigError
 
 sys.path.insert(0, str(Path(__file__).parent))
 from env_step import run_raw  # noqa: E402  (the raw libsumo loop, beside this file)
@@ -59,11 +61,13 @@ from env_step import run_raw  # noqa: E402  (the raw libsumo loop, beside this f
 
 class Clock:
     """Accumulates the wall time and this process's CPU time (all its threads) spent in the wrapped
-    callables, by label."""
+    callables, by label. ``sync`` (e.g. ``torch.cuda.synchronize``) runs before each call ends, so
+    a GPU's queued work counts where it was launched."""
 
-    def __init__(self):
+    def __init__(self, sync=None):
         self.total: dict[str, float] = {}
         self.cpu: dict[str, float] = {}
+        self.sync = sync
 
     def wrap(self, label: str, fn):
         def timed(*args, **kwargs):
@@ -71,6 +75,8 @@ class Clock:
             try:
                 return fn(*args, **kwargs)
             finally:
+                if self.sync is not None:
+                    self.sync()
                 self.total[label] = self.total.get(label, 0.0) + time.perf_counter() - t0
                 self.cpu[label] = self.cpu.get(label, 0.0) + time.process_time() - c0
         return timed
@@ -100,17 +106,19 @@ def run_mode(from_run: Path | None, mode: str | None) -> str:
 
 
 def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
-            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = False, mode: str = "joint") -> dict:
+            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = False, mode: str = "joint",
+            device: str = "cpu") -> dict:
     horizon = batches * 144 * 5
     args = maa2c.Args(scenario=scenario, mode=mode, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False,
-                      torch_threads=threads, precision=precision, pipeline=pipeline, pin_cpus=pin_cpus)
+                      torch_threads=threads, precision=precision, pipeline=pipeline, pin_cpus=pin_cpus, device=device)
     torch.set_num_threads(args.threads)
+    nets_on = maa2c.torch_device(args)
     vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, mode=mode, **args.env_config()), n_envs, pin_cpus=args.pin_cpus)
-    clock = Clock()
+    clock = Clock(torch.cuda.synchronize if nets_on.type == "cuda" else None)
     try:
         agents = vec.possible_agents
-        model = maa2c.build_model(args, agents, vec.observation_layout, vec.action_spaces)
-        optimizer, beta = maa2c.build_optimizer(args, model), maa2c.entropy_coefs(args, agents)
+        model = maa2c.build_model(args, agents, vec.observation_layout, vec.action_spaces, nets_on)
+        optimizer, beta = maa2c.build_optimizer(args, model), maa2c.entropy_coefs(args, agents, nets_on)
         if from_run is not None:
             state = read_checkpoint(from_run)
             saved = maa2c.Args.from_dict(state["args"])
@@ -147,7 +155,8 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
     net_cpu = clock.cpu["act"] + clock.cpu["update"]
-    return {"mode": mode, "n_envs": n_envs, "torch_threads": args.threads, "precision": precision, "pipeline": pipeline and n_envs > 1,
+    return {"mode": mode, "device": device, "n_envs": n_envs, "torch_threads": args.threads, "precision": precision,
+            "pipeline": pipeline and n_envs > 1,
             "pin_cpus": vec.worker_cpus is not None, "from_run": None if from_run is None else str(from_run),
             "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
@@ -174,6 +183,7 @@ def main() -> None:
     p.add_argument("--pin", nargs="+", default=["off"], choices=["on", "off"],
                    help="n_envs >= 2: pin env worker i to the i-th CPU (on) or let the OS place them (off, the default); each is measured")
     p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this run's checkpoint instead of fresh nets")
+    p.add_argument("--device", default="cpu", help="torch device of the nets: cpu, cuda or cuda:N (the envs stay on the CPU)")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     mode = run_mode(a.from_run, a.mode)
@@ -182,10 +192,13 @@ def main() -> None:
             for pipe in (a.pipeline if n > 1 else a.pipeline[:1])  # one env: nothing to pipeline or pin
             for pin in (a.pin if n > 1 else a.pin[:1])]
     for n, threads, precision, pipeline, pin in runs:
-        r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin, mode)
+        try:
+            r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin, mode, a.device)
+        except ConfigError as exc:  # e.g. --device cuda without a GPU
+            raise SystemExit(f"train_throughput.py: {exc}") from None
         results.append(r)
         w = r["wall_s"]
-        print(f"{a.scenario} {mode}, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
+        print(f"{a.scenario} {mode}, nets on {a.device}, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
               f"pinned {'yes' if r['pin_cpus'] else 'no'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
         print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
               f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")

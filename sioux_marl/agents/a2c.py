@@ -69,7 +69,7 @@ def clip_grad_norm_per_net_(params: Iterable[tuple[Tensor, Tensor]], n_nets: int
     for one net). Returns the norms before clipping, shape (n_nets,).
     """
     params = [(p, ids) for p, ids in params if p.grad is not None]
-    sq = torch.zeros(n_nets, dtype=torch.float64)
+    sq = torch.zeros(n_nets, dtype=torch.float64, device=params[0][0].device if params else None)
     for p, ids in params:
         # float32 norms (one fast reduction each), summed over parameters in float64
         sq.index_add_(0, ids, torch.linalg.vector_norm(p.grad.detach().flatten(1), dim=1).double().square())
@@ -89,7 +89,7 @@ def select_actions(logits: Tensor, rng: np.random.Generator | None, greedy: bool
     ``noise``: Gumbel noise of the logits' shape drawn beforehand (a trainer acting for groups of
     envs draws it once for all, so the grouping does not change the draws); None: drawn from ``rng``.
     """
-    logp = torch.log_softmax(logits, dim=-1).numpy()
+    logp = torch.log_softmax(logits, dim=-1).cpu().numpy()  # the sampling is numpy's, on the CPU
     if greedy:
         scores = logp
     else:

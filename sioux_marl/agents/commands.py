@@ -47,6 +47,7 @@ _TRAIN_OPTIONS = {
     "eval_episodes": dict(type=_integer(0), help="after training, evaluate on this many held-out seeds [0]"),
     "precision": dict(choices=PRECISIONS, help="training forward/backward arithmetic; bfloat16: mixed precision GEMMs [float32]"),
     "torch_threads": dict(type=_integer(0), help="the nets' intra-op threads, 0: every core [0]"),
+    "device": dict(help="torch device of the nets: cpu, cuda or cuda:N (needs a CUDA build of torch) [cpu]"),
 }
 
 

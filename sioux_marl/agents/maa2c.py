@@ -23,6 +23,8 @@ workers wait while the nets learn (A2C is synchronous), so updates use every cor
 (``torch_threads``) and acting the cores the workers leave free; Adam is the fused kernel;
 ``precision="bfloat16"`` runs the training pass's FC layers and LSTM input projections in bfloat16
 (mixed precision, float32 weights and recurrence), which CPUs with AMX do several times faster.
+``device="cuda"`` puts the nets (acting and updates) on a GPU and leaves the CPU cores to the env
+workers; the sampling stays numpy's, so a GPU run draws what a CPU run draws.
 
 Training runs whole episodes: it stops at the end of the episode in which ``total_steps`` control
 steps (summed over envs) are reached — 695 episodes for the paper's 500 000 steps.
@@ -66,10 +68,23 @@ def train_seed(seed: int, episode: int) -> int:
     return RUN_SEEDS * (episode % EPISODE_SEEDS) + seed
 
 
-def build_model(args: Args, agents: list[str], layout, action_spaces) -> ActorCritic:
+def build_model(args: Args, agents: list[str], layout, action_spaces, device: torch.device | str = "cpu") -> ActorCritic:
+    """The nets, initialised on the CPU from the run seed (the same weights whatever ``device``), then moved there."""
     torch.manual_seed(args.seed)
     hidden = {"signal": args.signal_hidden, "route": args.route_hidden}
-    return ActorCritic(Inputs(agents, layout).layouts, [action_spaces[a].n for a in agents], hidden, args.lstm_size)
+    return ActorCritic(Inputs(agents, layout).layouts, [action_spaces[a].n for a in agents], hidden, args.lstm_size).to(device)
+
+
+def torch_device(args: Args) -> torch.device:
+    """``args.device`` on this machine; a CUDA device that torch cannot use is a ConfigError."""
+    device = torch.device(args.device)
+    if device.type == "cuda":
+        count = torch.cuda.device_count() if torch.cuda.is_available() else 0
+        if (device.index or 0) >= count:
+            why = ("torch sees no CUDA GPU here (torch.cuda.is_available() is False; the CPU build of torch, which the "
+                   "README's set-up installs, has none)") if count == 0 else f"this machine has {count} CUDA device(s)"
+            raise ConfigError("device", args.device, f"'cpu', or a CUDA device torch can use: {why}")
+    return device
 
 
 def build_optimizer(args: Args, model: ActorCritic) -> torch.optim.Adam:
@@ -81,8 +96,8 @@ def build_optimizer(args: Args, model: ActorCritic) -> torch.optim.Adam:
                             fused=True)
 
 
-def entropy_coefs(args: Args, agents: list[str]) -> torch.Tensor:
-    return torch.tensor([args.entropy_signal if a.startswith("signal_") else args.entropy_route for a in agents])
+def entropy_coefs(args: Args, agents: list[str], device: torch.device | str = "cpu") -> torch.Tensor:
+    return torch.tensor([args.entropy_signal if a.startswith("signal_") else args.entropy_route for a in agents], device=device)
 
 
 def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, batch: dict, beta: torch.Tensor):
@@ -124,6 +139,7 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
     next step (``VectorEnv.step_async``). With two groups one steps while the nets act for the other.
     """
     agents, n_envs, n_max = vec.possible_agents, vec.n_envs, model.action_mask.shape[1]
+    device = model.action_mask.device  # the nets' (Args.device); envs, sampling and rewards stay on the CPU
     groups = env_groups(n_envs, args.pipeline)
     members = [range(g.start, g.stop) for g in groups]  # the same groups as env indices, for the VectorEnv
     # Updates have every core (the env workers wait); acting only those the workers leave free, as
@@ -160,7 +176,7 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
                         continue
                     if noise is None:  # one draw for all envs: the same as without groups
                         noise = rng.gumbel(size=(len(agents), n_envs, n_max))
-                    x = inputs.pack(obs[g])
+                    x = inputs.pack(obs[g], device)
                     logits, policy_state[k] = model.act(x, policy_state[k])
                     act, probs = a2c.select_actions(logits[:, 0], None, greedy=False, noise=noise[:, g])
                     vec.step_async(inputs.actions(act), inputs.fingerprints(probs), envs=members[k])
@@ -175,9 +191,9 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
         steps = len(xs)
         batch["terminal"] = bool(terminated.all())  # truncation: bootstrap with V(final obs)
         batch["x"] = {kind: torch.cat([torch.cat([x[kind] for x in step], dim=2) for step in xs], dim=1) for kind in xs[0][0]}
-        batch["x_next"] = inputs.pack(obs)
-        batch["actions"] = torch.as_tensor(actions[:steps])
-        batch["rewards"] = torch.as_tensor(rewards[:steps], dtype=torch.float32).transpose(1, 2)
+        batch["x_next"] = inputs.pack(obs, device)
+        batch["actions"] = torch.as_tensor(actions[:steps], device=device)
+        batch["rewards"] = torch.as_tensor(rewards[:steps], dtype=torch.float32, device=device).transpose(1, 2)
         torch.set_num_threads(args.threads)
         value_state, s = update(model, optimizer, args, batch, beta)
         stats.append(s)
@@ -200,6 +216,7 @@ def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimize
 def train(args: Args) -> Path:
     """Train MAA2C as ``args`` says (or continue ``args.resume``); returns the run directory."""
     torch.set_num_threads(args.threads)
+    device = torch_device(args)  # an unusable device fails before any worker starts
     out = Path(args.resume or args.out)
     checkpoint = read_checkpoint(out) if args.resume else None  # a bad run dir fails before any worker starts
     make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())
@@ -207,10 +224,10 @@ def train(args: Args) -> Path:
     try:
         agents = vec.possible_agents
         inputs = Inputs(agents, vec.observation_layout, vec.action_spaces)
-        model = build_model(args, agents, vec.observation_layout, vec.action_spaces)
+        model = build_model(args, agents, vec.observation_layout, vec.action_spaces, device)
         optimizer = build_optimizer(args, model)
         rng = np.random.default_rng(args.seed)
-        beta = entropy_coefs(args, agents)
+        beta = entropy_coefs(args, agents, device)
         if checkpoint:
             episode, step, wall = resume_state(checkpoint, args, model, optimizer, rng)
             del checkpoint  # its tensors now live in the model and the optimiser

@@ -10,6 +10,7 @@ import dataclasses
 import json
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -99,6 +100,11 @@ class Args:
     """Intra-op threads of the nets; 0: every core this process may use. A2C is synchronous (the env
     workers wait while the nets learn), so updates can have the cores to themselves. A resume is
     bit-exact with the same thread count."""
+    device: str = "cpu"
+    """Torch device of the nets: ``cpu``, ``cuda`` or ``cuda:N`` (needs a CUDA build of torch and a
+    GPU; the README's set-up installs the CPU build). The env workers, the action sampling (numpy's
+    generator, so the draws are the same on any device) and the rewards stay on the CPU; checkpoints
+    load on any device, and evaluation runs on the CPU. Part of the run: a resume keeps it."""
 
     def __post_init__(self) -> None:
         for name in ("signal_hidden", "route_hidden", "adam_betas"):
@@ -119,6 +125,8 @@ class Args:
 
         checks = [("mode", self.mode in MODES, f"one of {MODES}"),
                   ("precision", self.precision in PRECISIONS, f"one of {PRECISIONS}"),
+                  ("device", isinstance(self.device, str) and re.fullmatch(r"cpu|cuda(:\d+)?", self.device) is not None,
+                   "'cpu', 'cuda' or 'cuda:N'"),
                   ("scenario", isinstance(self.scenario, str) and bool(self.scenario), "a scenario name or folder"),
                   *((n, integer(getattr(self, n), lo), f"an integer >= {lo}") for n, lo in (
                       ("total_steps", 1), ("n_envs", 1), ("n_steps", 1), ("lstm_size", 1), ("checkpoint_every", 1),

@@ -20,6 +20,7 @@ the LSTM, 0.01 for the policy head (near-uniform first policies) and 1 for the v
 
 from __future__ import annotations
 
+import contextlib
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -77,6 +78,16 @@ def kind_layouts(agents: Sequence[str], layout: Mapping[str, Mapping[str, slice]
     return out
 
 
+def autocast(device: torch.device, bfloat16: bool) -> contextlib.AbstractContextManager:
+    """bfloat16 autocast on ``device`` (CPU or CUDA), or autocast off. Devices without autocast
+    (e.g. ``meta``, which tests use to check device placement) run as they are, in float32."""
+    if torch.amp.is_autocast_available(device.type):
+        return torch.autocast(device.type, dtype=torch.bfloat16, enabled=bfloat16)
+    if bfloat16:
+        raise ValueError(f"bfloat16 mixed precision needs autocast, which torch has not for device {device}")
+    return contextlib.nullcontext()
+
+
 class StackedLinear(nn.Module):
     """``n`` independent affine maps, ``y[i] = x[i] @ weight[i] + bias[i]``, as one ``baddbmm``."""
 
@@ -110,8 +121,12 @@ class StackedLSTM(torch.autograd.Function):
     """
 
     @staticmethod
-    @torch.amp.custom_fwd(device_type="cpu", cast_inputs=torch.float32)  # the recurrence stays float32 under autocast
     def forward(ctx, gx: Tensor, w_hh: Tensor, h0: Tensor, c0: Tensor):  # type: ignore[override]
+        with autocast(gx.device, bfloat16=False):  # the recurrence stays float32 under autocast
+            return StackedLSTM._forward(ctx, gx, w_hh, h0, c0)
+
+    @staticmethod
+    def _forward(ctx, gx: Tensor, w_hh: Tensor, h0: Tensor, c0: Tensor):
         n, steps, n_envs, four = gx.shape
         size = four // 4
         ctx.gx_dtype = gx.dtype
@@ -134,8 +149,12 @@ class StackedLSTM(torch.autograd.Function):
         return hs[1:].transpose(0, 1).contiguous(), hs[-1].clone(), cs[-1].clone()
 
     @staticmethod
-    @torch.amp.custom_bwd(device_type="cpu")
     def backward(ctx, d_out: Tensor, d_h: Tensor, d_c: Tensor):  # type: ignore[override]
+        with autocast(d_out.device, bfloat16=False):
+            return StackedLSTM._backward(ctx, d_out, d_h, d_c)
+
+    @staticmethod
+    def _backward(ctx, d_out: Tensor, d_h: Tensor, d_c: Tensor):
         gates, hs, cs, w_hh = ctx.saved_tensors
         steps, n, n_envs, four = gates.shape
         d_gates = gates.new_empty(n, steps, n_envs, four)  # laid out as gx: no transposed copy upstream
@@ -180,16 +199,21 @@ class Tower(nn.Module):
         self.hh.init_([lstm_size] * n_all, [4 * lstm_size] * n_all, 1.0)
         self.head = StackedLinear(n_all, lstm_size, max(out_sizes))
         self.head.init_([lstm_size] * n_all, out_sizes, head_gain)
-        self._agent_ids = {lay.kind: torch.tensor(lay.index) for lay in layouts}
-        self._all_ids = torch.arange(n_all)
+        # The agent index of each net of a stacked parameter: buffers, so they move with .to(device)
+        # (and, not persistent, stay out of checkpoints).
+        self._kinds = [lay.kind for lay in layouts]
+        for lay in layouts:
+            self.register_buffer(f"ids_{lay.kind}", torch.tensor(lay.index), persistent=False)
+        self.register_buffer("ids_all", torch.arange(n_all), persistent=False)
 
     def agent_params(self) -> list[tuple[nn.Parameter, Tensor]]:
         """Every parameter with the agent index of each slice along its first axis (for per-net clipping)."""
         out = []
-        for kind, ids in self._agent_ids.items():
+        for kind in self._kinds:
+            ids = getattr(self, f"ids_{kind}")
             for layer in (*self.fc[kind], self.ih[kind]):
                 out += [(layer.weight, ids), (layer.bias, ids)]
-        out += [(self.hh.weight, self._all_ids), (self.head.weight, self._all_ids), (self.head.bias, self._all_ids)]
+        out += [(self.hh.weight, self.ids_all), (self.head.weight, self.ids_all), (self.head.bias, self.ids_all)]
         return out
 
 
@@ -208,7 +232,7 @@ def run_towers(towers: Sequence[Tower], layouts: Sequence[KindLayout], xs: Mappi
     """
     k = len(towers)
     gate_parts: dict[str, Tensor] = {}
-    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bfloat16):
+    with autocast(state[0].device, bfloat16):
         for lay in layouts:
             gate_parts[lay.kind] = _input_gates(towers, lay, xs[lay.kind])
     # Reorder from per-kind stacks to tower-major agent order (kinds are contiguous in agent order).
@@ -250,7 +274,7 @@ class ActorCritic(nn.Module):
         self.register_buffer("action_mask", mask, persistent=False)
 
     def zero_state(self, n_envs: int) -> State:
-        z = torch.zeros(self.n_agents, n_envs, self.lstm_size)
+        z = torch.zeros(self.n_agents, n_envs, self.lstm_size, device=self.action_mask.device)
         return z, z.clone()
 
     def _logits(self, h: Tensor) -> Tensor:
@@ -290,13 +314,13 @@ class Inputs:
         self.layouts = kind_layouts(self.agents, layout)
         self.n_actions = [action_spaces[a].n for a in self.agents] if action_spaces is not None else None
 
-    def pack(self, observations: Sequence[Mapping[str, np.ndarray]]) -> dict[str, Tensor]:
-        """Observations of each env -> padded inputs per kind, (n_kind, 1, n_envs, width)."""
+    def pack(self, observations: Sequence[Mapping[str, np.ndarray]], device: torch.device | str = "cpu") -> dict[str, Tensor]:
+        """Observations of each env -> padded inputs per kind on ``device``, (n_kind, 1, n_envs, width)."""
         out = {}
         for lay in self.layouts:
             buf = np.zeros((len(observations), len(lay.agents), lay.width), dtype=np.float32)
             lay.pack(observations, buf)
-            out[lay.kind] = torch.from_numpy(buf).transpose(0, 1).unsqueeze(1)
+            out[lay.kind] = torch.from_numpy(buf).transpose(0, 1).unsqueeze(1).to(device)
         return out
 
     def actions(self, actions: np.ndarray) -> list[dict[str, int]]:

@@ -32,7 +32,7 @@ def read_checkpoint(run_dir: str | Path) -> dict[str, Any]:
     path = Path(run_dir) / "checkpoint.pt"
     if not path.is_file():
         raise ConfigError("run_dir", str(run_dir), "a training run directory holding checkpoint.pt")
-    return torch.load(path, weights_only=True)
+    return torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
 
 
 class RunLog:

@@ -144,6 +144,7 @@ def test_tensorboard_asked_for_but_missing_is_a_clear_error(tmp_path, monkeypatc
     (["train", "--resume", "{tmp}/missing"], "a training run directory holding args.json"),
     (["train", "--precision", "float16"], "invalid choice: 'float16'"),
     (["train", "--torch-threads", "-1"], "-1 is invalid; allowed: an integer >= 0"),
+    (["train", "--device", "tpu"], "'device' = 'tpu' is invalid; allowed: 'cpu', 'cuda' or 'cuda:N'"),
 ])
 def test_cli_bad_input_is_a_clear_error_with_status_2(argv, message, tmp_path, capsys):
     argv = [a.format(tmp=tmp_path) for a in argv]
@@ -177,3 +178,26 @@ def test_bfloat16_training_runs_and_args_reject_unknown_precisions(tmp_path):
     with pytest.raises(ConfigError, match="torch_threads"):
         Args(torch_threads=-1)
     assert Args(torch_threads=3).threads == 3 and Args().threads >= 1
+
+
+@pytest.mark.skipif(torch.cuda.is_available(), reason="checks the message of a machine without a CUDA GPU")
+def test_cli_train_on_a_gpu_torch_cannot_see_is_a_clear_error_before_anything_starts(tmp_path, capsys):
+    out = tmp_path / "gpu"
+    assert main(["train", "--scenario", "paper_example", "--device", "cuda", "--no-progress", "--out", str(out)]) == 2
+    assert "torch sees no CUDA GPU here" in capsys.readouterr().err and not out.exists()
+
+
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA GPU and a CUDA build of torch")
+def test_nets_on_a_gpu_train_the_run_of_the_cpu_and_evaluate_on_the_cpu(tmp_path):
+    """The same initial weights and draws on either device: the same actions, so the same traffic;
+    the nets' numbers differ by the GPU's rounding only. The GPU run's checkpoint acts on the CPU."""
+    runs = {d: rows(train(replace(SHORT, n_envs=2, total_steps=2 * 2 * 20, device=d, out=str(tmp_path / d)))) for d in ("cpu", "cuda")}
+    traffic = ("episode", "global_step", "total_reward", "arrived", "departed", "average_delay_s", "teleports")
+    for cpu, gpu in zip(runs["cpu"], runs["cuda"], strict=True):
+        assert {k: cpu[k] for k in traffic} == {k: gpu[k] for k in traffic}
+        for k in ("policy_loss", "value_loss", "entropy"):
+            assert float(gpu[k]) == pytest.approx(float(cpu[k]), rel=1e-3, abs=1e-5)
+    policy = load_policy(tmp_path / "cuda", greedy=False)
+    assert next(policy.model.parameters()).device.type == "cpu"
+    make_env = partial(sioux_marl.parallel_env, "paper_example", mode="joint", horizon_s=100)
+    assert len(evaluate(policy, make_env, [7])) == 1

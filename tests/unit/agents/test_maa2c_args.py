@@ -1,8 +1,9 @@
 """Args validation and the env grouping of the pipelined rollout (no SUMO)."""
 
 import pytest
+import torch
 
-from sioux_marl.agents.maa2c import Args, env_groups
+from sioux_marl.agents.maa2c import Args, env_groups, torch_device
 from sioux_marl.errors import ConfigError
 
 
@@ -18,7 +19,8 @@ def test_env_groups_are_two_contiguous_halves_when_pipelining(n_envs, pipeline, 
 
 
 @pytest.mark.parametrize("field, value", [("pipeline", 1), ("pipeline", "yes"), ("pin_cpus", 0), ("n_envs", 0), ("precision", "float16"),
-                                          ("torch_threads", -1), ("seed", 1000), ("gamma", 1.5), ("adam_betas", (0.9, 1.0))])
+                                          ("torch_threads", -1), ("seed", 1000), ("gamma", 1.5), ("adam_betas", (0.9, 1.0)),
+                                          ("device", "gpu"), ("device", "cuda:x"), ("device", "cuda:"), ("device", 0)])
 def test_args_reject_bad_values_naming_the_field(field, value):
     with pytest.raises(ConfigError, match=field):
         Args(**{field: value})
@@ -29,3 +31,15 @@ def test_runs_saved_before_pipelining_existed_load_with_their_lockstep_schedule(
     assert Args.from_dict(saved).pipeline is True
     del saved["pipeline"]
     assert Args.from_dict(saved).pipeline is False
+
+
+def test_a_cuda_device_torch_cannot_use_is_refused_naming_why(monkeypatch):
+    assert torch_device(Args()) == torch.device("cpu")
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    with pytest.raises(ConfigError, match=r"'device' = 'cuda'.*torch.cuda.is_available\(\) is False"):
+        torch_device(Args(device="cuda"))
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
+    monkeypatch.setattr(torch.cuda, "device_count", lambda: 2)
+    assert torch_device(Args(device="cuda")) == torch.device("cuda") and torch_device(Args(device="cuda:1")) == torch.device("cuda:1")
+    with pytest.raises(ConfigError, match="this machine has 2 CUDA device"):
+        torch_device(Args(device="cuda:2"))

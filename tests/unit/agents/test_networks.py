@@ -8,6 +8,7 @@ import torch
 from gymnasium.spaces import Discrete
 from torch import nn
 
+from sioux_marl.agents.a2c import clip_grad_norm_per_net_
 from sioux_marl.agents.evaluation import MAA2CPolicy
 from sioux_marl.agents.networks import ActorCritic, Inputs, StackedLSTM
 
@@ -258,3 +259,24 @@ def test_bfloat16_input_projections_stay_close_to_float32_and_train_the_float32_
     (logits16[finite].sum() + values16.sum()).backward()
     grads = [p.grad for p in model.parameters()]
     assert all(g is not None and g.dtype == torch.float32 and torch.isfinite(g).all() for g in grads)
+
+
+def test_every_tensor_of_forward_backward_and_clipping_stays_on_the_models_device():
+    """On the ``meta`` device (shapes only), an op that mixed in a CPU tensor would raise: so this
+    checks, without a GPU, that the nets, their states, inputs and per-net clipping follow the model."""
+    model, inputs = make_model()
+    model.to("meta")
+    obs = random_obs(np.random.default_rng(5), steps=3, n_envs=2)
+    packed = [inputs.pack(step, "meta") for step in obs]
+    xs = {k: torch.cat([p[k] for p in packed], dim=1) for k in packed[0]}
+    zero = model.zero_state(2)
+    logits, values, (h, c), _ = model(xs, zero, zero)
+    act_logits, _ = model.act(xs, zero)
+    assert {t.device.type for t in (*zero, *packed[0].values(), logits, values, h, c, act_logits)} == {"meta"}
+    (logits.sum() + values.sum()).backward()
+    for tower in (model.policy, model.value):
+        norms = clip_grad_norm_per_net_(tower.agent_params(), model.n_agents, 1.0)
+        assert norms.device.type == "meta" and norms.shape == (model.n_agents,)
+    assert all(p.grad is not None and p.grad.device.type == "meta" for p in model.parameters())
+    with pytest.raises(ValueError, match="bfloat16"):  # meta has no autocast: refused, not run in float32 unannounced
+        model(xs, zero, zero, bfloat16=True)
