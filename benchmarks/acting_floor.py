@@ -35,7 +35,7 @@ import torch
 
 import sioux_marl
 from sioux_marl.agents import maa2c
-from sioux_marl.agents.networks import Inputs
+from sioux_marl.agents.inputs import Inputs
 
 
 def fastest(fn, repeats: int, evict: np.ndarray | None = None) -> float:

@@ -49,7 +49,7 @@ import torch
 
 import sioux_marl
 from sioux_marl.agents import PRECISIONS, maa2c
-from sioux_marl.agents.networks import Inputs
+from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.agents.vector import VectorEnv
 from sioux_marl.envs.config import MODES

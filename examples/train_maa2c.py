@@ -28,6 +28,7 @@ def main() -> None:
     p.add_argument("--total-steps", type=int, default=10 * 720, help="control steps, summed over envs [7200: 10 episodes]")
     p.add_argument("--n-envs", type=int, default=2, help="envs in parallel worker processes [2]")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--device", default="cpu", help="torch device of the nets: cpu, or cuda with a CUDA build of torch [cpu]")
     p.add_argument("--out", default="runs/maa2c_demo")
     p.add_argument("--resume", metavar="DIR", help="continue this run directory instead of starting a new one")
     p.add_argument("--eval-episodes", type=int, default=2, help="held-out evaluation episodes [2; the paper: 10]")
@@ -41,7 +42,7 @@ def main() -> None:
         args = dataclasses.replace(Args.load(a.resume), resume=a.resume, total_steps=a.total_steps)
     else:
         args = Args(scenario="sioux_falls", mode=a.mode, total_steps=a.total_steps, n_envs=a.n_envs, seed=a.seed,
-                    out=a.out, checkpoint_every=10)
+                    device=a.device, out=a.out, checkpoint_every=10)
     run_dir = train(args)
 
     # 2. Evaluate the trained policy on held-out seeds (never used in training), one episode each.

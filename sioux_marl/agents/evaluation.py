@@ -22,7 +22,8 @@ import torch
 from tqdm import tqdm
 
 from sioux_marl.agents.a2c import select_actions
-from sioux_marl.agents.networks import ActorCritic, Inputs
+from sioux_marl.agents.inputs import Inputs
+from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.errors import ConfigError
 
 EVAL_SEED_BASE = 10_000_000

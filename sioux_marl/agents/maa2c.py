@@ -54,7 +54,8 @@ import sioux_marl
 from sioux_marl.agents import a2c
 from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, policy_about, summarise, write_report
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
-from sioux_marl.agents.networks import ActorCritic, Inputs
+from sioux_marl.agents.inputs import Inputs
+from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint
 from sioux_marl.agents.vector import VectorEnv
 from sioux_marl.errors import ConfigError

@@ -30,121 +30,19 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
-import os
-import pickle
-import signal
-import traceback
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from sioux_marl.errors import ConfigError, InvalidActionError, SiouxMarlError
+from sioux_marl.agents.worker import array_sizes, pack, rebuild_error, run_worker, unpack, worker_cpus
+from sioux_marl.errors import ConfigError, InvalidActionError
 
 if TYPE_CHECKING:
     from sioux_marl.envs.sioux_env import SiouxParallelEnv
 
 _POLL_S = 0.5  # how often a waiting parent checks that the worker is still alive
 _JOIN_S = 5.0  # how long close() waits for a worker to shut SUMO down before terminating it
-
-
-def _pack_error(exc: BaseException) -> tuple:
-    """(type, args, attributes, traceback) of a package error, else only the traceback. Parts, not the
-    exception: pickle recreates one via ``__init__(*args)``, which custom ones (ScenarioError) reject."""
-    tb = traceback.format_exc()
-    if isinstance(exc, SiouxMarlError):
-        payload = (type(exc), exc.args, dict(vars(exc)), tb)
-        with contextlib.suppress(Exception):  # e.g. ConfigError.value holding an unpicklable object
-            pickle.dumps(payload)
-            return payload
-    return (None, None, None, tb)
-
-
-def _rebuild_error(index: int, payload: tuple) -> BaseException:
-    cls, args, state, tb = payload
-    if cls is None:
-        return RuntimeError(f"vector env worker {index} raised:\n{tb}")
-    exc = cls.__new__(cls)  # bypass __init__: args and attributes are restored as they were
-    exc.args = args
-    exc.__dict__.update(state)
-    exc.add_note(f"raised in vector env worker {index}:\n{tb}")
-    return exc
-
-
-Sizes = list[tuple[str, int]]  # (agent, length of its array), in possible_agents order
-
-
-def _pack(parts: Mapping[str, Any], sizes: Sizes) -> np.ndarray | Mapping[str, Any]:
-    """Per-agent arrays (observations, fingerprints) for the pipe. Usual case, every agent in order
-    with an array of its own size: one array, which pickles 5-20x faster than one per agent.
-    Anything else goes as it is, for the env to judge."""
-    if sizes and len(parts) == len(sizes) and all(
-            agent == name and isinstance(p, np.ndarray) and p.shape == (n,) for (agent, p), (name, n) in zip(parts.items(), sizes)):
-        return np.concatenate(list(parts.values()))
-    return parts
-
-
-def _unpack(packed: np.ndarray | Mapping[str, Any], sizes: Sizes) -> Mapping[str, Any]:
-    if not isinstance(packed, np.ndarray):
-        return packed
-    out, start = {}, 0
-    for agent, size in sizes:  # views into the one array
-        out[agent], start = packed[start : start + size], start + size
-    return out
-
-
-def _sizes(env) -> tuple[Sizes, Sizes]:
-    """Per agent: the length of its observation and of its fingerprint (its number of actions)."""
-    agents = env.possible_agents
-    return ([(a, int(env.observation_spaces[a].shape[0])) for a in agents],
-            [(a, int(env.action_spaces[a].n)) for a in agents])
-
-
-def worker_cpus(n_envs: int) -> list[int] | None:
-    """The CPU each worker is pinned to: this process's allowed CPUs in turn; None without affinity."""
-    if not hasattr(os, "sched_setaffinity"):
-        return None
-    cpus = sorted(os.sched_getaffinity(0))
-    return [cpus[i % len(cpus)] for i in range(n_envs)]
-
-
-def _worker(index: int, conn: Any, make_env: Callable[[], SiouxParallelEnv], cpu: int | None = None) -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is for the parent, which then closes us
-    if cpu is not None:
-        os.sched_setaffinity(0, {cpu})
-    conn.send((True, "ready"))  # the parent waits for this: past here a SIGINT cannot kill us half-started
-    env, error = None, None
-    try:
-        env = make_env()
-        obs_sizes, fp_sizes = _sizes(env)
-    except Exception as exc:
-        error = _pack_error(exc)
-    try:
-        while True:
-            cmd, data = conn.recv()
-            if cmd == "close":
-                break
-            if error is not None:  # make_env failed: every call reports why
-                conn.send((False, error))
-                continue
-            try:
-                if cmd == "metrics":
-                    reply: Any = env.episode_metrics()
-                else:
-                    if cmd == "step" and data[1] is not None:
-                        env.set_fingerprints(_unpack(data[1], fp_sizes))
-                    obs, *rest = env.step(data[0]) if cmd == "step" else env.reset(seed=data)
-                    reply = (_pack(obs, obs_sizes), *rest)
-            except Exception as exc:
-                conn.send((False, _pack_error(exc)))
-            else:
-                conn.send((True, reply))
-    except (EOFError, OSError):  # the parent is gone
-        pass
-    finally:
-        if env is not None:
-            env.close()
-        conn.close()
 
 
 class VectorEnv:
@@ -166,7 +64,7 @@ class VectorEnv:
         self.observation_layout = probe.observation_layout
         self.observation_spaces, self.action_spaces = probe.observation_spaces, probe.action_spaces
         self.config = probe.config
-        self._obs_sizes, self._fp_sizes = _sizes(probe)
+        self._obs_sizes, self._fp_sizes = array_sizes(probe)
         self._local = probe if n_envs == 1 else None
         # the CPU each worker is pinned to (None: not pinned, or no workers)
         self.worker_cpus = worker_cpus(n_envs) if pin_cpus and n_envs > 1 else None
@@ -181,7 +79,7 @@ class VectorEnv:
                 self._conns.append(parent)
                 # daemon: workers die with the parent even if close() is never reached
                 cpu = None if self.worker_cpus is None else self.worker_cpus[i]
-                proc = ctx.Process(target=_worker, args=(i, child, make_env, cpu), name=f"sioux_marl-vector-{i}", daemon=True)
+                proc = ctx.Process(target=run_worker, args=(i, child, make_env, cpu), name=f"sioux_marl-vector-{i}", daemon=True)
                 proc.start()  # pickles make_env under spawn/forkserver (a lambda fails here)
                 self._procs.append(proc)
                 child.close()  # only the worker holds its end, so its death shows here as EOF
@@ -233,7 +131,7 @@ class VectorEnv:
             raise
         for i, (ok, value) in zip(indices, replies):
             if not ok:
-                raise _rebuild_error(i, value)
+                raise rebuild_error(i, value)
         return [value for _, value in replies]
 
     def _call(self, messages: Sequence[tuple[str, Any]]) -> list[Any]:
@@ -271,7 +169,7 @@ class VectorEnv:
             obs, infos = self._local.reset(seed=seeds[0])
             return [obs], [infos]
         replies = self._call([("reset", seed) for seed in seeds])
-        return [_unpack(o, self._obs_sizes) for o, _ in replies], [infos for _, infos in replies]
+        return [unpack(o, self._obs_sizes) for o, _ in replies], [infos for _, infos in replies]
 
     def step(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None
              ) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
@@ -291,7 +189,7 @@ class VectorEnv:
         if self._local is not None:
             self._local_step = (actions[0], fps[0])
         else:
-            self._send(envs, [("step", (a, None if fp is None else _pack(fp, self._fp_sizes))) for a, fp in zip(actions, fps)])
+            self._send(envs, [("step", (a, None if fp is None else pack(fp, self._fp_sizes))) for a, fp in zip(actions, fps)])
         self._pending.update(envs)
 
     def step_wait(self, envs: Sequence[int] | None = None) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
@@ -308,7 +206,7 @@ class VectorEnv:
             return tuple([part] for part in self._local.step(actions))  # type: ignore[return-value]
         replies = self._receive(envs)
         obs, rewards, terms, truncs, infos = (list(part) for part in zip(*replies))
-        return [_unpack(o, self._obs_sizes) for o in obs], rewards, terms, truncs, infos
+        return [unpack(o, self._obs_sizes) for o in obs], rewards, terms, truncs, infos
 
     def episode_metrics(self) -> list[dict[str, float]]:
         self._check("", None)

@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 import sioux_marl
-from sioux_marl.agents.vector import VectorEnv, _pack_error, _rebuild_error, worker_cpus
+from sioux_marl.agents.vector import VectorEnv
+from sioux_marl.agents.worker import pack_error, rebuild_error, worker_cpus
 from sioux_marl.errors import ConfigError, InvalidActionError, ScenarioError
 
 SCENARIO = "paper_example"
@@ -253,14 +254,14 @@ def test_error_transport_keeps_package_types():
         try:
             raise exc
         except Exception as e:
-            rebuilt = _rebuild_error(0, _pack_error(e))
+            rebuilt = rebuild_error(0, pack_error(e))
         assert type(rebuilt) is type(exc) and str(rebuilt) == str(exc)
         assert {k: v for k, v in vars(rebuilt).items() if k != "__notes__"} == vars(exc)
         assert "worker 0" in rebuilt.__notes__[0]
     try:
         raise ConfigError("x", lambda: 0, "anything picklable")  # attribute cannot be pickled
     except Exception as e:
-        rebuilt = _rebuild_error(1, _pack_error(e))
+        rebuilt = rebuild_error(1, pack_error(e))
     assert type(rebuilt) is RuntimeError and "worker 1" in str(rebuilt) and "ConfigError" in str(rebuilt)
     with pytest.raises(ConfigError):
         VectorEnv(MAKE, n_envs=0)

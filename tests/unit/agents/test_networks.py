@@ -10,7 +10,8 @@ from torch import nn
 
 from sioux_marl.agents.a2c import clip_grad_norm_per_net_
 from sioux_marl.agents.evaluation import MAA2CPolicy
-from sioux_marl.agents.networks import ActorCritic, Inputs, StackedLSTM
+from sioux_marl.agents.inputs import Inputs
+from sioux_marl.agents.networks import ActorCritic, StackedLSTM
 
 # Block sizes per agent (SA: wave, wait, arrival, fingerprint; RA: arrival, down, wave, fingerprint).
 # Agents of a kind differ, some blocks are empty, and the RAs' wave block is empty for all of them.
@@ -180,14 +181,6 @@ def test_empty_blocks_give_finite_outputs_and_route_wave_has_no_input():
     assert route.pads[route.blocks.index("wave")] == 0
     logits, values, _, _ = batched(model, inputs, random_obs(np.random.default_rng(5), steps=2, n_envs=3))
     assert torch.isfinite(values).all() and torch.isfinite(torch.softmax(logits, -1)).all()
-
-
-def test_pack_places_each_block_at_its_padded_offset():
-    _, inputs = make_model()
-    obs = {a: np.arange(1, sum(s) + 1, dtype=np.float32) for a, s in SIZES.items()}
-    x = inputs.pack([obs])["signal"][:, 0, 0]  # pads: wave 5, wait 2, arrival 2, fingerprint 2
-    assert x[0].tolist() == [1, 2, 3, 0, 0, 4, 5, 0, 0, 6, 7]
-    assert x[1].tolist() == [1, 2, 3, 4, 5, 6, 0, 7, 8, 0, 0]
 
 
 def test_state_carries_memory_and_zero_state_resets_it():
