@@ -101,8 +101,9 @@ def entropy_coefs(args: Args, agents: list[str], device: torch.device | str = "c
     return torch.tensor([args.entropy_signal if a.startswith("signal_") else args.entropy_route for a in agents], device=device)
 
 
-def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, batch: dict, beta: torch.Tensor):
-    """One Adam step on Eqs. 13-16 for every agent's nets; returns the new value-LSTM state and stats."""
+def batch_losses(model: ActorCritic, args: Args, batch: dict, beta: torch.Tensor):
+    """Eqs. 13-16 over one batch: each net's policy and value loss (n_agents,), the log-probabilities
+    (T, agents, envs, actions) and the value LSTM's state after the batch."""
     logits, values, _, value_state = model(batch["x"], batch["policy_state"], batch["value_state"], args.precision == "bfloat16")
     with torch.no_grad():
         boot, _ = model.evaluate(batch["x_next"], value_state)
@@ -113,6 +114,12 @@ def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, bat
     adv = a2c.advantages(returns, values)
     policy_loss = a2c.policy_loss(log_probs, batch["actions"], adv, beta, reduce_dims=(0, 2))
     value_loss = a2c.value_loss(returns, values, reduce_dims=(0, 2))
+    return policy_loss, value_loss, log_probs, value_state
+
+
+def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, batch: dict, beta: torch.Tensor):
+    """One Adam step on Eqs. 13-16 for every agent's nets; returns the new value-LSTM state and stats."""
+    policy_loss, value_loss, log_probs, value_state = batch_losses(model, args, batch, beta)
     optimizer.zero_grad(set_to_none=True)
     (policy_loss.sum() + value_loss.sum()).backward()
     for tower in (model.policy, model.value):  # each agent's policy net and value net on its own

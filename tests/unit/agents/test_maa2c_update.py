@@ -1,0 +1,36 @@
+"""One MAA2C batch's losses and gradients, on the ``meta`` device (shapes only, no SUMO): an op that
+mixed in a CPU tensor would raise, so this checks without a GPU that the update follows the nets'
+device (``Args.device``)."""
+
+import numpy as np
+import torch
+from gymnasium.spaces import Discrete
+
+from sioux_marl.agents import a2c, maa2c
+from sioux_marl.agents.inputs import Inputs
+
+LAYOUT = {"signal_1": {"wave": slice(0, 3), "wait": slice(3, 5), "arrival": slice(5, 5), "fingerprint": slice(5, 7)},
+          "signal_2": {"wave": slice(0, 5), "wait": slice(5, 6), "arrival": slice(6, 8), "fingerprint": slice(8, 8)},
+          "route_1": {"arrival": slice(0, 1), "down": slice(1, 3), "wave": slice(3, 3), "fingerprint": slice(3, 6)}}
+SPACES = {"signal_1": Discrete(2), "signal_2": Discrete(4), "route_1": Discrete(3)}
+ARGS = maa2c.Args(signal_hidden=(3, 2, 2, 3), route_hidden=(2, 3, 1, 2), lstm_size=4)
+
+
+def test_one_batch_of_losses_and_gradients_stays_on_the_nets_device():
+    agents, steps, n_envs, device = list(LAYOUT), 5, 2, torch.device("meta")
+    model = maa2c.build_model(ARGS, agents, LAYOUT, SPACES, device)
+    inputs = Inputs(agents, LAYOUT, SPACES)
+    obs = [{a: np.ones(max(s.stop for s in blocks.values()), np.float32) for a, blocks in LAYOUT.items()}] * n_envs
+    xs = [inputs.pack(obs, device) for _ in range(steps)]
+    batch = {"x": {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]}, "x_next": inputs.pack(obs, device),
+             "policy_state": model.zero_state(n_envs), "value_state": model.zero_state(n_envs), "terminal": False,
+             "actions": torch.zeros(steps, len(agents), n_envs, dtype=torch.long, device=device),
+             "rewards": torch.zeros(steps, len(agents), n_envs, device=device)}
+    beta = maa2c.entropy_coefs(ARGS, agents, device)
+    policy_loss, value_loss, log_probs, (h, c) = maa2c.batch_losses(model, ARGS, batch, beta)
+    assert policy_loss.shape == value_loss.shape == (len(agents),) and log_probs.shape == (steps, len(agents), n_envs, 4)
+    assert {t.device for t in (beta, policy_loss, value_loss, log_probs, h, c)} == {device}
+    (policy_loss.sum() + value_loss.sum()).backward()
+    for tower in (model.policy, model.value):
+        assert a2c.clip_grad_norm_per_net_(tower.agent_params(), model.n_agents, ARGS.max_grad_norm).device == device
+    assert all(p.grad is not None and p.grad.device == device for p in model.parameters())
