@@ -1,26 +1,21 @@
 """One MAA2C batch's losses and gradients, on the ``meta`` device (shapes only, no SUMO): an op that
 mixed in a CPU tensor would raise, so this checks without a GPU that the update follows the nets'
-device (``Args.device``)."""
+device (``Args.device``). The layout and spaces (fixtures) are conftest.py's."""
 
 import numpy as np
 import torch
-from gymnasium.spaces import Discrete
 
 from sioux_marl.agents import a2c, maa2c
 from sioux_marl.agents.inputs import Inputs
 
-LAYOUT = {"signal_1": {"wave": slice(0, 3), "wait": slice(3, 5), "arrival": slice(5, 5), "fingerprint": slice(5, 7)},
-          "signal_2": {"wave": slice(0, 5), "wait": slice(5, 6), "arrival": slice(6, 8), "fingerprint": slice(8, 8)},
-          "route_1": {"arrival": slice(0, 1), "down": slice(1, 3), "wave": slice(3, 3), "fingerprint": slice(3, 6)}}
-SPACES = {"signal_1": Discrete(2), "signal_2": Discrete(4), "route_1": Discrete(3)}
 ARGS = maa2c.Args(signal_hidden=(3, 2, 2, 3), route_hidden=(2, 3, 1, 2), lstm_size=4)
 
 
-def test_one_batch_of_losses_and_gradients_stays_on_the_nets_device():
-    agents, steps, n_envs, device = list(LAYOUT), 5, 2, torch.device("meta")
-    model = maa2c.build_model(ARGS, agents, LAYOUT, SPACES, device)
-    inputs = Inputs(agents, LAYOUT, SPACES)
-    obs = [{a: np.ones(max(s.stop for s in blocks.values()), np.float32) for a, blocks in LAYOUT.items()}] * n_envs
+def test_one_batch_of_losses_and_gradients_stays_on_the_nets_device(layout, spaces):
+    agents, steps, n_envs, device = list(layout), 5, 2, torch.device("meta")
+    model = maa2c.build_model(ARGS, agents, layout, spaces, device)
+    inputs = Inputs(agents, layout, spaces)
+    obs = [{a: np.ones(max(s.stop for s in blocks.values()), np.float32) for a, blocks in layout.items()}] * n_envs
     xs = [inputs.pack(obs, device) for _ in range(steps)]
     batch = {"x": {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]}, "x_next": inputs.pack(obs, device),
              "policy_state": model.zero_state(n_envs), "value_state": model.zero_state(n_envs), "terminal": False,
