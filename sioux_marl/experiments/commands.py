@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sioux_marl.agents import PRECISIONS
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments.parallel import add_parallel_args, parallel_kwargs
 
@@ -21,7 +22,8 @@ def _table2(ns: argparse.Namespace) -> int:
     else:
         report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
                         baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(ns.modes or MODES),
-                        horizon_s=ns.horizon_s, train=not ns.no_train, greedy=not ns.sampled, **parallel_kwargs(ns))
+                        horizon_s=ns.horizon_s, train=not ns.no_train, greedy=not ns.sampled, **parallel_kwargs(ns),
+                        trainer={k: getattr(ns, k) for k in ("n_envs", "precision", "device") if getattr(ns, k) is not None})
     print((Path(ns.out) / "table2.md").read_text())
     return 0 if report else 1
 
@@ -66,6 +68,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     t2.add_argument("--baselines", nargs="*", default=None, help="baseline names [all]; give the flag alone for none")
     t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
     t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")
+    t2.add_argument("--n-envs", type=_positive, help="env workers of each new training run [1]; with n > 1 give --workers 1 on 2 cores")
+    t2.add_argument("--precision", choices=PRECISIONS, help="training arithmetic of each new run [float32]")
+    t2.add_argument("--device", help="torch device of each new run's nets: cpu, cuda or cuda:N [cpu]")
     t2.add_argument("--sampled", action="store_true", help="sample MAA2C actions instead of argmax")
     t2.add_argument("--from-evaluations", metavar="NAME",
                     help="train and simulate nothing: read each run's evaluation file NAME (what 'sioux-marl evaluate --out' wrote)")

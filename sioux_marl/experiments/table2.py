@@ -2,6 +2,7 @@
 baselines, on held-out evaluation episodes; mean ± 95 % CI of arrived, delay, speed and queue.
 
     sioux-marl experiment table2 --total-steps 72000 --seeds 0 1 2 --episodes 10 --out results/table2
+    sioux-marl experiment table2 --total-steps 500000 --n-envs 4 --precision bfloat16 --workers 1   # the paper's budget
 
 Trains every (mode, seed) run that ``--runs`` does not already hold complete (a run with a
 checkpoint short of ``--total-steps`` is resumed), then evaluates every run and every baseline on
@@ -51,6 +52,7 @@ class TrainTask:
     total_steps: int
     run_dir: str
     horizon_s: int | None = None
+    trainer: tuple[tuple[str, object], ...] = ()  # (Args field, value): how a new run trains (n_envs, precision, device)
 
 
 def run_dir(runs: Path, mode: str, seed: int) -> Path:
@@ -89,7 +91,7 @@ def train_task(task: TrainTask) -> str:
         args = dataclasses.replace(Args.load(path), resume=str(path), total_steps=task.total_steps, progress=False)
     else:
         args = Args(scenario=task.scenario, mode=task.mode, seed=task.seed, total_steps=task.total_steps, out=str(path),
-                    horizon_s=task.horizon_s, progress=False)
+                    horizon_s=task.horizon_s, progress=False, **dict(task.trainer))
     return str(train(args))
 
 
@@ -103,12 +105,20 @@ def seed_ci(rows: list[dict], key: str, seeds: list[int]) -> float | None:
 
 def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_steps: int, episodes: int, baselines: list[str],
            modes: tuple[str, ...] = MODES, horizon_s: int | None = None, train: bool = True, greedy: bool = True,
-           workers: int = 2, ray_address: str | None = None) -> dict:
+           workers: int = 2, ray_address: str | None = None, trainer: dict | None = None) -> dict:
+    """``trainer``: Args fields for the runs this call starts, e.g. ``{"n_envs": 4, "precision": "bfloat16"}``
+    (runs it resumes keep their own); checked, the device included, before any work."""
     unknown = sorted(set(baselines) - set(BASELINES))
     if unknown:
         raise ConfigError("baselines", unknown, f"names among {sorted(BASELINES)}")
+    trainer = dict(trainer or {})
+    if train and trainer:
+        from sioux_marl.agents.maa2c import Args, torch_device
+
+        torch_device(Args(**trainer))  # a bad value or an unusable GPU fails here, not in every task
     if train:
-        jobs = [TrainTask(scenario, m, s, total_steps, str(run_dir(runs, m, s)), horizon_s) for m in modes for s in seeds]
+        jobs = [TrainTask(scenario, m, s, total_steps, str(run_dir(runs, m, s)), horizon_s, tuple(sorted(trainer.items())))
+                for m in modes for s in seeds]
         run_tasks(train_task, jobs, workers=workers, ray_address=ray_address, desc="training runs")
     env = {} if horizon_s is None else {"horizon_s": horizon_s}
     eval_seeds = [EVAL_SEED_BASE + i for i in range(episodes)]

@@ -141,3 +141,22 @@ def test_curves_and_sweeps(table):
 def test_unknown_baseline_is_a_clear_error_before_any_work(tmp_path, capsys):
     assert main(["experiment", "table2", "--baselines", "nope", "--runs-dir", str(tmp_path), "--out", str(tmp_path / "o")]) == 2
     assert "baselines" in capsys.readouterr().err and not any(tmp_path.iterdir())
+
+
+def test_table2_trains_new_runs_with_the_trainer_options_given(tmp_path):
+    runs = tmp_path / "runs"
+    assert main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(runs), "--out", str(tmp_path / "t2"),
+                 "--seeds", "0", "--modes", "routing", "--total-steps", "40", "--episodes", "1", "--horizon-s", "50",
+                 "--baselines", "--n-envs", "2", "--precision", "bfloat16", "--workers", "1"]) == 0
+    args = json.loads((runs / "routing_s0" / "args.json").read_text())
+    assert (args["n_envs"], args["precision"], args["device"]) == (2, "bfloat16", "cpu")
+
+
+@pytest.mark.parametrize("option, message", [(["--device", "tpu"], "'cpu', 'cuda' or 'cuda:N'"),
+                                             (["--n-envs", "0"], "0 is invalid; allowed: an integer >= 1")])
+def test_table2_bad_trainer_options_are_clear_errors_before_any_work(tmp_path, capsys, option, message):
+    try:
+        code = main(["experiment", "table2", "--runs-dir", str(tmp_path), "--out", str(tmp_path / "o"), "--baselines", *option])
+    except SystemExit as exc:  # argparse's own errors
+        code = exc.code
+    assert code == 2 and message in capsys.readouterr().err and not any(tmp_path.iterdir())
