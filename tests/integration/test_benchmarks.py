@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import torch
 
 import sioux_marl
 from sioux_marl.agents import maa2c
@@ -119,3 +120,30 @@ def test_parallel_sumo_benchmark_rejects_zero_processes():
     out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "parallel_sumo.py"), "--procs", "0", "1"],
                          capture_output=True, text=True, timeout=60)
     assert out.returncode == 2 and "--procs" in out.stderr and "[0, 1]" in out.stderr
+
+
+def test_nets_speed_benchmark_times_acting_and_updates_and_relates_them_to_sumo(tmp_path):
+    throughput = [{"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None},
+                  {"n_envs": 4, "control_steps": 576, "raw_sumo_s": 2.0, "pipeline": True, "from_run": "run"}]
+    (tmp_path / "t.json").write_text(json.dumps(throughput))
+    stdout = run_script("nets_speed.py", "--n-envs", "1", "2", "--n-steps", "4", "--batches", "2", "--precision", "float32",
+                        "--throughput-json", str(tmp_path / "t.json"), "--json", str(tmp_path / "n.json"))
+    one, two = json.loads((tmp_path / "n.json").read_text())
+    assert (one["n_envs"], one["pipeline"], two["n_envs"], two["pipeline"]) == (1, False, 2, True)
+    for r in (one, two):
+        assert r["device"] == "cpu" and r["n_steps"] == 4 and r["act_ms_per_step"] > 0 and r["update_ms_per_step"] > 0
+        assert r["nets_ms_per_step"] == pytest.approx(r["act_ms_per_step"] + r["update_ms_per_step"])
+    for r in (one, two):  # raw SUMO per env step: 1.44 s over 288 env steps, 2.0 s over 576
+        assert [row["sumo_ms_per_env_step"] for row in r["against_sumo"]] == pytest.approx([5.0, 2.0 / 576 * 1e3])
+        assert [row["nets_over_sumo"] for row in r["against_sumo"]] == pytest.approx(
+            [r["nets_ms_per_step"] / r["n_envs"] / 5.0, r["nets_ms_per_step"] / r["n_envs"] / (2.0 / 576 * 1e3)])
+    assert "nets / SUMO" in stdout and "target <= 0.15" in stdout
+
+
+@pytest.mark.skipif(torch.cuda.is_available(), reason="checks the message of a machine without a CUDA GPU")
+def test_nets_speed_benchmark_without_a_gpu_says_why():
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "nets_speed.py"), "--scenario", "paper_example", "--device", "cuda"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 1 and "torch sees no CUDA GPU here" in out.stderr
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "nets_speed.py"), "--batches", "0"], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2 and "must be at least 1" in out.stderr
