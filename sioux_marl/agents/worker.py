@@ -36,6 +36,7 @@ def pack_error(exc: BaseException) -> tuple:
 
 
 def rebuild_error(index: int, payload: tuple) -> BaseException:
+    """The exception of a :func:`pack_error` payload from worker ``index``, its traceback as a note."""
     cls, args, state, tb = payload
     if cls is None:
         return RuntimeError(f"vector env worker {index} raised:\n{tb}")
