@@ -15,6 +15,10 @@ def _table2(ns: argparse.Namespace) -> int:
 
     if ns.baselines_from and not ns.from_evaluations:
         raise ConfigError("baselines_from", ns.baselines_from, "only with --from-evaluations (otherwise the baselines are simulated)")
+    trainer = {k: getattr(ns, k) for k in ("n_envs", "precision", "device") if getattr(ns, k) is not None}
+    if trainer and (ns.from_evaluations or ns.no_train):
+        name = next(iter(trainer))
+        raise ConfigError(name, trainer[name], "only when table2 trains runs (not with --from-evaluations or --no-train)")
     if ns.from_evaluations:
         report = table2_from_evaluations(ns.scenario, Path(ns.runs_dir), Path(ns.out), ns.from_evaluations, seeds=ns.seeds,
                                          total_steps=ns.total_steps, greedy=not ns.sampled, modes=tuple(ns.modes or MODES),
@@ -22,8 +26,7 @@ def _table2(ns: argparse.Namespace) -> int:
     else:
         report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
                         baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(ns.modes or MODES),
-                        horizon_s=ns.horizon_s, train=not ns.no_train, greedy=not ns.sampled, **parallel_kwargs(ns),
-                        trainer={k: getattr(ns, k) for k in ("n_envs", "precision", "device") if getattr(ns, k) is not None})
+                        horizon_s=ns.horizon_s, train=not ns.no_train, greedy=not ns.sampled, trainer=trainer, **parallel_kwargs(ns))
     print((Path(ns.out) / "table2.md").read_text())
     return 0 if report else 1
 

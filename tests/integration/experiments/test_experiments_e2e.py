@@ -152,8 +152,12 @@ def test_table2_trains_new_runs_with_the_trainer_options_given(tmp_path):
     assert (args["n_envs"], args["precision"], args["device"]) == (2, "bfloat16", "cpu")
 
 
-@pytest.mark.parametrize("option, message", [(["--device", "tpu"], "'cpu', 'cuda' or 'cuda:N'"),
-                                             (["--n-envs", "0"], "0 is invalid; allowed: an integer >= 1")])
+@pytest.mark.parametrize("option, message", [
+    (["--device", "tpu"], "'cpu', 'cuda' or 'cuda:N'"),
+    (["--n-envs", "0"], "0 is invalid; allowed: an integer >= 1"),
+    (["--n-envs", "2", "--no-train"], "only when table2 trains runs"),
+    (["--precision", "bfloat16", "--from-evaluations", "ev.json"], "only when table2 trains runs"),
+])
 def test_table2_bad_trainer_options_are_clear_errors_before_any_work(tmp_path, capsys, option, message):
     try:
         code = main(["experiment", "table2", "--runs-dir", str(tmp_path), "--out", str(tmp_path / "o"), "--baselines", *option])
