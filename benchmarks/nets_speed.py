@@ -4,12 +4,13 @@
                                     [--pipeline on] [--batches 3] [--throughput-json JSON ...]
 
 It builds the paper's nets for the scenario (no SUMO starts: the scenario only gives the input
-widths) on ``--device`` and runs, on synthetic observations, what the trainer runs for a batch of
-144 control steps of ``--n-envs`` envs (:func:`sioux_marl.agents.maa2c.run_episode`): per step one
-acting call, or one per half of the envs with ``--pipeline on``, each with its inputs sent to the
-device and its action probabilities back for numpy's sampling; then one update (forward, backward,
-per-net clipping, Adam). After a warm-up batch it times ``--batches`` batches and prints the
-fastest batch's milliseconds per control step, acting and update.
+widths) on ``--device`` and runs the trainer itself (:func:`sioux_marl.agents.maa2c.run_episode`)
+over ``--n-envs`` stand-in envs that answer at once with zero observations and rewards: per control
+step one acting call, or one per half of the envs with ``--pipeline on``, with the inputs sent to
+the device and the action probabilities back for numpy's sampling; per 144-step batch one update
+(forward, backward, per-net clipping, Adam). After a one-batch warm-up episode it times an episode
+of ``--batches`` batches and prints milliseconds per control step: acting forwards, updates, and
+the rest (packing, transfers, sampling).
 
 Nothing else runs meanwhile. On a CPU that is below what training pays, where the SUMO workers push
 the weights out of the caches between two acting calls (``acting_floor.py``). On a GPU it is what
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -29,57 +31,68 @@ import numpy as np
 import torch
 
 import sioux_marl
-from sioux_marl.agents import PRECISIONS, a2c, maa2c
+from sioux_marl.agents import PRECISIONS, maa2c
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.errors import ConfigError
 
+sys.path.insert(0, str(Path(__file__).parent))
+from train_throughput import Clock  # noqa: E402  (beside this file)
+
+
+class SyntheticEnvs:
+    """What :func:`~sioux_marl.agents.maa2c.run_episode` needs of a ``VectorEnv``, answered at once with
+    zero observations and rewards, so that only the trainer's own work is timed; an episode ends
+    (truncated) after ``steps`` control steps."""
+
+    def __init__(self, env, n_envs: int, steps: int):
+        self.possible_agents, self.n_envs, self.steps = list(env.possible_agents), n_envs, steps
+        obs = {a: np.zeros(env.observation_space(a).shape, np.float32) for a in self.possible_agents}
+        self._obs, self._zeros = obs, dict.fromkeys(self.possible_agents, 0.0)
+        self._infos = {a: {"local_reward": 0.0} for a in self.possible_agents}
+        self._t = [0] * n_envs
+
+    def reset(self, seeds):
+        self._t = [0] * self.n_envs
+        return [self._obs] * self.n_envs, [{}] * self.n_envs
+
+    def step_async(self, actions, fingerprints=None, envs=None) -> None:
+        for i in range(self.n_envs) if envs is None else envs:
+            self._t[i] += 1
+
+    def step_wait(self, envs=None):
+        envs = list(range(self.n_envs) if envs is None else envs)
+        truncs = [dict.fromkeys(self.possible_agents, self._t[i] >= self.steps) for i in envs]
+        no = dict.fromkeys(self.possible_agents, False)
+        return [self._obs] * len(envs), [self._zeros] * len(envs), [no] * len(envs), truncs, [self._infos] * len(envs)
+
 
 def measure(scenario: str, device: str, n_envs: int, precision: str, pipeline: bool, batches: int, n_steps: int) -> dict:
+    """The trainer's own time per control step over ``batches`` batches of one episode: the acting
+    forwards, the updates, and the rest (packing inputs, transfers, sampling), after a one-batch warm-up."""
     args = maa2c.Args(scenario=scenario, n_envs=n_envs, precision=precision, pipeline=pipeline, n_steps=n_steps, device=device)
     torch.set_num_threads(args.threads)
     on = maa2c.torch_device(args)
-    sync = torch.cuda.synchronize if on.type == "cuda" else (lambda: None)
     env = sioux_marl.parallel_env(scenario)  # no reset: no SUMO starts
     agents = env.possible_agents
     model = maa2c.build_model(args, agents, env.observation_layout, env.action_spaces, on)
     optimizer, beta = maa2c.build_optimizer(args, model), maa2c.entropy_coefs(args, agents, on)
     inputs = Inputs(agents, env.observation_layout, env.action_spaces)
-    obs = [{a: np.zeros(env.observation_space(a).shape, np.float32) for a in agents} for _ in range(n_envs)]
-    groups = maa2c.env_groups(n_envs, pipeline)
-    noise = np.random.default_rng(0).gumbel(size=(len(agents), n_envs, model.action_mask.shape[1]))
-    actions = torch.zeros(n_steps, len(agents), n_envs, dtype=torch.long, device=on)
-    rewards = torch.zeros(n_steps, len(agents), n_envs, device=on)
-
-    def batch() -> tuple[float, float]:
-        """Seconds of one batch's acting and of its update."""
-        zero = model.zero_state(n_envs)
-        states = [tuple(s[:, g] for s in zero) for g in groups]
-        xs = []
-        sync()
+    rng = np.random.default_rng(0)
+    maa2c.run_episode(SyntheticEnvs(env, n_envs, n_steps), model, optimizer, args, inputs, rng, beta, [0] * n_envs)  # warm-up
+    clock = Clock(torch.cuda.synchronize if on.type == "cuda" else None)
+    model.act = clock.wrap("act", model.act)
+    update, maa2c.update = maa2c.update, clock.wrap("update", maa2c.update)
+    try:
         t0 = time.perf_counter()
-        with torch.no_grad():
-            for _ in range(n_steps):
-                parts = []
-                for k, g in enumerate(groups):
-                    x = inputs.pack(obs[g], on)
-                    logits, states[k] = model.act(x, states[k])
-                    a2c.select_actions(logits[:, 0], None, greedy=False, noise=noise[:, g])  # brings the probabilities back
-                    parts.append(x)
-                xs.append(parts)
-        sync()
-        t1 = time.perf_counter()
-        data = {"x": {kind: torch.cat([torch.cat([x[kind] for x in step], dim=2) for step in xs], dim=1) for kind in xs[0][0]},
-                "x_next": inputs.pack(obs, on), "policy_state": zero, "value_state": zero, "terminal": False,
-                "actions": actions, "rewards": rewards}
-        maa2c.update(model, optimizer, args, data, beta)  # its statistics (.item()) wait for the device
-        sync()
-        return t1 - t0, time.perf_counter() - t1
-
-    batch()  # warm-up: allocations, kernel selection
-    act_s, update_s = min((batch() for _ in range(batches)), key=sum)
+        maa2c.run_episode(SyntheticEnvs(env, n_envs, batches * n_steps), model, optimizer, args, inputs, rng, beta, [0] * n_envs)
+        wall = time.perf_counter() - t0
+    finally:
+        maa2c.update = update
+    steps = batches * n_steps  # control steps of each env (each one step of every env)
+    act, learn = clock.total["act"], clock.total["update"]
     return {"scenario": scenario, "device": device, "n_envs": n_envs, "precision": precision, "pipeline": pipeline and n_envs > 1,
-            "n_steps": n_steps, "batches": batches, "act_ms_per_step": act_s / n_steps * 1e3,
-            "update_ms_per_step": update_s / n_steps * 1e3, "nets_ms_per_step": (act_s + update_s) / n_steps * 1e3}
+            "n_steps": n_steps, "batches": batches, "act_ms_per_step": act / steps * 1e3, "update_ms_per_step": learn / steps * 1e3,
+            "rest_ms_per_step": (wall - act - learn) / steps * 1e3, "nets_ms_per_step": wall / steps * 1e3}
 
 
 def against_sumo(nets_ms: float, n_envs: int, throughput: list[dict]) -> list[dict]:
@@ -116,7 +129,8 @@ def main() -> None:
         except ConfigError as exc:  # e.g. --device cuda without a GPU
             raise SystemExit(f"nets_speed.py: {exc}") from None
         print(f"{a.scenario}, nets on {a.device}, {n} envs, {a.precision}, pipeline {'on' if r['pipeline'] else 'off'}: per control step "
-              f"acting {r['act_ms_per_step']:.2f} ms + update {r['update_ms_per_step']:.2f} ms = {r['nets_ms_per_step']:.2f} ms")
+              f"acting {r['act_ms_per_step']:.2f} ms + updates {r['update_ms_per_step']:.2f} ms + the rest {r['rest_ms_per_step']:.2f} ms"
+              f" = {r['nets_ms_per_step']:.2f} ms")
         if throughput is not None:
             r["against_sumo"] = against_sumo(r["nets_ms_per_step"], n, throughput)
             for row in r["against_sumo"]:

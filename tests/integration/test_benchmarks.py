@@ -132,7 +132,8 @@ def test_nets_speed_benchmark_times_acting_and_updates_and_relates_them_to_sumo(
     assert (one["n_envs"], one["pipeline"], two["n_envs"], two["pipeline"]) == (1, False, 2, True)
     for r in (one, two):
         assert r["device"] == "cpu" and r["n_steps"] == 4 and r["act_ms_per_step"] > 0 and r["update_ms_per_step"] > 0
-        assert r["nets_ms_per_step"] == pytest.approx(r["act_ms_per_step"] + r["update_ms_per_step"])
+        assert r["rest_ms_per_step"] > 0
+        assert r["nets_ms_per_step"] == pytest.approx(r["act_ms_per_step"] + r["update_ms_per_step"] + r["rest_ms_per_step"])
     for r in (one, two):  # raw SUMO per env step: 1.44 s over 288 env steps, 2.0 s over 576
         assert [row["sumo_ms_per_env_step"] for row in r["against_sumo"]] == pytest.approx([5.0, 2.0 / 576 * 1e3])
         assert [row["nets_over_sumo"] for row in r["against_sumo"]] == pytest.approx(
