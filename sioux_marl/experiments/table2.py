@@ -111,12 +111,12 @@ def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_step
     unknown = sorted(set(baselines) - set(BASELINES))
     if unknown:
         raise ConfigError("baselines", unknown, f"names among {sorted(BASELINES)}")
-    trainer = dict(trainer or {})
-    if train and trainer:
-        from sioux_marl.agents.maa2c import Args, torch_device
-
-        torch_device(Args(**trainer))  # a bad value or an unusable GPU fails here, not in every task
     if train:
+        trainer = dict(trainer or {})
+        if trainer:
+            from sioux_marl.agents.maa2c import Args, torch_device
+
+            torch_device(Args(**trainer))  # a bad value or an unusable GPU fails here, not in every task
         jobs = [TrainTask(scenario, m, s, total_steps, str(run_dir(runs, m, s)), horizon_s, tuple(sorted(trainer.items())))
                 for m in modes for s in seeds]
         run_tasks(train_task, jobs, workers=workers, ray_address=ray_address, desc="training runs")
