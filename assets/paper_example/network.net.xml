@@ -69,25 +69,27 @@
     </edge>
     <edge id=":5_0" function="internal">
         <lane id=":5_0_0" index="0" speed="6.51" length="9.03" shape="295.20,10.40 294.85,7.95 293.80,6.20 292.05,5.15 289.60,4.80"/>
-    </edge>
-    <edge id=":5_1" function="internal">
-        <lane id=":5_1_0" index="0" speed="9.26" length="19.35" shape="298.40,10.40 299.15,5.15 301.40,1.40 305.15,-0.85 310.40,-1.60"/>
+        <lane id=":5_0_1" index="1" speed="8.00" length="14.19" shape="298.40,10.40 297.85,6.55 296.20,3.80 293.45,2.15 289.60,1.60"/>
     </edge>
     <edge id=":5_2" function="internal">
-        <lane id=":5_2_0" index="0" speed="6.51" length="9.03" shape="310.40,4.80 307.95,5.15 306.20,6.20 305.15,7.95 304.80,10.40"/>
+        <lane id=":5_2_0" index="0" speed="9.26" length="19.35" shape="298.40,10.40 299.15,5.15 301.40,1.40 305.15,-0.85 310.40,-1.60"/>
     </edge>
     <edge id=":5_3" function="internal">
-        <lane id=":5_3_0" index="0" speed="20.00" length="20.80" shape="310.40,4.80 289.60,4.80"/>
-        <lane id=":5_3_1" index="1" speed="20.00" length="20.80" shape="310.40,1.60 289.60,1.60"/>
+        <lane id=":5_3_0" index="0" speed="6.51" length="9.03" shape="310.40,4.80 307.95,5.15 306.20,6.20 305.15,7.95 304.80,10.40"/>
     </edge>
-    <edge id=":5_5" function="internal">
-        <lane id=":5_5_0" index="0" speed="20.00" length="20.80" shape="289.60,-4.80 310.40,-4.80"/>
+    <edge id=":5_4" function="internal">
+        <lane id=":5_4_0" index="0" speed="20.00" length="20.80" shape="310.40,4.80 289.60,4.80"/>
+        <lane id=":5_4_1" index="1" speed="20.00" length="20.80" shape="310.40,1.60 289.60,1.60"/>
     </edge>
     <edge id=":5_6" function="internal">
-        <lane id=":5_6_0" index="0" speed="9.26" length="5.01" shape="289.60,-1.60 294.56,-0.89"/>
+        <lane id=":5_6_0" index="0" speed="20.00" length="20.80" shape="289.60,-4.80 310.40,-4.80"/>
+        <lane id=":5_6_1" index="1" speed="20.00" length="20.80" shape="289.60,-1.60 310.40,-1.60"/>
     </edge>
-    <edge id=":5_7" function="internal">
-        <lane id=":5_7_0" index="0" speed="9.26" length="14.34" shape="294.56,-0.89 294.85,-0.85 298.60,1.40 300.85,5.15 301.60,10.40"/>
+    <edge id=":5_8" function="internal">
+        <lane id=":5_8_0" index="0" speed="9.26" length="5.01" shape="289.60,-1.60 294.56,-0.89"/>
+    </edge>
+    <edge id=":5_9" function="internal">
+        <lane id=":5_9_0" index="0" speed="9.26" length="14.34" shape="294.56,-0.89 294.85,-0.85 298.60,1.40 300.85,5.15 301.60,10.40"/>
     </edge>
     <edge id=":6_0" function="internal">
         <lane id=":6_0_0" index="0" speed="6.51" length="9.03" shape="595.20,10.40 594.85,7.95 593.80,6.20 592.05,5.15 589.60,4.80"/>
@@ -173,19 +175,19 @@
 
     <tlLogic id="1" type="static" programID="0" offset="0">
         <phase duration="30" state="ggrrGGG" name="main 2_1+O1_1"/>
-        <phase duration="5"  state="yyrryyy"/>
-        <phase duration="30" state="rrGGrrr" name="side 4_1"/>
-        <phase duration="5"  state="rryyrrr"/>
+        <phase duration="5"  state="yyrrGyy"/>
+        <phase duration="30" state="rrGGGrr" name="side 4_1"/>
+        <phase duration="5"  state="rryyGrr"/>
     </tlLogic>
     <tlLogic id="2" type="static" programID="0" offset="0">
         <phase duration="30" state="rrrGrrrGGG" name="through 3_2+1_2"/>
-        <phase duration="5"  state="rrryrrryyy"/>
-        <phase duration="30" state="rrrrGrrrrr" name="left 3_2+1_2"/>
-        <phase duration="5"  state="rrrryrrrrr"/>
+        <phase duration="5"  state="rrryrrrGyy"/>
+        <phase duration="30" state="GrrrGGrGrr" name="left 3_2+1_2"/>
+        <phase duration="5"  state="GrrryGryrr"/>
         <phase duration="30" state="GGrrrGrrrr" name="through O2_2+5_2"/>
-        <phase duration="5"  state="yyrrryrrrr"/>
-        <phase duration="30" state="rrGrrrGrrr" name="left O2_2+5_2"/>
-        <phase duration="5"  state="rryrrryrrr"/>
+        <phase duration="5"  state="GyrrrGrrrr"/>
+        <phase duration="30" state="GrGrrGGGrr" name="left O2_2+5_2"/>
+        <phase duration="5"  state="yryrryyGrr"/>
     </tlLogic>
     <tlLogic id="3" type="static" programID="0" offset="0">
         <phase duration="30" state="rrGG" name="approach 2_3"/>
@@ -200,10 +202,10 @@
         <phase duration="5"  state="yyrr"/>
     </tlLogic>
     <tlLogic id="5" type="static" programID="0" offset="0">
-        <phase duration="30" state="rrGGGGg" name="main 6_5+4_5"/>
-        <phase duration="5"  state="rryyyyy"/>
-        <phase duration="30" state="GGrrrrr" name="side 2_5"/>
-        <phase duration="5"  state="yyrrrrr"/>
+        <phase duration="30" state="rrrGGGGGg" name="main 6_5+4_5"/>
+        <phase duration="5"  state="rrrGyyyyy"/>
+        <phase duration="30" state="GGGGrrrrr" name="side 2_5"/>
+        <phase duration="5"  state="yyyGrrrrr"/>
     </tlLogic>
     <tlLogic id="6" type="static" programID="0" offset="0">
         <phase duration="30" state="GGrr" name="approach 3_6"/>
@@ -245,14 +247,16 @@
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
-    <junction id="5" type="traffic_light" x="300.00" y="0.00" incLanes="2_5_0 2_5_1 6_5_0 6_5_1 4_5_0 4_5_1" intLanes=":5_0_0 :5_1_0 :5_2_0 :5_3_0 :5_3_1 :5_5_0 :5_7_0" shape="293.60,10.40 306.40,10.40 306.84,8.18 307.40,7.40 308.18,6.84 309.18,6.51 310.40,6.40 310.40,-6.40 289.60,-6.40 289.60,6.40 291.82,6.84 292.60,7.40 293.16,8.18 293.49,9.18">
-        <request index="0" response="0011000" foes="0011000" cont="0"/>
-        <request index="1" response="1011000" foes="1011000" cont="0"/>
-        <request index="2" response="0000000" foes="0000000" cont="0"/>
-        <request index="3" response="0000000" foes="1000011" cont="0"/>
-        <request index="4" response="0000000" foes="1000011" cont="0"/>
-        <request index="5" response="0000000" foes="0000000" cont="0"/>
-        <request index="6" response="0011000" foes="0011010" cont="1"/>
+    <junction id="5" type="traffic_light" x="300.00" y="0.00" incLanes="2_5_0 2_5_1 6_5_0 6_5_1 4_5_0 4_5_1" intLanes=":5_0_0 :5_0_1 :5_2_0 :5_3_0 :5_4_0 :5_4_1 :5_6_0 :5_6_1 :5_9_0" shape="293.60,10.40 306.40,10.40 306.84,8.18 307.40,7.40 308.18,6.84 309.18,6.51 310.40,6.40 310.40,-6.40 289.60,-6.40 289.60,6.40 291.82,6.84 292.60,7.40 293.16,8.18 293.49,9.18">
+        <request index="0" response="000110000" foes="000110000" cont="0"/>
+        <request index="1" response="000110000" foes="000110000" cont="0"/>
+        <request index="2" response="111110000" foes="111110000" cont="0"/>
+        <request index="3" response="000000000" foes="000000000" cont="0"/>
+        <request index="4" response="000000000" foes="100000111" cont="0"/>
+        <request index="5" response="000000000" foes="100000111" cont="0"/>
+        <request index="6" response="000000000" foes="000000100" cont="0"/>
+        <request index="7" response="000000000" foes="000000100" cont="0"/>
+        <request index="8" response="000110000" foes="000110100" cont="1"/>
     </junction>
     <junction id="6" type="traffic_light" x="600.00" y="0.00" incLanes="3_6_0 3_6_1 5_6_0 5_6_1" intLanes=":6_0_0 :6_1_0 :6_2_0 :6_3_0" shape="593.60,10.40 606.40,10.40 606.51,7.22 606.84,4.62 607.40,2.60 608.18,1.16 609.18,0.29 610.40,0.00 610.40,-6.40 589.60,-6.40 589.60,6.40 591.82,6.84 592.60,7.40 593.16,8.18 593.49,9.18">
         <request index="0" response="0000" foes="0000" cont="0"/>
@@ -266,7 +270,7 @@
 
     <junction id=":1_7_0" type="internal" x="-0.84" y="301.10" incLanes=":1_0_0 O1_1_0 O1_1_1" intLanes=":1_4_0 :1_5_0 :1_5_1"/>
     <junction id=":1_7_1" type="internal" x="5.44" y="300.89" incLanes=":1_0_1 O1_1_0 O1_1_1" intLanes=":1_4_0 :1_5_0 :1_5_1"/>
-    <junction id=":5_7_0" type="internal" x="294.56" y="-0.89" incLanes=":5_6_0 6_5_0 6_5_1" intLanes=":5_1_0 :5_3_0 :5_3_1"/>
+    <junction id=":5_9_0" type="internal" x="294.56" y="-0.89" incLanes=":5_8_0 6_5_0 6_5_1" intLanes=":5_2_0 :5_4_0 :5_4_1"/>
 
     <connection from="1_2" to="2_5" fromLane="0" toLane="0" via=":2_7_0" tl="2" linkIndex="7" dir="r" state="o"/>
     <connection from="1_2" to="2_3" fromLane="0" toLane="0" via=":2_8_0" tl="2" linkIndex="8" dir="s" state="o"/>
@@ -278,15 +282,17 @@
     <connection from="2_3" to="3_6" fromLane="0" toLane="0" via=":3_2_0" tl="3" linkIndex="2" dir="r" state="O"/>
     <connection from="2_3" to="3_6" fromLane="1" toLane="1" via=":3_2_1" tl="3" linkIndex="3" dir="r" state="O"/>
     <connection from="2_5" to="5_4" fromLane="0" toLane="0" via=":5_0_0" tl="5" linkIndex="0" dir="r" state="o"/>
-    <connection from="2_5" to="5_6" fromLane="1" toLane="1" via=":5_1_0" tl="5" linkIndex="1" dir="l" state="o"/>
+    <connection from="2_5" to="5_4" fromLane="1" toLane="1" via=":5_0_1" tl="5" linkIndex="1" dir="r" state="o"/>
+    <connection from="2_5" to="5_6" fromLane="1" toLane="1" via=":5_2_0" tl="5" linkIndex="2" dir="l" state="o"/>
     <connection from="3_2" to="2_1" fromLane="0" toLane="0" via=":2_3_0" tl="2" linkIndex="3" dir="s" state="o"/>
     <connection from="3_2" to="2_5" fromLane="1" toLane="1" via=":2_4_0" tl="2" linkIndex="4" dir="l" state="o"/>
     <connection from="3_6" to="6_5" fromLane="0" toLane="0" via=":6_0_0" tl="6" linkIndex="0" dir="r" state="O"/>
     <connection from="3_6" to="6_D1" fromLane="1" toLane="1" via=":6_1_0" tl="6" linkIndex="1" dir="l" state="o"/>
     <connection from="4_1" to="1_2" fromLane="0" toLane="0" via=":1_2_0" tl="1" linkIndex="2" dir="r" state="o"/>
     <connection from="4_1" to="1_2" fromLane="1" toLane="1" via=":1_2_1" tl="1" linkIndex="3" dir="r" state="o"/>
-    <connection from="4_5" to="5_6" fromLane="0" toLane="0" via=":5_5_0" tl="5" linkIndex="5" dir="s" state="O"/>
-    <connection from="4_5" to="5_2" fromLane="1" toLane="1" via=":5_6_0" tl="5" linkIndex="6" dir="l" state="o"/>
+    <connection from="4_5" to="5_6" fromLane="0" toLane="0" via=":5_6_0" tl="5" linkIndex="6" dir="s" state="O"/>
+    <connection from="4_5" to="5_6" fromLane="1" toLane="1" via=":5_6_1" tl="5" linkIndex="7" dir="s" state="O"/>
+    <connection from="4_5" to="5_2" fromLane="1" toLane="1" via=":5_8_0" tl="5" linkIndex="8" dir="l" state="o"/>
     <connection from="5_2" to="2_3" fromLane="0" toLane="0" via=":2_5_0" tl="2" linkIndex="5" dir="r" state="O"/>
     <connection from="5_2" to="2_1" fromLane="1" toLane="1" via=":2_6_0" tl="2" linkIndex="6" dir="l" state="o"/>
     <connection from="5_4" to="4_1" fromLane="0" toLane="0" via=":4_2_0" tl="4" linkIndex="2" dir="r" state="O"/>
@@ -295,9 +301,9 @@
     <connection from="5_6" to="6_3" fromLane="1" toLane="1" via=":6_3_0" tl="6" linkIndex="3" dir="l" state="O"/>
     <connection from="6_3" to="3_2" fromLane="0" toLane="0" via=":3_0_0" tl="3" linkIndex="0" dir="l" state="O"/>
     <connection from="6_3" to="3_2" fromLane="1" toLane="1" via=":3_0_1" tl="3" linkIndex="1" dir="l" state="O"/>
-    <connection from="6_5" to="5_2" fromLane="0" toLane="0" via=":5_2_0" tl="5" linkIndex="2" dir="r" state="O"/>
-    <connection from="6_5" to="5_4" fromLane="0" toLane="0" via=":5_3_0" tl="5" linkIndex="3" dir="s" state="O"/>
-    <connection from="6_5" to="5_4" fromLane="1" toLane="1" via=":5_3_1" tl="5" linkIndex="4" dir="s" state="O"/>
+    <connection from="6_5" to="5_2" fromLane="0" toLane="0" via=":5_3_0" tl="5" linkIndex="3" dir="r" state="O"/>
+    <connection from="6_5" to="5_4" fromLane="0" toLane="0" via=":5_4_0" tl="5" linkIndex="4" dir="s" state="O"/>
+    <connection from="6_5" to="5_4" fromLane="1" toLane="1" via=":5_4_1" tl="5" linkIndex="5" dir="s" state="O"/>
     <connection from="O1_1" to="1_4" fromLane="0" toLane="0" via=":1_4_0" tl="1" linkIndex="4" dir="r" state="O"/>
     <connection from="O1_1" to="1_2" fromLane="0" toLane="0" via=":1_5_0" tl="1" linkIndex="5" dir="s" state="O"/>
     <connection from="O1_1" to="1_2" fromLane="1" toLane="1" via=":1_5_1" tl="1" linkIndex="6" dir="s" state="O"/>
@@ -333,13 +339,15 @@
     <connection from=":4_2" to="4_1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":4_2" to="4_1" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":5_0" to="5_4" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":5_1" to="5_6" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":5_2" to="5_2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":5_3" to="5_4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":5_3" to="5_4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":5_5" to="5_6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":5_6" to="5_2" fromLane="0" toLane="1" via=":5_7_0" dir="l" state="m"/>
-    <connection from=":5_7" to="5_2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":5_0" to="5_4" fromLane="1" toLane="1" dir="r" state="M"/>
+    <connection from=":5_2" to="5_6" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":5_3" to="5_2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":5_4" to="5_4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":5_4" to="5_4" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":5_6" to="5_6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":5_6" to="5_6" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":5_8" to="5_2" fromLane="0" toLane="1" via=":5_9_0" dir="l" state="m"/>
+    <connection from=":5_9" to="5_2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":6_0" to="6_5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":6_1" to="6_D1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":6_2" to="6_D1" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -5,14 +5,18 @@ Usage::
     python -m sioux_marl.scenario.build assets/sioux_falls      # rewrite the shipped files
     python -m sioux_marl.scenario.build assets/sioux_falls --out /tmp/x   # write elsewhere
 
-``scenario.json``'s ``source`` block names the source dialect (see :mod:`.sources`) and the road
-attributes. Written: ``network.net.xml`` (with the fixed-time plan as its default program),
+``scenario.json``'s ``source`` block names the source dialect (see :mod:`.sources`), the road
+attributes and optionally ``phase_design`` (:data:`~.phases.DESIGNS`; default ``overlap``, the
+authors' programs). Written: ``network.net.xml`` (with the fixed-time plan as its default program),
 ``signals.csv`` (phase sets and plan) and ``od.csv`` (routes as node sequences).
 
-Lane use (SPEC): the right lane carries through and right turns, the left lane left turns; an
-approach without a left turn lets its left lane go straight too, so that no lane is a dead end.
-Edge lengths are the node-to-node distances (SUMO would otherwise subtract the junction areas), so a
-road is as long as the layout says.
+Lane use (SPEC, ``overlap``): the right lane carries through and right turns, the left lane left
+turns; at a signalized three-leg junction the main road's left lane carries through and left (the
+right lane through and right) and the side road turns right from both lanes, left from the left
+one. A lane left without a movement takes the other lane's, so that no lane is a dead end; the
+``exclusive`` design (sioux_marl_v0) keeps the first rule everywhere and takes every turn from
+geometry. Edge lengths are the node-to-node distances (SUMO would otherwise subtract the junction
+areas), so a road is as long as the layout says.
 """
 
 from __future__ import annotations
@@ -21,13 +25,15 @@ import argparse
 import csv
 import json
 import math
+import os
+import shutil
 import subprocess
 import tempfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from sioux_marl.errors import ScenarioError
-from sioux_marl.scenario.phases import Movement, design_phases, fixed_time_program, protect
+from sioux_marl.scenario.phases import DESIGNS, Movement, design_phases, fixed_time_program, pair_approaches, paired_turn, protect
 from sioux_marl.scenario.sources import DIALECTS, NetworkSource
 from sioux_marl.sumo_bin import find_binary
 
@@ -45,20 +51,54 @@ def turn_of(src: NetworkSource, in_from: str, via: str, out_to: str) -> str:
     return "l" if theta > 0 else "r"
 
 
-def lane_connections(src: NetworkSource) -> list[tuple[str, str, int, str]]:
+def bearing_of(src: NetworkSource, junction: str, leg: str) -> float:
+    """Degrees from ``junction`` towards its neighbour ``leg`` (counter-clockwise, east = 0)."""
+    j, n = src.node(junction), src.node(leg)
+    return round(math.degrees(math.atan2(n.y - j.y, n.x - j.x)) % 360.0, 6)
+
+
+def lane_connections(src: NetworkSource, design: str = "overlap") -> list[tuple[str, str, int, str]]:
     """(from edge, to edge, lane, turn) of every connection, lanes per the SPEC's lane use."""
+    if design not in DESIGNS:
+        raise ValueError(f"design must be one of {DESIGNS}, got {design!r}")
     out = []
-    for inc in src.links:
+    roles: dict[str, tuple[dict[str, float], dict[str, str], tuple[str, ...], bool]] = {}
+    for inc in src.links:  # in link order, so that netconvert sees the connections as it always has
         node = src.node(inc.dst)
         if node.control == "external":
             continue
-        moves = [(o, turn_of(src, inc.src, inc.dst, o.dst)) for o in src.links if o.src == inc.dst and o.dst != inc.src]
-        lane0 = [m for m in moves if m[1] in "sr"]
-        lane1 = [m for m in moves if m[1] == "l"]
-        if not lane1:
-            lane1 = [m for m in moves if m[1] == "s"] or lane0
+        if node.id not in roles:
+            approaches = [e.src for e in src.links if e.dst == node.id]
+            legs = {leg: bearing_of(src, node.id, leg) for e in src.links for leg in (e.src, e.dst)
+                    if node.id in (e.src, e.dst) and leg != node.id}
+            pairs, alone = pair_approaches({a: legs[a] for a in approaches})
+            partner = {a: b for pair in pairs for a, b in (pair, pair[::-1])}
+            roles[node.id] = (legs, partner, alone, design == "overlap" and node.control == "signal" and len(approaches) == 3)
+        legs, partner, alone, three_leg = roles[node.id]
+        moves = []
+        for o in src.links:
+            if o.src != node.id or o.dst == inc.src:
+                continue
+            if design == "overlap" and inc.src in partner:
+                turn = paired_turn(legs, inc.src, partner[inc.src], o.dst)
+            else:
+                turn = turn_of(src, inc.src, node.id, o.dst)
+            moves.append((o, turn))
+        if three_leg and inc.src in alone:  # the side road
+            lane0 = [m for m in moves if m[1] == "r"]
+            lane1 = [m for m in moves if m[1] in "rl"]
+        elif three_leg:  # the main road
+            lane0 = [m for m in moves if m[1] in "sr"]
+            lane1 = [m for m in moves if m[1] in "sl"]
+        else:
+            lane0 = [m for m in moves if m[1] in "sr"]
+            lane1 = [m for m in moves if m[1] == "l"]
+            if not lane1:
+                lane1 = [m for m in moves if m[1] == "s"] or lane0
         if not lane0:
             lane0 = lane1
+        if not lane1:
+            lane1 = lane0
         for lane, group in ((0, lane0), (1, lane1)):
             out += [(inc.id, o.id, lane, turn) for o, turn in group]
     return out
@@ -96,9 +136,10 @@ def junction_movements(net, src: NetworkSource, turns: dict[tuple[str, str], str
             e_in = in_lane.getEdge()
             j = e_in.getToNode().getCoord()
             up = e_in.getFromNode().getCoord()
-            bearing = math.degrees(math.atan2(up[1] - j[1], up[0] - j[0])) % 360.0
+            down = out_lane.getEdge().getToNode().getCoord()
+            bearing, exit_bearing = (round(math.degrees(math.atan2(p[1] - j[1], p[0] - j[0])) % 360.0, 6) for p in (up, down))
             turn = turns[(e_in.getID(), out_lane.getEdge().getID())]
-            by_index[index] = Movement(e_in.getID(), round(bearing, 6), turn)
+            by_index[index] = Movement(e_in.getID(), bearing, turn, exit_bearing)
         out[tls.getID()] = [by_index[i] for i in range(len(by_index))]
     return out
 
@@ -138,17 +179,33 @@ def _strip_header(text: str) -> str:
     return text[:start] + text[end:].lstrip("\n")
 
 
-def build(scenario_dir: Path, out_dir: Path | None = None) -> Path:
-    """Regenerate the scenario's SUMO network, signals.csv and od.csv; returns the output folder."""
+def build(scenario_dir: Path, out_dir: Path | None = None, phase_design: str | None = None) -> Path:
+    """Regenerate the scenario's SUMO network, signals.csv and od.csv; returns the output folder.
+
+    Written elsewhere (``out_dir``), the folder is a whole scenario: its ``scenario.json`` (with the
+    design used and its sources' path) and profiles come along. ``phase_design`` overrides the one
+    ``scenario.json`` names.
+    """
     import sumolib
 
-    scenario_dir = Path(scenario_dir)
-    out_dir = Path(out_dir or scenario_dir)
+    scenario_dir = Path(scenario_dir).resolve()
+    out_dir = Path(out_dir or scenario_dir).resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
     spec = json.loads((scenario_dir / "scenario.json").read_text())
     source = spec["source"]
     src = DIALECTS[source["dialect"]](scenario_dir / source["dir"])
-    conns = lane_connections(src)
+    design = phase_design or source.get("phase_design", "overlap")
+    if out_dir != scenario_dir:
+        source["dir"] = os.path.relpath(scenario_dir / source["dir"], out_dir)
+        source["phase_design"] = design
+        (out_dir / "scenario.json").write_text(json.dumps(spec, indent=2) + "\n")
+        shutil.copyfile(scenario_dir / spec["files"]["profiles"], out_dir / spec["files"]["profiles"])
+    elif phase_design is not None:
+        raise ScenarioError(scenario_dir / "scenario.json", f"phase_design {phase_design!r} differs from the file's; write it elsewhere (out_dir)",
+                            field="source.phase_design")
+    if design not in DESIGNS:
+        raise ScenarioError(scenario_dir / "scenario.json", f"must be one of {DESIGNS}, got {design!r}", field="source.phase_design")
+    conns = lane_connections(src, design)
     turns = {(f, t): turn for f, t, _, turn in conns}
     plan = spec["fixed_time"]
     with tempfile.TemporaryDirectory() as tmp_name:
@@ -158,7 +215,7 @@ def build(scenario_dir: Path, out_dir: Path | None = None) -> Path:
                     "--tls.default-type", "static", "-o", str(tmp / "pass1.net.xml"))
         net = sumolib.net.readNet(str(tmp / "pass1.net.xml"))
         foes = foe_matrix(tmp / "pass1.net.xml")
-        phases = {tl: protect(design_phases(ms), ms, foes[tl]) for tl, ms in junction_movements(net, src, turns).items()}
+        phases = {tl: protect(design_phases(ms, design), ms, foes[tl]) for tl, ms in junction_movements(net, src, turns).items()}
         (tmp / "plan.tll.xml").write_text(_tll(phases, plan["green_s"], plan["yellow_s"]))
         _netconvert("-s", str(tmp / "pass1.net.xml"), "-i", str(tmp / "plan.tll.xml"), "-o", str(tmp / "network.net.xml"))
         (out_dir / spec["files"]["network"]).write_text(_strip_header((tmp / "network.net.xml").read_text()))
@@ -184,8 +241,9 @@ def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("scenario_dir", type=Path)
     p.add_argument("--out", type=Path, default=None, help="output folder (default: the scenario folder)")
+    p.add_argument("--phase-design", choices=DESIGNS, default=None, help="phase design instead of scenario.json's (needs --out)")
     a = p.parse_args(argv)
-    print(build(a.scenario_dir, a.out))
+    print(build(a.scenario_dir, a.out, a.phase_design))
 
 
 if __name__ == "__main__":

@@ -145,6 +145,13 @@ class Scenario:
 
         return relevance_graph(self.signals, self.edges.values(), self.route_agents)
 
+    @cached_property
+    def content_hash(self) -> str:
+        """:func:`~sioux_marl.scenario.identity.scenario_hash` of ``root``, taken when first asked."""
+        from sioux_marl.scenario.identity import scenario_hash
+
+        return scenario_hash(self.root)
+
     @property
     def signal_ids(self) -> tuple[str, ...]:
         return tuple(s.agent_id for s in self.signals)

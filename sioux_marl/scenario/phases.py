@@ -1,35 +1,54 @@
-"""Signal phase design (Table B.1's three intersection types) and transitions, as pure functions.
+"""Signal phase design (Table B.1's intersection types, read by movement from the authors' network)
+and transitions, as pure functions.
 
 A phase is a SUMO state string over the junction's controlled links: ``G`` protected green, ``g``
-permissive green (yields to foes), ``r`` red, ``y`` yellow.
+permissive green (yields to foes), ``r`` red, ``y`` yellow. A junction's *legs* are its neighbour
+nodes, each at a bearing (degrees, from the junction towards the neighbour); an *approach* is a leg
+traffic comes in from. Bearings grow counter-clockwise, so for a vehicle coming in from leg ``a``
+the next leg counter-clockwise from ``a`` lies to its right.
 
-Rules, by the number of approaches (incoming roads):
+Pairs (:func:`pair_approaches`): 3 approaches: the *main road* is the pair closest to opposite and
+the third is the *side road*; 4: the approaches opposite each other in circular order (a skewed
+cross keeps its pairs); 5 or more: the pairing with the widest angles, the rest unpaired.
 
-* 3 approaches: *main road* (the two approaches closest to opposite) with through/right ``G`` and
-  left ``g``, then *side road* with all its movements ``G``;
-* 4 approaches: for each opposite pair, through/right ``G``, then protected left ``G``;
-* otherwise (2, 5 or more): one phase per approach, all its movements ``G``.
+Turns by movement (:func:`paired_turn`): from a paired approach, legs between it and its partner
+(counter-clockwise) are right turns, the partner is through, the rest are left turns. Unpaired
+approaches take their turns from geometry (the builder's angle rule).
 
-For 4 approaches the pairs are the pairing with the widest angles (opposite roads at a cross).
+Phases of ``design="overlap"`` (the default; the authors' programs):
+
+* 3 approaches: (1) main road through and right ``G``, left ``g``; (2) side road, all ``G``, plus
+  the main road's right turn into the side road (green in both phases);
+* 4 approaches, per pair: (1) through and right; (2) its left turns plus every approach's right
+  turn (so a right turn is green in 3 of the 4 phases);
+* 5 or more, per pair: through and right, then its left turns; then per unpaired approach: all its
+  movements plus the right turn into it from the approach next to it clockwise (junction 10: n17,
+  with n15's right turn towards n17);
+* 1 or 2 approaches: one phase per approach, all its movements ``G``.
+
+``design="exclusive"`` (sioux_marl_v0) gives each movement green in one phase only: 3 approaches
+main road then side road, 4 through-and-right then left per pair, otherwise one phase per approach.
 :func:`protect` then enforces, against SUMO's foe matrix, that no two ``G`` links conflict.
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 GREEN = "Gg"
+DESIGNS = ("overlap", "exclusive")
 
 
 @dataclass(frozen=True)
 class Movement:
-    """One controlled link: the approach it comes from, that approach's bearing, its turn."""
+    """One controlled link: its approach, the approach's bearing, its turn, the bearing of its exit leg."""
 
     approach: str
     bearing: float  # degrees, from the junction towards the approach's upstream node
     turn: str  # 'l', 's' or 'r'
+    exit_bearing: float  # degrees, from the junction towards the exit's downstream node
 
 
 def _angle_gap(a: float, b: float) -> float:
@@ -37,35 +56,85 @@ def _angle_gap(a: float, b: float) -> float:
     return min(d, 360.0 - d)
 
 
-def design_phases(movements: Sequence[Movement]) -> list[tuple[str, str]]:
-    """(name, state) of each phase for the junction whose links are ``movements``, in link order."""
-    bearings = {m.approach: m.bearing for m in movements}
-    approaches = sorted(bearings, key=lambda a: (bearings[a], a))
+def _matchings(items: tuple[str, ...], size: int):
+    """Every set of ``size`` disjoint pairs of ``items``, in a fixed order."""
+    if size == 0:
+        yield ()
+        return
+    for k, first in enumerate(items):
+        for j in range(k + 1, len(items)):
+            rest = items[k + 1:j] + items[j + 1:]
+            for tail in _matchings(rest, size - 1):
+                yield ((first, items[j]), *tail)
+        if len(items) - k - 1 < 2 * size - 1:
+            return
 
-    def state(green: dict[int, str]) -> str:
+
+def pair_approaches(bearings: Mapping[str, float]) -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
+    """(pairs, unpaired approaches) of a junction whose approaches lie at ``bearings``."""
+    order = tuple(sorted(bearings, key=lambda a: (bearings[a], a)))
+    n = len(order)
+    if n == 3:
+        main = max(itertools.combinations(order, 2), key=lambda p: _angle_gap(bearings[p[0]], bearings[p[1]]))
+        return (main,), tuple(a for a in order if a not in main)
+    if n == 4:
+        return ((order[0], order[2]), (order[1], order[3])), ()
+    if n < 3:
+        return (), order
+    best = max(_matchings(order, n // 2), key=lambda m: sum(_angle_gap(bearings[x], bearings[y]) for x, y in m))
+    paired = {a for p in best for a in p}
+    return best, tuple(a for a in order if a not in paired)
+
+
+def paired_turn(legs: Mapping[str, float], approach: str, partner: str, exit_leg: str) -> str:
+    """Turn from ``approach`` to ``exit_leg`` when ``approach`` is paired with ``partner``."""
+    if exit_leg == partner:
+        return "s"
+    start = legs[approach]
+
+    def ccw(leg: str) -> float:
+        return (legs[leg] - start) % 360.0
+
+    return "r" if ccw(exit_leg) < ccw(partner) else "l"
+
+
+def design_phases(movements: Sequence[Movement], design: str = "overlap") -> list[tuple[str, str]]:
+    """(name, state) of each phase for the junction whose links are ``movements``, in link order."""
+    if design not in DESIGNS:
+        raise ValueError(f"design must be one of {DESIGNS}, got {design!r}")
+    bearings = {m.approach: m.bearing for m in movements}
+    pairs, alone = pair_approaches(bearings)
+    order = sorted(bearings, key=lambda a: (bearings[a], a))
+
+    def state(green: Mapping[int, str]) -> str:
         return "".join(green.get(i, "r") for i in range(len(movements)))
 
     def links(approach_set, turns) -> list[int]:
         return [i for i, m in enumerate(movements) if m.approach in approach_set and m.turn in turns]
 
+    def into(side: str) -> list[int]:
+        """The right turn into ``side`` from the approach next to it clockwise."""
+        before = order[order.index(side) - 1]
+        return [i for i in links((before,), "r") if movements[i].exit_bearing == bearings[side]]
+
+    overlap = design == "overlap"
     phases: list[tuple[str, str]] = []
-    if len(approaches) == 3:
-        main = max(itertools.combinations(approaches, 2), key=lambda p: _angle_gap(bearings[p[0]], bearings[p[1]]))
-        side = [a for a in approaches if a not in main]
-        green = {i: "G" for i in links(main, "sr")} | {i: "g" for i in links(main, "l")}
-        phases.append((f"main {'+'.join(main)}", state(green)))
-        phases.append((f"side {side[0]}", state({i: "G" for i in links(side, "lsr")})))
-    elif len(approaches) == 4:
-        a = approaches
-        pairings = (((a[0], a[2]), (a[1], a[3])), ((a[0], a[1]), (a[2], a[3])), ((a[0], a[3]), (a[1], a[2])))
-        best = max(pairings, key=lambda ps: (sum(_angle_gap(bearings[x], bearings[y]) for x, y in ps), -pairings.index(ps)))
-        for pair in best:
-            for label, turns in (("through", "sr"), ("left", "l")):
+    if len(order) == 3:
+        (main,), (side,) = pairs, alone
+        phases.append((f"main {'+'.join(main)}", state({i: "G" for i in links(main, "sr")} | {i: "g" for i in links(main, "l")})))
+        extra = into(side) if overlap else []
+        phases.append((f"side {side}", state({i: "G" for i in links((side,), "lsr") + extra})))
+    elif len(order) == 4 or (overlap and pairs):
+        rights = links(order, "r") if len(order) == 4 and overlap else []
+        for pair in pairs:
+            for label, turns, extra in (("through", "sr", []), ("left", "l", rights)):
                 green = links(pair, turns)
                 if green:
-                    phases.append((f"{label} {'+'.join(pair)}", state({i: "G" for i in green})))
+                    phases.append((f"{label} {'+'.join(pair)}", state({i: "G" for i in green + extra})))
+        for side in alone:
+            phases.append((f"approach {side}", state({i: "G" for i in links((side,), "lsr") + into(side)})))
     else:
-        for a in approaches:
+        for a in order:
             phases.append((f"approach {a}", state({i: "G" for i in links((a,), "lsr")})))
     return phases
 
@@ -76,8 +145,9 @@ TURN_RANK = {"s": 0, "r": 1, "l": 2}
 def protect(phases: list[tuple[str, str]], movements: Sequence[Movement], foes: dict[int, set[int]]) -> list[tuple[str, str]]:
     """Demote protected greens that SUMO's foe matrix says conflict to permissive ``g``.
 
-    At skewed junctions the rule above may make two foes both ``G``; the lesser of each such pair
-    (left before right before through, then the later link) yields instead.
+    At skewed junctions, and where right turns overlap other movements, the rules above may make
+    two foes both ``G``; the lesser of each such pair (left before right before through, then the
+    later link) yields instead.
     """
     out = []
     for name, state in phases:

@@ -5,8 +5,8 @@ from sioux_marl.agents.baselines import fastest_route, green_matrix, longest_que
 
 
 def test_green_matrix_of_paper_example_junction_1():
-    g = green_matrix(load_scenario("paper_example").signals[0])  # ggrrGGG / rrGGrrr
-    assert g.tolist() == [[1, 1, 0, 0, 1, 1, 1], [0, 0, 1, 1, 0, 0, 0]]
+    g = green_matrix(load_scenario("paper_example").signals[0])  # ggrrGGG / rrGGGrr: O1's right turn in both
+    assert g.tolist() == [[1, 1, 0, 0, 1, 1, 1], [0, 0, 1, 1, 1, 0, 0]]
 
 
 def test_max_pressure_picks_the_highest_pressure_phase():

@@ -1,0 +1,75 @@
+"""What a result was computed on: the env version and a content hash of the scenario folder.
+
+    scenario_hash("assets/sioux_falls")    # sha256 hex of scenario.json and the files it names
+    env_identity("sioux_falls")            # {"env": "sioux_marl_v1", "scenario": "sioux_falls", "scenario_hash": "…"}
+
+The hash covers exactly what :func:`~sioux_marl.scenario.loader.load_scenario` reads, i.e.
+``scenario.json`` and every file its ``files`` entry names, each keyed by its path relative to the
+folder (``/``-separated) and taken byte for byte. It leaves out ``sources/`` and anything else in
+the folder: those only rebuild the loaded files (``sioux_marl.scenario.build``), so a change there
+that does not change them does not change the task, while a rebuild that does is seen in the files
+themselves. File names, modification times and the folder's location do not count, so a copy of
+the folder hashes the same; a byte changed in a loaded file (a line-ending conversion included)
+changes the hash.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+from typing import Any
+
+from sioux_marl.errors import ConfigError, ScenarioError
+
+# Bumped if what goes into the hash changes, so that hashes of different schemes never compare equal.
+_SCHEME = b"sioux_marl scenario_hash 1\0"
+
+
+def loaded_files(folder: str | Path) -> dict[str, Path]:
+    """The files the loader reads from a scenario folder: relative path -> path, sorted."""
+    from sioux_marl.scenario.loader import _spec
+
+    root = Path(folder)
+    if not (root / "scenario.json").is_file():
+        raise ScenarioError(root / "scenario.json", "file not found")
+    spec = _spec(root)
+    names = {"scenario.json", *(Path(v).as_posix() for v in spec["files"].values())}
+    files = {}
+    for name in sorted(names):
+        path = root / name
+        if not path.is_file():
+            raise ScenarioError(path, "file not found")
+        files[name] = path
+    return files
+
+
+def scenario_hash(folder: str | Path) -> str:
+    """sha256 (hex) over the sorted relative paths and bytes of the files the loader reads."""
+    h = hashlib.sha256(_SCHEME)
+    for name, path in loaded_files(folder).items():
+        data = path.read_bytes()
+        # Length-prefixed fields: no two different file sets can concatenate to the same stream.
+        encoded = name.encode()
+        h.update(len(encoded).to_bytes(8, "big") + encoded + len(data).to_bytes(8, "big"))
+        h.update(data)
+    return h.hexdigest()
+
+
+def env_identity(source: Any) -> dict[str, str]:
+    """``{"env", "scenario", "scenario_hash"}`` of an env, a :class:`~sioux_marl.scenario.Scenario`,
+    or a bundled scenario name or folder (read as the current package's env would load it)."""
+    from sioux_marl.envs.sioux_env import ENV_ID
+    from sioux_marl.scenario.loader import _spec, resolve
+    from sioux_marl.scenario.model import Scenario
+
+    env = ENV_ID
+    inner = getattr(source, "unwrapped", source)  # the env under PettingZoo's AEC wrappers
+    if isinstance(getattr(inner, "scenario", None), Scenario):
+        env = inner.metadata.get("name", ENV_ID)
+        source = inner.scenario
+    if isinstance(source, Scenario):
+        return {"env": env, "scenario": source.name, "scenario_hash": source.content_hash}
+    if not isinstance(source, (str, Path)):
+        raise ConfigError("source", type(source).__name__, "a sioux_marl env, a Scenario, or a bundled scenario name or folder")
+    root = resolve(source)
+    return {"env": env, "scenario": _spec(root)["name"], "scenario_hash": scenario_hash(root)}

@@ -1,0 +1,79 @@
+"""The scenario content hash: it identifies what the loader reads, and nothing else."""
+
+import json
+import os
+import shutil
+
+import pytest
+
+from sioux_marl import load_scenario
+from sioux_marl.envs.sioux_env import ENV_ID
+from sioux_marl.errors import ConfigError, ScenarioError
+from sioux_marl.scenario.identity import env_identity, loaded_files, scenario_hash
+from sioux_marl.scenario.loader import assets_root
+
+LOADED = ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv")
+
+
+def test_the_hash_covers_scenario_json_and_the_files_it_names():
+    assert list(loaded_files(assets_root() / "paper_example")) == sorted(LOADED)
+    digest = scenario_hash(assets_root() / "paper_example")
+    assert len(digest) == 64 and int(digest, 16) >= 0
+    assert digest != scenario_hash(assets_root() / "sioux_falls")
+
+
+def test_copies_of_a_folder_hash_the_same_whatever_their_place_and_mtimes(scenario_copy, tmp_path):
+    a = scenario_copy()
+    b = shutil.copytree(a, tmp_path / "elsewhere" / "other_name")
+    for f in b.iterdir():
+        if f.is_file():
+            os.utime(f, (1_000_000, 1_000_000))
+    assert scenario_hash(a) == scenario_hash(b) == scenario_hash(assets_root() / "paper_example")
+
+
+@pytest.mark.parametrize("name", LOADED)
+def test_a_byte_changed_in_any_loaded_file_changes_the_hash(scenario_copy, name):
+    folder = scenario_copy()
+    before = scenario_hash(folder)
+    f = folder / name
+    data = f.read_bytes()
+    f.write_bytes(data + b"\n")
+    assert scenario_hash(folder) != before
+    f.write_bytes(data)
+    assert scenario_hash(folder) == before
+
+
+def test_files_the_loader_does_not_read_do_not_count(scenario_copy):
+    folder = scenario_copy()
+    before = scenario_hash(folder)
+    (folder / "sources" / "README.md").write_text("rewritten")
+    (folder / "notes.txt").write_text("not named by scenario.json")
+    assert scenario_hash(folder) == before
+
+
+def test_a_renamed_file_changes_the_hash_through_scenario_json(scenario_copy):
+    folder = scenario_copy()
+    before = scenario_hash(folder)
+    (folder / "od.csv").rename(folder / "demand.csv")
+    spec = json.loads((folder / "scenario.json").read_text())
+    spec["files"]["demand"] = "demand.csv"
+    (folder / "scenario.json").write_text(json.dumps(spec))
+    assert scenario_hash(folder) != before
+
+
+def test_a_missing_named_file_is_a_scenario_error(scenario_copy):
+    folder = scenario_copy()
+    (folder / "signals.csv").unlink()
+    with pytest.raises(ScenarioError, match="signals.csv: file not found"):
+        scenario_hash(folder)
+
+
+def test_identity_of_a_name_a_folder_and_a_loaded_scenario_agree(scenario_copy):
+    folder = scenario_copy()
+    expected = {"env": ENV_ID, "scenario": "paper_example", "scenario_hash": scenario_hash(folder)}
+    scenario = load_scenario(folder)
+    assert scenario.content_hash == expected["scenario_hash"]
+    assert env_identity("paper_example") == env_identity(folder) == env_identity(str(folder)) == env_identity(scenario) == expected
+    assert ENV_ID == "sioux_marl_v1"
+    with pytest.raises(ConfigError, match="source"):
+        env_identity(42)
