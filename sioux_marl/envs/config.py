@@ -7,7 +7,7 @@ import math
 import numbers
 from dataclasses import dataclass, fields
 
-from sioux_marl.envs.cooperation import Coefficients
+from sioux_marl.envs.cooperation import REWARD_NORM_BY, Coefficients
 from sioux_marl.envs.demand import DEPARTURE_MODES
 from sioux_marl.envs.signals import SIGNAL_PROGRAMS
 from sioux_marl.errors import ConfigError
@@ -32,7 +32,7 @@ class EnvConfig(Coefficients):
     compliance: float = 1.0
     departures: str = "even"
     seed: int = 0
-    time_to_teleport_s: float = 300.0
+    time_to_teleport_s: float = 600.0
     wave_range_m: float | None = None
     signal_program: str = "fixed"
     backend: str = "auto"
@@ -58,6 +58,7 @@ class EnvConfig(Coefficients):
         need("departures", self.departures in DEPARTURE_MODES, f"one of {DEPARTURE_MODES}")
         need("backend", self.backend in BACKENDS, f"one of {BACKENDS}")
         need("signal_program", self.signal_program in SIGNAL_PROGRAMS, f"one of {SIGNAL_PROGRAMS}")
+        need("reward_norm_by", self.reward_norm_by in REWARD_NORM_BY, f"one of {REWARD_NORM_BY}")
         integer("control_step_s", 1)
         integer("transition_s", 0)
         integer("horizon_s", 1)

@@ -15,12 +15,15 @@ gives each block's slice; an empty block is a zero-length slice, still present):
 State values are ``clip(x / norm, state_clip)`` with the norm of their type (wave 2, wait 8,
 arrival 16, down 7; clip [0, 2]); fingerprints pass through unchanged.
 
-Shared reward, after normalising each local reward by its type (SA / 400, RA / 100):
+Shared reward (Eqs. 9-10) from the *raw* local rewards r_j:
 
 * SA i:  r_i + beta_ss * sum_{j in SS(i)} r_j + sum_{j in SR(i)} beta_sr * delta**d_ij * r_j
 * RA i:  r_i + sum_{j in RS(i)} beta_rs * delta**d_ij * r_j   (no RA-RA term, Eq. 10)
 
-then clipped to ``reward_clip`` ([-6, 6]).
+divided by the *receiving* agent's factor (SA 400, RA 100; Table B.3 normalises Eq. 9-10's r_{i,t},
+as the authors' code does), then clipped to ``reward_clip`` ([-6, 6]). ``reward_norm_by="source"``
+instead divides each local reward by its own type's factor before sharing (sioux_marl_v0's order):
+an RA's arrival reward then reaches an SA 4x larger than the paper's order gives it.
 
 Relevance is restricted to the ACTIVE agents: an inactive agent contributes no state block, no
 fingerprint and no reward share, and its inputs are never read. So in ``signal`` mode an SA sees no
@@ -38,6 +41,7 @@ from sioux_marl.errors import ConfigError
 from sioux_marl.scenario.model import Relevance, RouteAgent, Signal
 
 SIGNAL_BLOCKS = ("wave", "wait", "arrival", "fingerprint")
+REWARD_NORM_BY = ("receiver", "source")
 ROUTE_BLOCKS = ("arrival", "down", "wave", "fingerprint")
 
 
@@ -60,6 +64,7 @@ class Coefficients:
     signal_reward_norm: float = 400.0
     route_reward_norm: float = 100.0
     reward_clip: tuple[float, float] = (-6.0, 6.0)
+    reward_norm_by: str = "receiver"  # whose factor divides a shared term: REWARD_NORM_BY
 
 
 def signal_local_reward(wait: np.ndarray, first_wait: np.ndarray, alpha1: float) -> float:
@@ -163,7 +168,7 @@ class Cooperation:
         self.obs_size: dict[str, int] = {}
         self._index: dict[str, np.ndarray] = {}
         idx = {a: i for i, a in enumerate(self.agents)}
-        # Row i of the sharing matrix holds agent i's weights on every normalised local reward.
+        # Row i of the sharing matrix holds agent i's weights (Eqs. 9-12) on every raw local reward.
         weights = np.eye(len(self.agents))
         for a in self.agents:
             if a in sig:
@@ -196,7 +201,6 @@ class Cooperation:
                 start += size
             self.obs_size[a] = start
             self._index[a] = np.concatenate(parts) if parts else np.zeros(0, dtype=np.intp)
-        self._weights = weights
         self._fp_where = where["fingerprint"]
         # One gather for all agents, then slices: per step that is one fancy-index call, not 29.
         self._all_index = np.concatenate([self._index[a] for a in self.agents]) if self.agents else np.zeros(0, np.intp)
@@ -204,9 +208,12 @@ class Cooperation:
         self._obs_slices = [slice(b, e) for b, e in zip([0, *ends[:-1]], ends)]
         self._norm = np.concatenate([np.full(self._sizes[kind], norm) for kind, norm in
                                          (("wave", c.wave_norm), ("wait", c.wait_norm), ("arrival", c.arrival_norm), ("down", c.down_norm))])
-        self._reward_norm = np.array(
-            [c.signal_reward_norm if a in sig else c.route_reward_norm for a in self.agents]
-        )
+        if c.reward_norm_by not in REWARD_NORM_BY:
+            raise ConfigError(field="reward_norm_by", value=c.reward_norm_by, allowed=f"one of {REWARD_NORM_BY}")
+        norm = np.array([c.signal_reward_norm if a in sig else c.route_reward_norm for a in self.agents])
+        # Both orders as one matrix product per step: receiver scales row i by 1/norm_i, source
+        # scales column j by 1/norm_j.
+        self._weights = weights / (norm[:, None] if c.reward_norm_by == "receiver" else norm[None, :])
 
     @property
     def fingerprint_slices(self) -> dict[str, slice]:
@@ -255,7 +262,8 @@ class Cooperation:
         return dict(zip(self.agents, [gathered[sl] for sl in self._obs_slices]))
 
     def rewards(self, local: Mapping[str, float]) -> dict[str, float]:
-        """Eqs. 9-12: shared, normalised, clipped reward of each active agent from raw local rewards."""
+        """Eqs. 9-12: shared, normalised (by the receiver's factor), clipped reward of each active agent
+        from raw local rewards."""
         try:
             raw = np.array([local[a] for a in self.agents], dtype=np.float64)
         except KeyError as e:
@@ -265,7 +273,7 @@ class Cooperation:
     def rewards_pooled(self, raw: np.ndarray) -> np.ndarray:
         """:meth:`rewards` on raw local rewards in agent order."""
         lo, hi = self.coefficients.reward_clip
-        return np.clip(self._weights @ (raw / self._reward_norm), lo, hi)
+        return np.clip(self._weights @ raw, lo, hi)
 
     def total_local_reward(self, local: Mapping[str, float]) -> float:
         """Eq. 17's per-step term over the active agents only."""

@@ -140,29 +140,46 @@ def test_states_clip(scenario):
     assert np.all(obs["route_1"][coop.layout["route_1"]["down"]] == 2.0)
 
 
-# Raw local rewards: SA / 400 and RA / 100 give the normalised values in the comments.
+# Raw local rewards (Eqs. 3, 6) of the paper example's agents.
 LOCAL = {
-    "signal_1": -400.0,  # -1
-    "signal_2": -800.0,  # -2
-    "signal_3": -200.0,  # -0.5
-    "signal_4": -1200.0,  # -3 (not relevant to signal_2)
-    "signal_5": -400.0,  # -1
-    "signal_6": -100.0,  # -0.25
-    "route_1": 200.0,  # 2
-    "route_2": 100.0,  # 1
-    "route_3": 300.0,  # 3
+    "signal_1": -400.0,
+    "signal_2": -800.0,
+    "signal_3": -200.0,
+    "signal_4": -1200.0,  # not relevant to signal_2
+    "signal_5": -400.0,
+    "signal_6": -100.0,
+    "route_1": 200.0,
+    "route_2": 100.0,
+    "route_3": 300.0,
 }
 
 
 def test_shared_rewards_by_hand(scenario):
+    """Eqs. 9-10: raw local rewards shared, the sum divided by the receiver's factor (SA 400, RA 100)."""
     r = make(scenario).rewards(LOCAL)
-    # signal_2: -2 + 0.3 (-1 - 0.5 - 1) + 0.3 (0.5^1 * 2 + 0.5^0 * 1 + 0.5^0 * 3) = -2 - 0.75 + 1.5
-    assert r["signal_2"] == pytest.approx(-1.25)
-    # route_2: 1 + 0.1 (d0 * -2 + d1 * -0.5 + d1 * -1 + d2 * -0.25), d = 0.5; no RA-RA term
-    assert r["route_2"] == pytest.approx(1 + 0.1 * (-2 - 0.25 - 0.5 - 0.0625))
+    # signal_2 (Table 1: SAs 1, 3, 5 and RAs 1, 2, 3; d(RA1, SA2) = 1, d(RA2, SA2) = d(RA3, SA2) = 0):
+    # (-800 + 0.3 (-400 - 200 - 400) + 0.3 (0.5 * 200 + 100 + 300)) / 400 = (-800 - 300 + 150) / 400
+    assert r["signal_2"] == pytest.approx(-950 / 400)
+    # route_2 (SAs 2, 3, 5, 6 at d = 0, 1, 1, 2; no RA-RA term):
+    # (100 + 0.1 (-800 + 0.5 * -200 + 0.5 * -400 + 0.25 * -100)) / 100 = (100 - 112.5) / 100
+    assert r["route_2"] == pytest.approx(-0.125)
     # route_3 shares the same SAs at the same distances as route_2
-    assert r["route_3"] == pytest.approx(3 + 0.1 * (-2 - 0.25 - 0.5 - 0.0625))
+    assert r["route_3"] == pytest.approx((300 - 112.5) / 100)
     assert set(r) == set(SAS + RAS)
+
+
+def test_source_order_normalises_before_sharing(scenario):
+    """reward_norm_by="source" (sioux_marl_v0): each local reward over its own factor, then shared."""
+    r = make(scenario, coefficients=Coefficients(reward_norm_by="source")).rewards(LOCAL)
+    # signal_2: -2 + 0.3 (-1 - 0.5 - 1) + 0.3 (0.5 * 2 + 1 + 3): the RAs' share is 4x the paper's
+    assert r["signal_2"] == pytest.approx(-1.25)
+    assert r["route_2"] == pytest.approx(1 + 0.1 * (-2 - 0.25 - 0.5 - 0.0625))
+
+
+def test_unknown_reward_order_is_config_error(scenario):
+    with pytest.raises(ConfigError) as e:
+        make(scenario, coefficients=Coefficients(reward_norm_by="sender"))
+    assert e.value.field == "reward_norm_by" and "receiver" in str(e.value)
 
 
 def test_rewards_clip(scenario):
