@@ -10,6 +10,9 @@ Two envs never share one simulation.
 at each second and reading the watched lanes' halting counts after each, and returns the stretch's
 network counters (:class:`Stretch`); trip averages come from SUMO's tripinfo statistics
 (``--duration-log.statistics``), so they equal what tripinfo output would give.
+:meth:`Simulation.demand` adds what tripinfo with ``--tripinfo-output.write-unfinished`` and
+``--tripinfo-output.write-undeparted`` would add: the vehicles due by now (scheduled departure
+<= now, SUMO's rule for an undeparted trip), including those SUMO could not insert yet.
 """
 
 from __future__ import annotations
@@ -49,6 +52,18 @@ class TripStats:
     count: int
     time_loss_mean: float
     route_length_mean: float
+    waiting_time_mean: float = 0.0
+
+
+class Demand(NamedTuple):
+    """Sums over the vehicles due by ``time`` (scheduled departure <= ``time``), from which
+    :meth:`sioux_marl.envs.metrics.EpisodeMetrics.summary` derives the backlog and the delay of all trips."""
+
+    scheduled: int  # due by now: departed, or waiting to be inserted
+    scheduled_depart_sum: float  # their scheduled departure times, summed (s)
+    departure_sum: float  # actual departure times of the departed vehicles, summed (s)
+    running_time_loss: float  # SUMO's time loss so far of the departed, not arrived vehicles, summed (s)
+    time: float
 
 
 class _HotCalls:
@@ -75,6 +90,11 @@ class _HotCalls:
         self.lane_vehicles = pick("lane_getLastStepVehicleIDs", api.lane.getLastStepVehicleIDs)
         self.waiting_time = pick("vehicle_getWaitingTime", api.vehicle.getWaitingTime)
         self.parameter = pick("simulation_getParameter", api.simulation.getParameter)
+        self.loaded = pick("simulation_getLoadedIDList", api.simulation.getLoadedIDList)
+        self.depart_delay = pick("vehicle_getDepartDelay", api.vehicle.getDepartDelay)
+        self.departure = pick("vehicle_getDeparture", api.vehicle.getDeparture)
+        self.time_loss = pick("vehicle_getTimeLoss", api.vehicle.getTimeLoss)
+        self.time = pick("simulation_getTime", api.simulation.getTime)
         self.set_signal_state = pick("trafficlight_setRedYellowGreenState", api.trafficlight.setRedYellowGreenState)
 
 
@@ -150,6 +170,13 @@ class Simulation:
         self._alive: dict[str, None] = {}  # departed, not arrived; a dict keeps a deterministic order
         self._arrived_total = 0
         self._trips: TripStats | None = None  # SUMO's trip averages as of _arrived_total arrivals
+        self._departure_sum = 0.0
+        self._loaded: list[float] = []  # scheduled departures of vehicles loaded since the last demand()
+        self._loaded_at, self._loaded_seen = float("nan"), 0  # when SUMO's loaded list was last read, and its length then
+        self._not_due = np.empty(0)  # sorted scheduled departures of loaded vehicles not yet due
+        self._scheduled = 0
+        self._scheduled_depart_sum = 0.0
+        self._read_loaded()  # SUMO loads the first vehicles while starting
 
     def close(self) -> None:
         """Idempotent: closing a closed simulation does nothing."""
@@ -172,16 +199,26 @@ class Simulation:
         """One simulated second per entry of ``schedule`` (the (junction, state) settings due at its
         start). One tight loop, as it runs every simulated second."""
         hot, alive = self._hot, self._alive
-        step, departed_ids, arrived_ids, teleported, set_state, halting = (
-            hot.step, hot.departed, hot.arrived, hot.teleports, hot.set_signal_state, hot.halting)
+        step, departed_ids, arrived_ids, teleported, set_state, halting, loaded_ids = (
+            hot.step, hot.departed, hot.arrived, hot.teleports, hot.set_signal_state, hot.halting, hot.loaded)
         rows: list[list[int]] = []
         arrived: list[str] = []
         departed = vehicle_seconds = teleports = 0
+        time, note_loaded = hot.time, self._note_loaded
+        now = self._read_loaded()  # vehicles added through the API since the last step count too
+        departure_sum = 0.0
         for settings in schedule:
             for junction, state in settings:
                 set_state(junction, state)
             step()
             new, gone = departed_ids(), arrived_ids()
+            if new:
+                departure_sum += len(new) * now  # SUMO inserts at the step's start time
+            now = time()
+            # SUMO reads the route file ahead in batches (--route-steps), so this is mostly empty.
+            loaded = loaded_ids()
+            if loaded:
+                note_loaded(loaded, now)
             for v in new:
                 alive[v] = None
             for v in gone:
@@ -192,6 +229,7 @@ class Simulation:
             vehicle_seconds += len(alive)
             teleports += teleported()
             rows.append(list(map(halting, lanes)))
+        self._departure_sum += departure_sum
         return Stretch(departed, arrived, vehicle_seconds, teleports, len(alive),
                        np.array(rows, dtype=float).reshape(len(schedule), len(lanes)))
 
@@ -259,8 +297,45 @@ class Simulation:
             if count == 0:
                 self._trips = TripStats(0, 0.0, 0.0)
             else:
-                self._trips = TripStats(count, float(p("", "device.tripinfo.timeLoss")), float(p("", "device.tripinfo.routeLength")))
+                self._trips = TripStats(count, float(p("", "device.tripinfo.timeLoss")), float(p("", "device.tripinfo.routeLength")),
+                                        float(p("", "device.tripinfo.waitingTime")))
         return self._trips
+
+    def _read_loaded(self) -> float:
+        now = self._hot.time()
+        loaded = self._hot.loaded()
+        if loaded:
+            self._note_loaded(loaded, now)
+        return now
+
+    def _note_loaded(self, vehicles: Sequence[str], now: float) -> None:
+        """Record the scheduled departures of newly loaded vehicles (once per vehicle). SUMO's
+        loaded list holds the vehicles loaded since its last step and grows until the next one
+        (vehicle.add), so of a second read at the same time only the tail is new. SUMO gives a
+        vehicle's depart delay, not its scheduled departure: now - delay before it departs, its
+        departure - delay after (a vehicle may be loaded and inserted in one step)."""
+        seen = self._loaded_seen if now == self._loaded_at else 0
+        self._loaded_at, self._loaded_seen = now, len(vehicles)
+        delay, departure = self._hot.depart_delay, self._hot.departure
+        for v in vehicles[seen:]:
+            t = departure(v)
+            # rounded to SUMO's millisecond clock, so that a departure due exactly now counts as due
+            self._loaded.append(round((t if t >= 0 else now) - delay(v), 3))
+
+    def demand(self) -> Demand:
+        """The vehicles due by now and the sums the all-trips delay needs (see :class:`Demand`).
+        Per call: a sorted-array search and one time-loss read per running vehicle."""
+        now = self._read_loaded()
+        if self._loaded:
+            self._not_due = np.sort(np.concatenate((self._not_due, self._loaded)))
+            self._loaded = []
+        k = int(np.searchsorted(self._not_due, now, side="right"))
+        if k:
+            self._scheduled += k
+            self._scheduled_depart_sum += float(self._not_due[:k].sum())
+            self._not_due = self._not_due[k:]
+        return Demand(self._scheduled, self._scheduled_depart_sum, self._departure_sum,
+                      float(sum(map(self._hot.time_loss, self._alive))), now)
 
     def running_distance(self) -> float:
         """Metres driven so far by the vehicles departed and not yet arrived (teleporting ones too,

@@ -28,7 +28,11 @@ from sioux_marl.errors import ConfigError
 
 EVAL_SEED_BASE = 10_000_000
 # Table 2's metrics, then Fig. 12's completion rate and Eq. 17's total reward: (key, Markdown header).
-METRICS = (("arrived", "arrived (veh)"), ("average_delay_s", "delay (s)"), ("average_speed_m_s", "speed (m/s)"),
+# Time loss and waiting time average over arrived trips only, so a gridlock that lets few vehicles
+# arrive can look good on them; the delay of all trips (arrived, running and never inserted) and the
+# backlog cannot be gamed that way.
+METRICS = (("arrived", "arrived (veh)"), ("average_delay_s", "time loss (s)"), ("average_waiting_s", "waiting (s)"),
+           ("average_delay_all_s", "delay, all trips (s)"), ("backlog", "backlog (veh)"), ("average_speed_m_s", "speed (m/s)"),
            ("average_queue_veh", "queue (veh)"), ("completion_rate", "completion"), ("total_reward", "total reward"))
 # Two-sided 95% Student t quantiles t_{0.975, df}, df = 1..30; beyond, a Cornish-Fisher expansion.
 _T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
@@ -153,13 +157,23 @@ def policy_about(policy: MAA2CPolicy, run_dir: str | Path) -> dict[str, Any]:
 
 
 def write_report(summary: Mapping[str, Any], path: str | Path, results: Sequence[Mapping] = (), title: str = "evaluation",
-                 label: str = "maa2c", about: Mapping[str, Any] | None = None) -> tuple[Path, Path]:
+                 label: str = "maa2c", about: Mapping[str, Any] | None = None, scenario: Any = None) -> tuple[Path, Path]:
     """Write ``summary`` (and the per-episode ``results``) as JSON to ``path`` and a Markdown table
     beside it (same name, ``.md``); returns both paths. ``about`` (e.g. the run, its mode and
-    whether actions were greedy) goes into the JSON as fields, so that a reader need not parse the title."""
+    whether actions were greedy) goes into the JSON as fields, so that a reader need not parse the title.
+    The JSON also records the env id (``env``) and, for ``scenario`` (default: ``about["scenario"]``),
+    its ``scenario_hash``: numbers of another env version or scenario content do not compare."""
+    from sioux_marl.envs.sioux_env import ENV_ID
+    from sioux_marl.scenario.identity import env_identity
+
+    about = dict(about or {})
+    scenario = about.get("scenario") if scenario is None else scenario
+    identity = {"env": ENV_ID} if scenario is None else env_identity(scenario)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps({"title": title, **(about or {}), "summary": summary, "episodes": list(results)}, indent=2))
+    # about's own "scenario" (the name or folder the run was given) wins over the scenario's name.
+    report = {"title": title, **identity, **about, "summary": summary, "episodes": list(results)}
+    path.write_text(json.dumps(report, indent=2))
     md = path.with_suffix(".md")
     n = max((s["n"] for s in summary.values()), default=0)
     md.write_text(f"## {title}\n\n{n} episodes, mean ± 95% CI (Student t)\n\n" + markdown_table({label: summary}))

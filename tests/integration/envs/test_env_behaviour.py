@@ -78,7 +78,8 @@ def test_metrics_match_sumo_tripinfo(tmp_path):
     info = infos["signal_1"]
     assert info["arrived"] == len(trips) > 30
     assert info["average_delay_s"] == pytest.approx(np.mean([float(t.get("timeLoss")) for t in trips]), abs=0.01)
-    assert info["departed"] >= info["arrived"] and info["completion_rate"] == pytest.approx(info["arrived"] / info["departed"])
+    assert info["departed"] >= info["arrived"] and info["arrived_of_departed"] == pytest.approx(info["arrived"] / info["departed"])
+    assert info["completion_rate"] == pytest.approx(info["arrived"] / info["scheduled"])
     assert 0 < info["average_speed_m_s"] < 20 and info["average_queue_veh"] > 0 and info["sim_time_s"] == 900
 
 
