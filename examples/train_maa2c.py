@@ -52,7 +52,7 @@ def main() -> None:
     summary = summarise(results)
     how = "greedy" if a.greedy else "sampled"
     write_report(summary, run_dir / "evaluation.json", results, title=f"MAA2C ({how}), {args.mode} control, {args.scenario}",
-                 label=f"maa2c {args.mode}")
+                 label=f"maa2c {args.mode}", scenario=args.scenario)
 
     print(f"\n{len(results)} held-out episodes, mean ± 95% CI:\n")
     print(markdown_table({f"maa2c {args.mode}": summary}))

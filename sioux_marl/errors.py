@@ -43,6 +43,27 @@ class ConfigError(SiouxMarlError, ValueError):
         return (type(self), (self.field, self.value, self.allowed))
 
 
+class EnvVersionError(ConfigError):
+    """A checkpoint made on another env version or scenario content than this package runs.
+
+    ``recorded`` and ``current`` are identities (``env``, ``scenario``, ``scenario_hash``, see
+    :func:`~sioux_marl.scenario.identity.env_identity`); ``field`` is the first that differs.
+    """
+
+    def __init__(self, path: str, recorded: dict, current: dict, note: str = ""):
+        self.path, self.recorded, self.current, self.note = str(path), dict(recorded), dict(current), note
+        self.field = next((k for k in ("env", "scenario_hash") if recorded.get(k) != current.get(k)), "env")
+        self.value, self.allowed = recorded.get(self.field), current.get(self.field)
+        # ValueError's own init: ConfigError's message would not say which checkpoint or why.
+        ValueError.__init__(self, (
+            f"{self.path} was trained on {_identity_text(recorded)}{note}, but this package runs {_identity_text(current)}: "
+            f"field '{self.field}' = {self.value!r} is invalid; allowed: {self.allowed!r}. A policy fits only the task it "
+            "was trained on: train a new run, or use the sioux_marl version that made this one."))
+
+    def __reduce__(self):
+        return (type(self), (self.path, self.recorded, self.current, self.note))
+
+
 class SumoNotFoundError(SiouxMarlError, RuntimeError):
     """SUMO (its binaries or the libsumo/traci bindings) cannot be found."""
 
@@ -65,3 +86,9 @@ class EpisodeEndedError(SiouxMarlError, RuntimeError):
 
 def _rebuild_scenario_error(file: str, message: str, row: int | None, field: str | None) -> ScenarioError:
     return ScenarioError(file, message, row=row, field=field)
+
+
+def _identity_text(identity: dict) -> str:
+    digest = identity.get("scenario_hash")
+    return (f"env {identity.get('env')} with scenario {identity.get('scenario')!r} "
+            f"(scenario_hash {digest[:12] + '...' if digest else 'not recorded'})")

@@ -1,8 +1,17 @@
-"""A training run's directory: ``checkpoint.pt`` (atomic), ``progress.csv`` and TensorBoard ``tb/``."""
+"""A training run's directory: ``args.json``, ``env.json``, ``checkpoint.pt`` (atomic), ``progress.csv``
+and TensorBoard ``tb/``.
+
+``env.json`` and the checkpoint's ``identity`` record the env version and scenario content hash the
+run trained on (:func:`~sioux_marl.scenario.identity.env_identity`); ``args.json`` stays exactly
+the :class:`Args`, so ``Args.from_dict`` can stay strict. :func:`read_checkpoint` refuses a
+checkpoint of another identity with :class:`~sioux_marl.errors.EnvVersionError`, which stops both
+evaluation and ``resume`` of it; a checkpoint that records none predates versioning: ``sioux_marl_v0``.
+"""
 
 from __future__ import annotations
 
 import csv
+import json
 import os
 from pathlib import Path
 from typing import Any
@@ -10,17 +19,26 @@ from typing import Any
 import numpy as np
 import torch
 
-from sioux_marl.errors import ConfigError
+from sioux_marl.errors import ConfigError, EnvVersionError
+from sioux_marl.scenario.identity import env_identity
 
 # Episode metrics logged per episode (the env's infos; Table 2's four first).
 METRICS = ("arrived", "average_delay_s", "average_speed_m_s", "average_queue_veh", "departed", "completion_rate", "teleports")
+# What a checkpoint that records no identity was trained on: versions before ids were recorded.
+UNVERSIONED_ENV = "sioux_marl_v0"
+
+
+def write_run_record(out: Path, args: Any) -> None:
+    """``args.json`` (the Args, loadable by ``Args.load``) and ``env.json`` (what the run trains on)."""
+    (out / "args.json").write_text(json.dumps(args.to_dict(), indent=2))
+    (out / "env.json").write_text(json.dumps(env_identity(args.scenario), indent=2))
 
 
 def save_checkpoint(out: Path, args: Any, model: torch.nn.Module, optimizer: torch.optim.Optimizer, rng: np.random.Generator,
                     episode: int, step: int, wall_s: float) -> None:
     """Everything a resumed run needs, written to a temporary file and renamed (never half-written)."""
-    state = {"args": args.to_dict(), "model": model.state_dict(), "optimizer": optimizer.state_dict(),
-             "episode": episode, "global_step": step, "wall_s": wall_s,
+    state = {"args": args.to_dict(), "identity": env_identity(args.scenario), "model": model.state_dict(),
+             "optimizer": optimizer.state_dict(), "episode": episode, "global_step": step, "wall_s": wall_s,
              "torch_rng": torch.get_rng_state(), "numpy_rng": rng.bit_generator.state}
     tmp = out / "checkpoint.pt.tmp"
     torch.save(state, tmp)
@@ -28,11 +46,27 @@ def save_checkpoint(out: Path, args: Any, model: torch.nn.Module, optimizer: tor
 
 
 def read_checkpoint(run_dir: str | Path) -> dict[str, Any]:
-    """The checkpoint of a run directory; a missing one is a ConfigError naming the directory."""
+    """The checkpoint of a run directory; a missing one is a ConfigError naming the directory, one
+    trained on another env version or scenario content an EnvVersionError (see :func:`check_identity`)."""
     path = Path(run_dir) / "checkpoint.pt"
     if not path.is_file():
         raise ConfigError("run_dir", str(run_dir), "a training run directory holding checkpoint.pt")
-    return torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
+    state = torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
+    check_identity(state, path)
+    return state
+
+
+def check_identity(state: dict[str, Any], path: str | Path) -> None:
+    """Refuse a checkpoint whose env id or scenario hash is not what its scenario gives today: its
+    nets were fitted to another task (other signals, rewards or network), so evaluating them would
+    report that task's policy as this one's, and resuming would mix the two."""
+    current = env_identity(state["args"]["scenario"])
+    recorded, note = state.get("identity"), ""
+    if recorded is None:
+        recorded = {"env": UNVERSIONED_ENV, "scenario": current["scenario"], "scenario_hash": None}
+        note = f" (it records no env id: made before ids were recorded, so taken as {UNVERSIONED_ENV})"
+    if (recorded.get("env"), recorded.get("scenario_hash")) != (current["env"], current["scenario_hash"]):
+        raise EnvVersionError(str(path), recorded, current, note)
 
 
 class RunLog:

@@ -37,18 +37,26 @@ Observations (Eqs. 7-8)
 
 Rewards (Eqs. 3, 6, 9-12)
     SA local = -sum over lanes (wait + alpha1 * first-vehicle waiting time); RA local = alpha2 *
-    vehicles of its OD arrived in the step. Each local reward is divided by its factor, relevant
-    agents' shares are added (beta_ss; beta_sr * delta**d; beta_rs * delta**d) and the sum clipped to
-    ``reward_clip``. ``infos[agent]["local_reward"]`` holds the raw local reward (Eq. 17's terms).
+    vehicles of its OD arrived in the step. Relevant agents' raw local rewards are added to the
+    agent's own (beta_ss; beta_sr * delta**d; beta_rs * delta**d), the sum is divided by the
+    receiving agent's factor (signal_reward_norm for an SA, route_reward_norm for an RA) and clipped
+    to ``reward_clip``. ``infos[agent]["local_reward"]`` holds the raw local reward (Eq. 17's terms).
 
 Episode end
     After ``horizon_s / control_step_s`` steps (720) every agent is *truncated*; nothing terminates.
     Jams are resolved by SUMO's teleports (``time_to_teleport_s``), counted in the metrics.
 
 Infos
-    Per agent: ``local_reward`` plus the episode-so-far metrics ``departed``, ``arrived``,
-    ``completion_rate``, ``average_delay_s``, ``average_speed_m_s``, ``average_queue_veh``,
-    ``teleports``, ``running``, ``sim_time_s`` (all floats); ``env.episode_metrics()`` gives them too.
+    Per agent: ``local_reward`` plus the episode-so-far metrics (all floats; keys
+    :data:`~sioux_marl.envs.metrics.METRIC_KEYS`, defined in :mod:`sioux_marl.envs.metrics`):
+    ``scheduled`` (vehicles due: scheduled departure <= now), ``departed``, ``arrived``,
+    ``backlog`` (due, not yet inserted by SUMO), ``running``; ``completion_rate`` = arrived /
+    scheduled, ``arrived_of_departed``; ``average_delay_s`` and ``average_waiting_s`` (SUMO's
+    time loss and waiting time of arrived trips); ``average_delay_all_s`` (departDelay + time loss
+    so far, averaged over every due vehicle, those still driving or waiting to enter included,
+    so a gridlock that holds vehicles out of the network does not lower it);
+    ``average_speed_m_s``, ``average_queue_veh``, ``teleports``, ``sim_time_s``.
+    ``env.episode_metrics()`` gives them too.
 
 Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None, **config)``)
     scenario: bundled name, folder or :class:`~sioux_marl.scenario.Scenario`.
@@ -59,17 +67,26 @@ Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None
     follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: the first
     ``reset()`` without a seed uses it, later ones continue a seed stream started from it (as
     Gymnasium does); ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
-    time_to_teleport_s=300: SUMO's jam teleport. wave_range_m=None: count wave over the whole
+    time_to_teleport_s=600: SUMO's jam teleport (the authors' value for this network). wave_range_m=None: count wave over the whole
     approach lane (the paper's "approaching vehicles"); a number counts only the last metres.
     alpha1=1, alpha2=1000, beta_ss=0.3, beta_sr=0.3, beta_rs=0.1, delta=0.5, sigma=0.5: Table B.3
     coefficients. wave_norm=2, wait_norm=8, arrival_norm=16, down_norm=7, state_clip=(0, 2),
     signal_reward_norm=400, route_reward_norm=100, reward_clip=(-6, 6): normalisation and clips.
+    reward_norm_by="receiver" | "source": "source" divides each local reward by its own factor
+    before sharing (the order of sioux_marl_v0), instead of the shared sum by the receiver's.
     signal_program="fixed" | "actuated": what runs the signals when SAs are not agents (routing mode).
     backend="auto" | "libsumo" | "traci": libsumo runs one simulation per process; "auto" falls back
     to TraCI for a second live env, "libsumo" raises instead. sumo_options=(): extra SUMO arguments.
 
 Version history
+    The env id (``metadata["name"]``, :data:`ENV_ID`) changes whenever the task does; a checkpoint
+    records it with its scenario's content hash (:mod:`sioux_marl.scenario.identity`), and
+    evaluating or resuming it under another id or hash is refused.
     v0 (0.1.0): first release.
+    v1 (0.2.0): the authors' signal programs (right-turn overlaps, three-leg lane use, junction 10's
+    pairing), time_to_teleport_s 600; shared rewards normalised by the receiving agent's factor
+    (Eqs. 9-10); metrics average_waiting_s, average_delay_all_s, backlog, completion relative to
+    scheduled demand.
 """
 
 from __future__ import annotations
@@ -105,12 +122,14 @@ def _in_range(p: np.ndarray) -> np.ndarray:
 
 
 RENDER_MODES = ("human", "rgb_array")
+# The task's version: bumped with any change to what an agent sees, does or is rewarded for.
+ENV_ID = "sioux_marl_v1"
 # Exact types, so bools (a subclass of int) take the checked path and are refused there.
 _INTEGER_TYPES = frozenset({int, *(t for t in np.sctypeDict.values() if issubclass(t, np.integer))})
 
 
 class SiouxParallelEnv(ParallelEnv):
-    metadata = {"name": "sioux_marl_v0", "render_modes": list(RENDER_MODES), "render_fps": 5, "is_parallelizable": True}
+    metadata = {"name": ENV_ID, "render_modes": list(RENDER_MODES), "render_fps": 5, "is_parallelizable": True}
 
     def __init__(self, scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config):
         if render_mode is not None and render_mode not in RENDER_MODES:

@@ -30,10 +30,11 @@ from pathlib import Path
 import numpy as np
 
 from sioux_marl.agents.evaluation import EVAL_SEED_BASE, markdown_table, summarise, t_quantile_975
-from sioux_marl.errors import ConfigError
+from sioux_marl.errors import ConfigError, EnvVersionError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.episodes import BASELINES, EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
+from sioux_marl.scenario.identity import env_identity
 
 MODES = ("joint", "signal", "routing")
 PAPER_TABLE_2 = """| paper (their network) | arrived (veh) | delay (s) | speed (m/s) | queue (veh) |
@@ -161,6 +162,7 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
                 episodes = report["episodes"]
             except (json.JSONDecodeError, KeyError, TypeError) as exc:
                 raise ConfigError("from_evaluations", str(file), f"a JSON report of 'sioux-marl evaluate' ({exc!r})") from None
+            same_task(report, file, scenario)
             # Checkpoints are too big to keep with the results, so the evaluation's own record
             # counts; older reports lack it, and then the run's log does.
             steps = report.get("trained_steps") or logged_steps(path)
@@ -173,10 +175,25 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
     return rows
 
 
-def baseline_rows(path: Path, baselines: list[str] | None) -> list[dict]:
-    """The baseline episodes of an earlier table's ``episodes.csv``: those named, or all of them."""
+def same_task(report: dict, file: Path, scenario: str) -> None:
+    """Refuse a result file made on another env version or scenario content (one that records
+    neither predates versioning: sioux_marl_v0), so no table mixes versions."""
+    current = env_identity(scenario)
+    recorded = {"env": report.get("env", "sioux_marl_v0"), "scenario": report.get("scenario", scenario),
+                "scenario_hash": report.get("scenario_hash")}
+    if (recorded["env"], recorded["scenario_hash"]) != (current["env"], current["scenario_hash"]):
+        raise EnvVersionError(str(file), recorded, current)
+
+
+def baseline_rows(path: Path, baselines: list[str] | None, scenario: str) -> list[dict]:
+    """The baseline episodes of an earlier table's ``episodes.csv`` (its ``table2.json`` beside it
+    must be of this env and scenario): those named, or all of them."""
     if not path.is_file():
         raise ConfigError("baselines_from", str(path), "an episodes.csv that 'sioux-marl experiment table2' wrote")
+    report = path.with_name("table2.json")
+    if not report.is_file():
+        raise ConfigError("baselines_from", str(path), f"an episodes.csv with the table2.json that recorded its env beside it ({report})")
+    same_task(json.loads(report.read_text()), report, scenario)
     rows = [r for r in read_episodes(path) if not str(r["label"]).startswith("maa2c ")]
     found = sorted({r["label"] for r in rows})
     if baselines is None:
@@ -197,7 +214,7 @@ def table2_from_evaluations(scenario: str, runs: Path, out: Path, name: str, *, 
         raise ConfigError("baselines", baselines, "none without --baselines-from (the CSV to take their episodes from)")
     rows = evaluation_rows(runs, name, scenario=scenario, modes=modes, seeds=seeds, total_steps=total_steps, greedy=greedy)
     if baselines_from is not None:
-        rows += baseline_rows(baselines_from, baselines)
+        rows += baseline_rows(baselines_from, baselines, scenario)
     by_policy: dict[tuple, list[int]] = {}
     for r in rows:
         by_policy.setdefault((r["label"], r["train_seed"]), []).append(int(r["seed"]))
@@ -233,8 +250,10 @@ def write_report(rows: list[dict], out: Path, *, scenario: str, seeds: list[int]
             summary[f"maa2c {m}"][key]["ci95_across_seeds"] = seed_ci(mine, key, seeds)
     eval_seeds = sorted({int(r["seed"]) for r in rows})
     episodes = len(eval_seeds)
-    report = {"scenario": scenario, "train_seeds": seeds, "total_steps": total_steps, "episodes_per_policy": episodes,
-              "eval_seeds": eval_seeds, "greedy": greedy, "summary": summary}
+    # What this package's env is on the scenario today: a simulated table's runs were evaluated
+    # on it (load_policy refuses other checkpoints); one from evaluation files trusts those files.
+    report = {**env_identity(scenario), "scenario": scenario, "train_seeds": seeds, "total_steps": total_steps,
+              "episodes_per_policy": episodes, "eval_seeds": eval_seeds, "greedy": greedy, "summary": summary}
     (out / "table2.json").write_text(json.dumps(report, indent=2))
     note = (f"{scenario}; MAA2C trained {total_steps} control steps per run, training seeds {seeds}, evaluated with "
             f"{'argmax' if greedy else 'sampled'} actions; {episodes} held-out evaluation episodes (seeds {eval_seeds[0]}.."

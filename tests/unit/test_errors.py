@@ -9,3 +9,13 @@ def test_errors_survive_pickling_with_their_fields():
     c = pickle.loads(pickle.dumps(ConfigError("mode", "x", "one of joint")))
     assert (c.field, c.value, c.allowed) == ("mode", "x", "one of joint") and "allowed: one of joint" in str(c)
     assert str(pickle.loads(pickle.dumps(InvalidActionError("no")))) == "no"
+
+
+def test_env_version_error_names_the_checkpoint_the_field_and_the_allowed_value():
+    from sioux_marl.errors import EnvVersionError
+
+    recorded = {"env": "sioux_marl_v1", "scenario": "s", "scenario_hash": "a" * 64}
+    current = {"env": "sioux_marl_v1", "scenario": "s", "scenario_hash": "b" * 64}
+    e = pickle.loads(pickle.dumps(EnvVersionError("run/checkpoint.pt", recorded, current)))
+    assert isinstance(e, ConfigError) and (e.path, e.field, e.value, e.allowed) == ("run/checkpoint.pt", "scenario_hash", "a" * 64, "b" * 64)
+    assert str(e).startswith("run/checkpoint.pt was trained on env sioux_marl_v1") and f"allowed: '{'b' * 64}'" in str(e)

@@ -33,7 +33,7 @@ def test_render_test_passes_headless(monkeypatch):
 
 def test_metadata_agents_and_spaces():
     env = sioux_marl.parallel_env()
-    assert env.metadata["name"] == "sioux_marl_v0"
+    assert env.metadata["name"] == "sioux_marl_v1" == sioux_marl.envs.sioux_env.ENV_ID
     assert set(env.metadata["render_modes"]) == {"human", "rgb_array"}
     assert len(env.possible_agents) == 29
     assert env.possible_agents[:17] == list(env.scenario.signal_ids) and env.possible_agents[17:] == [f"route_{k}" for k in range(1, 13)]

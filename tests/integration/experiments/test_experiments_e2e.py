@@ -104,6 +104,31 @@ def test_table2_from_evaluations_needs_no_checkpoint(evaluated, tmp_path):
     assert from_evaluations(tmp_path, "t3", "--total-steps", "41") == 2
 
 
+@pytest.mark.parametrize("tamper", [{"env": "sioux_marl_v0"}, {"scenario_hash": "0" * 64}, "drop"])
+def test_table2_from_evaluations_refuses_another_env_version(evaluated, tmp_path, capsys, tamper):
+    """An evaluation (or a baseline table) of another env version or scenario never joins a table."""
+    for seed in (0, 1):
+        run, copy = evaluated / "runs" / f"joint_s{seed}", tmp_path / "runs" / f"joint_s{seed}"
+        copy.mkdir(parents=True)
+        (copy / "args.json").write_text((run / "args.json").read_text())
+        report = json.loads((run / "ev.json").read_text())
+        if seed == 1:
+            if tamper == "drop":
+                del report["env"], report["scenario_hash"]
+            else:
+                report.update(tamper)
+        (copy / "ev.json").write_text(json.dumps(report))
+    assert from_evaluations(tmp_path, "t2") == 2
+    assert "joint_s1" in capsys.readouterr().err and not (tmp_path / "t2").exists()
+    old_table = tmp_path / "old"
+    old_table.mkdir()
+    (old_table / "episodes.csv").write_text((evaluated / "t2" / "episodes.csv").read_text())
+    table = json.loads((evaluated / "t2" / "table2.json").read_text())
+    (old_table / "table2.json").write_text(json.dumps(dict(table, env="sioux_marl_v0")))
+    assert from_evaluations(evaluated, "t2e", "--baselines-from", str(old_table / "episodes.csv")) == 2
+    assert "sioux_marl_v0" in capsys.readouterr().err
+
+
 def test_table2_from_evaluations_needs_the_same_held_out_seeds(evaluated, capsys):
     ev = evaluated / "runs" / "joint_s1" / "ev.json"
     report = json.loads(ev.read_text())
