@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 from functools import partial
 from pathlib import Path
 
@@ -31,6 +32,16 @@ def _integer(lo: int):
 
     parse.__name__ = f"integer >= {lo}"
     return parse
+
+
+def _env_setting(text: str) -> tuple[str, object]:
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
+    try:
+        return key, json.loads(value)
+    except json.JSONDecodeError:
+        return key, value
 
 
 # Options of `train` that map one to one onto Args fields (None: not given, keep the Args value).
@@ -55,7 +66,9 @@ def _train(ns: argparse.Namespace) -> int:
     from sioux_marl.agents.maa2c import Args, train
 
     given = {k: getattr(ns, k) for k in _TRAIN_OPTIONS if getattr(ns, k) is not None}
-    given.update({k: getattr(ns, k) for k in ("tensorboard", "pipeline", "pin_cpus") if getattr(ns, k) is not None})
+    given.update({k: getattr(ns, k) for k in ("tensorboard", "pipeline", "pin_cpus", "update_per_env") if getattr(ns, k) is not None})
+    if ns.env:
+        given["env"] = dict(ns.env)
     if ns.resume:
         # The run's own Args, changed only where asked; train() rejects changes to run-shaping fields.
         args = dataclasses.replace(Args.load(ns.resume), resume=ns.resume, progress=not ns.no_progress, **given)
@@ -97,6 +110,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     tb.add_argument("--no-tensorboard", dest="tensorboard", action="store_false", help="do not log to TensorBoard")
     tr.add_argument("--no-pipeline", dest="pipeline", action="store_false", default=None,
                     help="with --n-envs >= 2, step all envs together instead of acting for one half while the other steps")
+    tr.add_argument("--pooled-update", dest="update_per_env", action="store_false", default=None,
+                    help="with --n-envs >= 2, one update over all envs' batches together instead of one per env's batch")
+    tr.add_argument("--env", metavar="KEY=VALUE", action="append", type=_env_setting,
+                    help="an env setting (a parallel_env keyword; the value read as JSON where it parses), repeatable")
     tr.add_argument("--pin-cpus", dest="pin_cpus", action="store_true", default=None,
                     help="pin env worker i to the i-th allowed CPU instead of letting the OS place the workers")
     tr.add_argument("--no-progress", action="store_true", help="hide the progress bar")

@@ -10,9 +10,12 @@ the 58 nets run as a handful of batched ops). The loop, per env of a :class:`Vec
 1. roll out ``n_steps`` (144) control steps with the policy nets, carrying their LSTM state and
    passing every agent's action probabilities to the env as next step's fingerprints (§4.1);
    a batch ends early at the episode's end, so an update never mixes two episodes;
-2. re-run the batch's inputs through policy *and* value nets from the LSTM states stored at batch
-   start (truncated BPTT over the batch; the values are those the rollout would have stored, as the
-   weights have not changed), bootstrap with ``V(s_{t_B})`` and take one Adam step on Eqs. 13-16;
+2. per env (``update_per_env``, the paper's count: one update per 144-step batch of each env, so
+   ≈ 3 470 updates over 500 000 steps at any ``n_envs``), re-run its batch's inputs through policy
+   *and* value nets from the LSTM states stored at batch start (truncated BPTT over the batch),
+   bootstrap with ``V(s_{t_B})`` and take one Adam step on Eqs. 13-16; the first env's update sees
+   the rollout's weights, the later ones weights up to ``n_envs - 1`` steps newer (``update_per_env
+   = False``: one step over all envs' batches together, ``n_envs`` times fewer updates);
    the episode's time-limit end is a *truncation*, so the last batch bootstraps with the value of
    the final observation, not zero (the traffic goes on; only the simulation stops);
 3. at the episode end log, maybe checkpoint, reset the envs and the LSTM states.
@@ -30,17 +33,17 @@ Training runs whole episodes: it stops at the end of the episode in which ``tota
 steps (summed over envs) are reached — 695 episodes for the paper's 500 000 steps.
 Training seeds: episode k (counted over all envs) runs with env seed ``1000 * (k mod 10**4) + seed``
 (:func:`train_seed`); evaluation uses ``10**7 + i`` (:data:`~sioux_marl.agents.evaluation.EVAL_SEED_BASE`),
-never seen in training. With ``n_envs=1`` the schedule is the paper's: one env, 144-step batches, 5 per episode.
+never seen in training. With ``n_envs=1`` the schedule is the paper's: one env, 144-step batches, 5 per episode;
+with more envs ``update_per_env`` keeps the paper's number of updates per control step.
 
-Outputs in ``out``: ``args.json``; ``progress.csv`` (one row per episode); ``tb/`` (TensorBoard);
-``checkpoint.pt`` (model, optimiser, Args, counters, RNG states; written atomically). ``resume``
+Outputs in ``out``: ``args.json``; ``env.json`` (the env id and scenario hash trained on);
+``progress.csv`` (one row per episode); ``tb/`` (TensorBoard); ``checkpoint.pt`` (model, optimiser, Args, counters, RNG states; written atomically). ``resume``
 continues a run bit for bit as if it had never stopped.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import json
 import time
 from functools import partial
 from pathlib import Path
@@ -56,7 +59,7 @@ from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, poli
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic
-from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint
+from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint, write_run_record
 from sioux_marl.agents.vector import VectorEnv
 from sioux_marl.errors import ConfigError
 
@@ -128,6 +131,14 @@ def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, bat
     stats = {"policy_loss": policy_loss.mean().item(), "value_loss": value_loss.mean().item(),
              "entropy": a2c.entropy(log_probs.detach()).mean().item()}
     return tuple(s.detach() for s in value_state), stats
+
+
+def env_batch(batch: dict, envs: slice) -> dict:
+    """The part of ``batch`` that belongs to ``envs`` (inputs, actions and rewards hold envs in dim 2,
+    LSTM states in dim 1)."""
+    return {"x": {k: v[:, :, envs] for k, v in batch["x"].items()}, "x_next": {k: v[:, :, envs] for k, v in batch["x_next"].items()},
+            "policy_state": tuple(s[:, envs] for s in batch["policy_state"]), "value_state": tuple(s[:, envs] for s in batch["value_state"]),
+            "actions": batch["actions"][:, :, envs], "rewards": batch["rewards"][:, :, envs], "terminal": batch["terminal"]}
 
 
 def env_groups(n_envs: int, pipeline: bool) -> list[slice]:
@@ -203,8 +214,13 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
         batch["actions"] = torch.as_tensor(actions[:steps], device=device)
         batch["rewards"] = torch.as_tensor(rewards[:steps], dtype=torch.float32, device=device).transpose(1, 2)
         torch.set_num_threads(args.threads)
-        value_state, s = update(model, optimizer, args, batch, beta)
-        stats.append(s)
+        parts = [slice(e, e + 1) for e in range(n_envs)] if args.update_per_env else [slice(0, n_envs)]
+        states = []
+        for envs in parts:
+            state, s = update(model, optimizer, args, env_batch(batch, envs), beta)
+            states.append(state)
+            stats.append(s)
+        value_state = tuple(torch.cat(part, dim=1) for part in zip(*states))
     return local, stats
 
 
@@ -242,7 +258,7 @@ def train(args: Args) -> Path:
         else:
             episode, step, wall = 0, 0, 0.0
             out.mkdir(parents=True, exist_ok=True)
-            (out / "args.json").write_text(json.dumps(args.to_dict(), indent=2))
+            write_run_record(out, args)
         per_episode = vec.config.num_steps * args.n_envs  # control steps of one round of episodes
         rounds = -(-args.total_steps // per_episode)
         log = RunLog(out, agents, episode, args.tensorboard)
@@ -277,8 +293,9 @@ def train(args: Args) -> Path:
 
 
 def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
-    """The policy saved in ``run_dir/checkpoint.pt`` (greedy: argmax actions; else sampled)."""
-    state = read_checkpoint(run_dir)
+    """The policy saved in ``run_dir/checkpoint.pt`` (greedy: argmax actions; else sampled). A
+    checkpoint of another env version or scenario hash is refused (EnvVersionError): its nets fit another task."""
+    state = read_checkpoint(run_dir)  # checks the identity before any env is built
     args = Args.from_dict(state["args"])
     env = sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config())  # no reset: no SUMO starts
     model = build_model(args, env.possible_agents, env.observation_layout, env.action_spaces)

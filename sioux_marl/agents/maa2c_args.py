@@ -46,6 +46,10 @@ class Args:
     of forwards batched over fewer envs."""
     n_steps: int = 144
     """Control steps per batch ``n``; a batch also ends at an episode end."""
+    update_per_env: bool = True
+    """One Adam step per env's batch, one env after the other (the paper's count of updates per
+    control step at any ``n_envs``: ≈ 3 470 over 500 000 steps); False: one step over all envs'
+    batches together (``n_envs`` times fewer updates; the schedule of sioux_marl_v0)."""
     gamma: float = 0.99
     """Discount factor."""
     lr_policy: float = 2.5e-4
@@ -143,7 +147,7 @@ class Args:
                   ("env", isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
                    "a dict of env settings other than mode and horizon_s (Args fields)"),
                   ("tensorboard", self.tensorboard in (None, True, False), "None, True or False"),
-                  *((n, isinstance(getattr(self, n), bool), "True or False") for n in ("pipeline", "pin_cpus"))]
+                  *((n, isinstance(getattr(self, n), bool), "True or False") for n in ("pipeline", "pin_cpus", "update_per_env"))]
         for name, ok, allowed in checks:
             if not ok:
                 raise ConfigError(name, getattr(self, name), allowed)
@@ -168,8 +172,9 @@ class Args:
         unknown = sorted(set(data) - known)
         if unknown:
             raise ConfigError(unknown[0], data[unknown[0]], f"a field of Args: {sorted(known)}")
-        # Runs saved before ``pipeline`` existed stepped all envs together: resume them that way.
-        return cls(**{"pipeline": False, **data})
+        # Runs saved before ``pipeline`` (``update_per_env``) existed stepped all envs together (made one
+        # update over all envs): resume them that way.
+        return cls(**{"pipeline": False, "update_per_env": False, **data})
 
     @classmethod
     def load(cls, run_dir: str | Path) -> Args:

@@ -118,9 +118,25 @@ def test_pipelined_rollout_drives_the_traffic_of_the_lockstep_one(tmp_path, n_en
 def test_cli_schedule_flags_are_recorded_in_the_run(tmp_path):
     out = tmp_path / "lockstep"
     assert main(["train", "--scenario", "paper_example", "--horizon-s", "50", "--total-steps", "20", "--n-envs", "2", "--no-pipeline",
-                 "--pin-cpus", "--no-progress", "--no-tensorboard", "--out", str(out)]) == 0
+                 "--pin-cpus", "--pooled-update", "--env", "reward_norm_by=source", "--env", "compliance=0.5", "--no-progress",
+                 "--no-tensorboard", "--out", str(out)]) == 0
     args = Args.load(out)
-    assert args.pipeline is False and args.pin_cpus is True and len(rows(out)) == 2
+    assert args.pipeline is False and args.pin_cpus is True and args.update_per_env is False and len(rows(out)) == 2
+    assert args.env == {"reward_norm_by": "source", "compliance": 0.5}
+
+
+@pytest.mark.parametrize("per_env", [True, False])
+def test_updates_per_env_batch_keep_the_papers_count_at_any_n_envs(tmp_path, monkeypatch, per_env):
+    """60 control steps in batches of 20, 3 envs: 3 batches each, so 9 updates per env batch (as 3 runs
+    of one env would make), or 3 over the envs pooled."""
+    from sioux_marl.agents import maa2c
+
+    calls = []
+    real = maa2c.update
+    monkeypatch.setattr(maa2c, "update", lambda *a, **k: calls.append(a[3]["actions"].shape[2]) or real(*a, **k))
+    train(replace(SHORT, mode="routing", horizon_s=300, n_steps=20, n_envs=3, total_steps=3 * 60, update_per_env=per_env,
+                  out=str(tmp_path / "run")))
+    assert calls == ([1] * 9 if per_env else [3] * 3)
 
 
 def test_tensorboard_logs_when_installed(tmp_path):

@@ -29,3 +29,44 @@ def test_one_batch_of_losses_and_gradients_stays_on_the_nets_device(layout, spac
     for tower in (model.policy, model.value):
         assert a2c.clip_grad_norm_per_net_(tower.agent_params(), model.n_agents, ARGS.max_grad_norm).device == device
     assert all(p.grad is not None and p.grad.device == device for p in model.parameters())
+
+
+def cpu_batch(model, inputs, layout, agents, steps, n_envs, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    xs = []
+    for _ in range(steps):
+        obs = [{a: torch.rand(max(s.stop for s in blocks.values()), generator=g).numpy() for a, blocks in layout.items()}
+               for _ in range(n_envs)]
+        xs.append(inputs.pack(obs))
+    return {"x": {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]}, "x_next": xs[-1],
+            "policy_state": model.zero_state(n_envs), "value_state": model.zero_state(n_envs), "terminal": False,
+            "actions": torch.randint(0, 2, (steps, len(agents), n_envs), generator=g),
+            "rewards": torch.rand(steps, len(agents), n_envs, generator=g)}
+
+
+def test_env_batch_cuts_every_tensor_along_its_env_dim(layout, spaces):
+    agents = list(layout)
+    model = maa2c.build_model(ARGS, agents, layout, spaces)
+    batch = cpu_batch(model, Inputs(agents, layout, spaces), layout, agents, steps=3, n_envs=3)
+    part = maa2c.env_batch(batch, slice(1, 2))
+    assert all(v.shape[2] == 1 and torch.equal(v, batch["x"][k][:, :, 1:2]) for k, v in part["x"].items())
+    assert part["actions"].shape == (3, len(agents), 1) and torch.equal(part["rewards"], batch["rewards"][:, :, 1:2])
+    assert all(s.shape[1] == 1 for s in (*part["policy_state"], *part["value_state"]))
+
+
+def test_per_env_updates_are_one_adam_step_per_env_batch_in_turn(layout, spaces):
+    """The paper's update count at n_envs = 2: two Adam steps, the second on the first's weights."""
+    agents, n_envs = list(layout), 2
+    inputs = Inputs(agents, layout, spaces)
+    beta = maa2c.entropy_coefs(ARGS, agents)
+    model = maa2c.build_model(ARGS, agents, layout, spaces)
+    batch = cpu_batch(model, inputs, layout, agents, steps=4, n_envs=n_envs)
+    optimizer = maa2c.build_optimizer(ARGS, model)
+    for e in range(n_envs):
+        maa2c.update(model, optimizer, ARGS, maa2c.env_batch(batch, slice(e, e + 1)), beta)
+    assert all(s["step"].item() == n_envs for s in optimizer.state.values())
+    pooled = maa2c.build_model(ARGS, agents, layout, spaces)
+    pooled_opt = maa2c.build_optimizer(ARGS, pooled)
+    maa2c.update(pooled, pooled_opt, ARGS, batch, beta)
+    assert all(s["step"].item() == 1 for s in pooled_opt.state.values())
+    assert any(not torch.equal(a, b) for a, b in zip(model.parameters(), pooled.parameters()))
