@@ -1,4 +1,4 @@
-"""``sioux-marl experiment table2 | curves | compliance | demand`` (registered into the CLI)."""
+"""``sioux-marl experiment table2 | curves | compliance | demand | ablation`` (registered into the CLI)."""
 
 from __future__ import annotations
 
@@ -48,6 +48,15 @@ def _sweep(ns: argparse.Namespace) -> int:
     return 0
 
 
+def _ablation(ns: argparse.Namespace) -> int:
+    from sioux_marl.experiments.ablation import ablation
+
+    ablation(ns.mode, Path(ns.runs_dir), Path(ns.out), episodes=ns.episodes, seed=ns.seed, variants=ns.variants, scenario=ns.scenario,
+             horizon_s=ns.horizon_s, train=not ns.no_train, window=ns.window)
+    print((Path(ns.out) / "ablation.md").read_text())
+    return 0
+
+
 def _positive(text: str) -> int:
     value = int(text)
     if value < 1:
@@ -84,6 +93,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     cv.add_argument("--runs-dir", default="results/runs")
     cv.add_argument("--out", default="results/figures")
     cv.set_defaults(func=_curves)
+
+    ab = cmds.add_parser("ablation", help="which change of sioux_marl_v1 moves learning: one change at a time, same budget")
+    ab.add_argument("--mode", choices=["joint", "signal", "routing"], default="signal")
+    ab.add_argument("--episodes", type=_positive, default=100, help="training episodes per variant [100]")
+    ab.add_argument("--seed", type=int, default=0, help="run seed [0]")
+    ab.add_argument("--variants", nargs="+", default=None, help="variant names [every one that changes anything in --mode]")
+    ab.add_argument("--scenario", default="sioux_falls")
+    ab.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
+    ab.add_argument("--window", type=_positive, default=10, help="last episodes averaged in the table [10]")
+    ab.add_argument("--runs-dir", default="runs/ablation", help="where the variants' runs live [runs/ablation]")
+    ab.add_argument("--out", default="results/ablation")
+    ab.add_argument("--no-train", action="store_true", help="only read the runs already in --runs-dir")
+    ab.set_defaults(func=_ablation)
 
     for name, levels, what in (("compliance", COMPLIANCE_LEVELS, "Fig. 11"), ("demand", DEMAND_SCALES, "Fig. 12")):
         sw = cmds.add_parser(name, help=f"{what}: trained joint policies under varying {name}")

@@ -1,0 +1,145 @@
+"""Which change of sioux_marl_v1 moves learning: the same training budget, one change at a time.
+
+    sioux-marl experiment ablation --mode signal --episodes 100 --runs-dir runs/ablation --out results/ablation
+
+Each variant is sioux_marl_v1's MAA2C run (``--n-envs 4``, one update per env's batch, the
+authors' phase programs, shared rewards over the receiver's factor) with one thing put back as
+sioux_marl_v0 had it (:data:`VARIANTS`). A variant that a mode makes identical to v1 is left out
+of that mode: with one agent type (signal or routing mode) every agent has the same reward factor,
+so the order of sharing and normalising changes no reward (``source`` only matters in joint mode).
+
+Runs already complete in ``--runs-dir`` are reused (``--no-train``: only those). Written to
+``--out``: ``ablation.csv`` (per variant and episode: arrived, delay, entropy over the uniform
+policy's, wall time), ``ablation.md`` / ``ablation.json`` (the last ``--window`` episodes' means,
+the updates made and the run's wall time, with its ratio to v1's) and ``ablation.png``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import sioux_marl
+from sioux_marl.agents.maa2c_args import Args
+from sioux_marl.errors import ConfigError
+from sioux_marl.experiments import plots
+from sioux_marl.experiments.curves import read_progress
+from sioux_marl.scenario.identity import env_identity
+from sioux_marl.scenario.loader import resolve
+
+
+@dataclass(frozen=True)
+class Variant:
+    label: str
+    changes: dict[str, Any] = field(default_factory=dict)  # Args fields
+    phase_design: str | None = None  # the scenario rebuilt with this design
+    modes: tuple[str, ...] = ("joint", "signal", "routing")  # where it changes anything
+
+
+VARIANTS = {
+    "v1": Variant("sioux_marl_v1"),
+    "pooled": Variant("one update over the 4 envs' batches (v0)", {"update_per_env": False}),
+    "n1": Variant("one env (the paper's schedule)", {"n_envs": 1}),
+    "exclusive": Variant("each movement green in one phase (v0 network)", phase_design="exclusive"),
+    "source": Variant("shares normalised by the sender's factor (v0)", {"env": {"reward_norm_by": "source"}}, modes=("joint",)),
+}
+SERIES = (("arrived", "arrived (veh)"), ("average_delay_s", "average delay (s)"), ("entropy_ratio", "entropy / uniform"))
+
+
+def run_args(name: str, mode: str, episodes: int, seed: int, runs: Path, scenario: str, horizon_s: int | None = None) -> Args:
+    """The Args of variant ``name``: v1's run of ``episodes`` episodes with the variant's change."""
+    base = Args(scenario=scenario, mode=mode, seed=seed, n_envs=4, horizon_s=horizon_s, progress=True, tensorboard=False,
+                out=str(runs / name))
+    args = replace(base, **VARIANTS[name].changes)
+    return replace(args, total_steps=episodes * steps_per_episode(args))
+
+
+def steps_per_episode(args: Args) -> int:
+    return sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config()).config.num_steps
+
+
+def variant_scenario(name: str, scenario: str, runs: Path) -> str:
+    """The scenario a variant trains on: the given one, or a rebuild of it with another phase design."""
+    design = VARIANTS[name].phase_design
+    if design is None:
+        return scenario
+    from sioux_marl.scenario.build import build
+
+    out = runs / f"scenario_{design}"
+    if not (out / "scenario.json").is_file():
+        build(resolve(scenario), out, design)
+    return str(out)
+
+
+def uniform_entropy(scenario: str, mode: str) -> float:
+    """The entropy a uniform policy has, averaged over agents as progress.csv's ``entropy`` is."""
+    env = sioux_marl.parallel_env(scenario, mode=mode)
+    return float(np.mean([math.log(env.action_space(a).n) for a in env.possible_agents]))
+
+
+def ablation(mode: str, runs: Path, out: Path, *, episodes: int = 100, seed: int = 0, variants: list[str] | None = None,
+             scenario: str = "sioux_falls", horizon_s: int | None = None, train: bool = True, window: int = 10) -> dict:
+    from sioux_marl.agents.maa2c import train as train_run
+
+    unknown = sorted(set(variants or ()) - set(VARIANTS))
+    if unknown:
+        raise ConfigError("variants", unknown, f"names among {sorted(VARIANTS)}")
+    names = [n for n in (variants or VARIANTS) if mode in VARIANTS[n].modes]
+    if not names:
+        raise ConfigError("variants", variants, f"variants that change anything in {mode} mode")
+    series, summary = {}, {}
+    for name in names:
+        args = replace(run_args(name, mode, episodes, seed, runs, scenario, horizon_s), scenario=variant_scenario(name, scenario, runs))
+        run = Path(args.out)
+        logged = read_progress(run) if (run / "progress.csv").is_file() else []
+        if len(logged) < episodes:
+            if not train:
+                raise ConfigError("runs_dir", str(run), f"a run of {episodes} episodes (it has {len(logged)}); train it or drop --no-train")
+            resume = (run / "checkpoint.pt").is_file()
+            train_run(replace(args, resume=str(run)) if resume else args)
+            logged = read_progress(run)
+        uniform = uniform_entropy(args.scenario, mode)
+        rows = [{**r, "entropy_ratio": r["entropy"] / uniform} for r in logged[:episodes]]
+        series[VARIANTS[name].label] = rows
+        last = rows[-window:]
+        recorded = Args.load(run)
+        batches = -(-steps_per_episode(recorded) // recorded.n_steps)
+        summary[name] = {
+            "label": VARIANTS[name].label, "run": str(run), **env_identity(args.scenario), "episodes": len(rows),
+            "updates": batches * (len(rows) if recorded.update_per_env or recorded.n_envs == 1 else len(rows) // recorded.n_envs),
+            **{f"{key}_last{window}": float(np.mean([r[key] for r in last])) for key, _ in SERIES},
+            "arrived_sd_last": float(np.std([r["arrived"] for r in last], ddof=1)) if len(last) > 1 else 0.0,
+            "wall_s": rows[-1]["wall_s"],
+        }
+    if "v1" in summary:
+        for s in summary.values():
+            s["wall_ratio_to_v1"] = s["wall_s"] / summary["v1"]["wall_s"]
+    write_report(series, summary, out, mode=mode, episodes=episodes, seed=seed, window=window)
+    return summary
+
+
+def write_report(series: dict, summary: dict, out: Path, *, mode: str, episodes: int, seed: int, window: int) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    keys = ["episode", *(k for k, _ in SERIES), "wall_s"]
+    with (out / "ablation.csv").open("w", newline="") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(["variant", *keys])
+        for name, s in summary.items():
+            w.writerows([name, *(f"{r[k]:.6g}" for k in keys)] for r in series[s["label"]])
+    (out / "ablation.json").write_text(json.dumps({"mode": mode, "episodes": episodes, "seed": seed, "window": window,
+                                                    "variants": summary}, indent=2))
+    head = (f"| variant | updates | arrived (last {window}) | delay s (last {window}) | entropy / uniform (last {window}) "
+            "| wall (min) | wall / v1 |\n|---|---|---|---|---|---|---|\n")
+    lines = [f"| {s['label']} | {s['updates']} | {s[f'arrived_last{window}']:.0f} ± {s['arrived_sd_last']:.0f} "
+             f"| {s[f'average_delay_s_last{window}']:.1f} | {s[f'entropy_ratio_last{window}']:.3f} | {s['wall_s'] / 60:.1f} "
+             f"| {s.get('wall_ratio_to_v1', float('nan')):.2f} |" for s in summary.values()]
+    note = (f"{mode} control, {episodes} training episodes per variant, run seed {seed}; means of the last {window} training "
+            f"episodes (± their sd), sampled actions as in training.\n\n")
+    (out / "ablation.md").write_text(f"## Ablation, {mode} control\n\n{note}{head}" + "\n".join(lines) + "\n")
+    plots.curves(series, list(SERIES), out / "ablation.png", f"One change at a time, {mode} control", smooth=10)
