@@ -1,7 +1,8 @@
 """MAA2C training throughput: where the wall time goes, against raw SUMO for the same simulated time.
 
     python benchmarks/train_throughput.py [--scenario sioux_falls] [--mode joint] [--batches 5] [--n-envs 1 2]
-                                          [--pipeline on off] [--pin on off] [--from-run RUN_DIR] [--device cpu]
+                                          [--pipeline on off] [--pin on off] [--updates per-env pooled]
+                                          [--from-run RUN_DIR] [--device cpu]
 
 For each ``n_envs`` it trains ``batches`` x 144-step batches of ``--mode`` control (joint by
 default; the default 5 batches are one whole 3600 s episode, so the busy middle of the demand
@@ -14,7 +15,10 @@ waiting for the envs (``VectorEnv.reset/step_async/step_wait``: SUMO, the env's 
 inter-process transfer), the networks' forward when acting, the updates (forward + backward + Adam
 over each batch), and the rest (packing observations, sampling, dicts). With ``--pipeline on`` (the
 trainer's default for ``n_envs >= 2``) half the envs step while the nets act for the other half,
-so acting overlaps SUMO and "waiting" is only the time the trainer is blocked.
+so acting overlaps SUMO and "waiting" is only the time the trainer is blocked. ``--updates
+per-env pooled`` measures the paper's update count (one Adam step per env's batch, the default)
+against one step over all envs' batches (sioux_marl_v0's), in one run and on the same traffic
+up to the first update.
 
 Raw SUMO time: the trainer's actions are recorded and replayed through ``benchmarks/env_step.py``'s
 raw libsumo loop with the same seeds (the same traffic: a fresh, near-random policy jams the
@@ -107,10 +111,11 @@ def run_mode(from_run: Path | None, mode: str | None) -> str:
 
 def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
             pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = False, mode: str = "joint",
-            device: str = "cpu") -> dict:
+            device: str = "cpu", update_per_env: bool = True) -> dict:
     horizon = batches * 144 * 5
     args = maa2c.Args(scenario=scenario, mode=mode, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False,
-                      torch_threads=threads, precision=precision, pipeline=pipeline, pin_cpus=pin_cpus, device=device)
+                      torch_threads=threads, precision=precision, pipeline=pipeline, pin_cpus=pin_cpus, device=device,
+                      update_per_env=update_per_env)
     torch.set_num_threads(args.threads)
     nets_on = maa2c.torch_device(args)
     vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, mode=mode, **args.env_config()), n_envs, pin_cpus=args.pin_cpus)
@@ -156,7 +161,7 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     net = clock.total["act"] + clock.total["update"]
     net_cpu = clock.cpu["act"] + clock.cpu["update"]
     return {"mode": mode, "device": device, "n_envs": n_envs, "torch_threads": args.threads, "precision": precision,
-            "pipeline": pipeline and n_envs > 1,
+            "pipeline": pipeline and n_envs > 1, "update_per_env": update_per_env,
             "pin_cpus": vec.worker_cpus is not None, "from_run": None if from_run is None else str(from_run),
             "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
             "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
@@ -182,24 +187,27 @@ def main() -> None:
                    help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured")
     p.add_argument("--pin", nargs="+", default=["off"], choices=["on", "off"],
                    help="n_envs >= 2: pin env worker i to the i-th CPU (on) or let the OS place them (off, the default); each is measured")
+    p.add_argument("--updates", nargs="+", default=["per-env"], choices=["per-env", "pooled"],
+                   help="n_envs >= 2: one update per env's batch (per-env, the default) or one over all envs' (pooled); each is measured")
     p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this run's checkpoint instead of fresh nets")
     p.add_argument("--device", default="cpu", help="torch device of the nets: cpu, cuda or cuda:N (the envs stay on the CPU)")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     mode = run_mode(a.from_run, a.mode)
     results = []
-    runs = [(n, t, x, pipe == "on", pin == "on") for n in a.n_envs for t in a.torch_threads for x in a.precision
+    runs = [(n, t, x, pipe == "on", pin == "on", upd) for n in a.n_envs for t in a.torch_threads for x in a.precision
             for pipe in (a.pipeline if n > 1 else a.pipeline[:1])  # one env: nothing to pipeline or pin
-            for pin in (a.pin if n > 1 else a.pin[:1])]
-    for n, threads, precision, pipeline, pin in runs:
+            for pin in (a.pin if n > 1 else a.pin[:1])
+            for upd in (a.updates if n > 1 else a.updates[:1])]
+    for n, threads, precision, pipeline, pin, upd in runs:
         try:
-            r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin, mode, a.device)
+            r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin, mode, a.device, upd == "per-env")
         except ConfigError as exc:  # e.g. --device cuda without a GPU
             raise SystemExit(f"train_throughput.py: {exc}") from None
         results.append(r)
         w = r["wall_s"]
         print(f"{a.scenario} {mode}, nets on {a.device}, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
-              f"pinned {'yes' if r['pin_cpus'] else 'no'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
+              f"pinned {'yes' if r['pin_cpus'] else 'no'}, updates {'per env' if upd == 'per-env' else 'pooled'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
         print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
               f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")
         print(f"  raw SUMO replaying the same actions: {r['raw_sumo_s']:.1f} s (arrived {r['arrived']}, raw {r['raw_arrived']})")

@@ -67,8 +67,9 @@ Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None
     follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: the first
     ``reset()`` without a seed uses it, later ones continue a seed stream started from it (as
     Gymnasium does); ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
-    time_to_teleport_s=600: SUMO's jam teleport (the authors' value for this network). wave_range_m=None: count wave over the whole
-    approach lane (the paper's "approaching vehicles"); a number counts only the last metres.
+    time_to_teleport_s=600: SUMO's jam teleport (the authors' value for this network).
+    wave_range_m=None: count wave over the whole approach lane (the paper's "approaching
+    vehicles"); a number counts only the last metres.
     alpha1=1, alpha2=1000, beta_ss=0.3, beta_sr=0.3, beta_rs=0.1, delta=0.5, sigma=0.5: Table B.3
     coefficients. wave_norm=2, wait_norm=8, arrival_norm=16, down_norm=7, state_clip=(0, 2),
     signal_reward_norm=400, route_reward_norm=100, reward_clip=(-6, 6): normalisation and clips.

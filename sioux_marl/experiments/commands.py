@@ -21,11 +21,11 @@ def _table2(ns: argparse.Namespace) -> int:
         raise ConfigError(name, trainer[name], "only when table2 trains runs (not with --from-evaluations or --no-train)")
     if ns.from_evaluations:
         report = table2_from_evaluations(ns.scenario, Path(ns.runs_dir), Path(ns.out), ns.from_evaluations, seeds=ns.seeds,
-                                         total_steps=ns.total_steps, greedy=not ns.sampled, modes=tuple(ns.modes or MODES),
+                                         total_steps=ns.total_steps, greedy=not ns.sampled, modes=tuple(MODES if ns.modes is None else ns.modes),
                                          baselines_from=Path(ns.baselines_from) if ns.baselines_from else None, baselines=ns.baselines)
     else:
         report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
-                        baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(ns.modes or MODES),
+                        baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(MODES if ns.modes is None else ns.modes),
                         horizon_s=ns.horizon_s, train=not ns.no_train, greedy=not ns.sampled, trainer=trainer, **parallel_kwargs(ns))
     print((Path(ns.out) / "table2.md").read_text())
     return 0 if report else 1
@@ -76,7 +76,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     t2.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="training seeds [0 1 2]")
     t2.add_argument("--total-steps", type=_positive, default=500_000, help="control steps per run [500000, the paper's]")
     t2.add_argument("--episodes", type=_positive, default=10, help="held-out evaluation episodes per run/baseline [10]")
-    t2.add_argument("--modes", nargs="+", choices=["joint", "signal", "routing"], default=None)
+    t2.add_argument("--modes", nargs="*", choices=["joint", "signal", "routing"], default=None,
+                    help="MAA2C modes [all three]; give the flag alone for none (a table of the baselines)")
     t2.add_argument("--baselines", nargs="*", default=None, help="baseline names [all]; give the flag alone for none")
     t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
     t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")

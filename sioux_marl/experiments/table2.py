@@ -255,10 +255,11 @@ def write_report(rows: list[dict], out: Path, *, scenario: str, seeds: list[int]
     report = {**env_identity(scenario), "scenario": scenario, "train_seeds": seeds, "total_steps": total_steps,
               "episodes_per_policy": episodes, "eval_seeds": eval_seeds, "greedy": greedy, "summary": summary}
     (out / "table2.json").write_text(json.dumps(report, indent=2))
-    note = (f"{scenario}; MAA2C trained {total_steps} control steps per run, training seeds {seeds}, evaluated with "
-            f"{'argmax' if greedy else 'sampled'} actions; {episodes} held-out evaluation episodes (seeds {eval_seeds[0]}.."
-            f"{eval_seeds[-1]}) per run and per baseline; mean ± 95 % CI over episodes (Student t). MAA2C rows pool their "
-            "seeds' episodes.\n")
+    trained = (f"MAA2C trained {total_steps} control steps per run, training seeds {seeds}, evaluated with "
+               f"{'argmax' if greedy else 'sampled'} actions; " if modes else "baselines only; ")
+    note = (f"{scenario} ({report['env']}); {trained}{episodes} held-out evaluation episodes (seeds {eval_seeds[0]}.."
+            f"{eval_seeds[-1]}) per run and per baseline; mean ± 95 % CI over episodes (Student t)."
+            + (" MAA2C rows pool their seeds' episodes." if modes else "") + "\n")
     across = "\n".join(f"- maa2c {m}: CI across training seeds — " + ", ".join(
         f"{k} ± {v['ci95_across_seeds']:.3g}" for k, v in summary[f"maa2c {m}"].items() if v.get("ci95_across_seeds") is not None)
         for m in modes)

@@ -56,6 +56,14 @@ def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffi
         assert r["projected_500k_min_full_use"] <= r["projected_500k_min"] * 1.05  # psutil counts 10 ms ticks
 
 
+def test_train_throughput_benchmark_times_both_update_schedules_on_the_same_traffic(tmp_path):
+    run_script("train_throughput.py", "--batches", "1", "--n-envs", "2", "--updates", "per-env", "pooled", "--json", str(tmp_path / "t.json"))
+    per_env, pooled = json.loads((tmp_path / "t.json").read_text())
+    assert (per_env["update_per_env"], pooled["update_per_env"]) == (True, False)
+    assert per_env["arrived"] == pooled["arrived"] == per_env["raw_arrived"]  # one batch: the updates come after it
+    assert per_env["update_s"] > 0 and pooled["update_s"] > 0
+
+
 @pytest.mark.parametrize("mode", ["signal", "routing"])
 def test_train_throughput_benchmark_replays_each_mode_with_the_same_traffic(tmp_path, mode):
     # signal mode: vehicles keep their routes; routing mode: the fixed-time programs run the signals
