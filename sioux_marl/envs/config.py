@@ -11,9 +11,14 @@ from sioux_marl.envs.cooperation import REWARD_NORM_BY, Coefficients
 from sioux_marl.envs.demand import DEPARTURE_MODES
 from sioux_marl.envs.signals import SIGNAL_PROGRAMS
 from sioux_marl.errors import ConfigError
+from sioux_marl.scenario.loader import MAX_HORIZON_S
 from sioux_marl.sim import BACKENDS
 
 MODES = ("joint", "signal", "routing")
+# Beyond these a value is a slip, not an experiment: the scale that Fig. 12 sweeps is 0.5-2, and a
+# scenario's own demand cap (MAX_EPISODE_VEHICLES) is checked again at reset, where it is known.
+MAX_DEMAND_SCALE = 1000.0
+MAX_SEED = 2**32 - 1  # SUMO parses --seed as a 32-bit integer
 
 
 @dataclass(frozen=True)
@@ -43,9 +48,10 @@ class EnvConfig(Coefficients):
             if not ok:
                 raise ConfigError(name, getattr(self, name), allowed)
 
-        def integer(name: str, lo: int) -> None:
+        def integer(name: str, lo: int, hi: int | None = None) -> None:
             v = getattr(self, name)
-            need(name, isinstance(v, numbers.Integral) and not isinstance(v, bool) and v >= lo, f"an integer >= {lo}")
+            ok = isinstance(v, numbers.Integral) and not isinstance(v, bool) and v >= lo and (hi is None or v <= hi)
+            need(name, ok, f"an integer >= {lo}" + ("" if hi is None else f" and <= {hi}"))
             object.__setattr__(self, name, int(v))  # numpy integers are welcome; store plain ints
 
         def real(name: str, lo: float, hi: float = math.inf, open_lo: bool = False) -> None:
@@ -61,11 +67,11 @@ class EnvConfig(Coefficients):
         need("reward_norm_by", self.reward_norm_by in REWARD_NORM_BY, f"one of {REWARD_NORM_BY}")
         integer("control_step_s", 1)
         integer("transition_s", 0)
-        integer("horizon_s", 1)
-        integer("seed", 0)
+        integer("horizon_s", 1, MAX_HORIZON_S)
+        integer("seed", 0, MAX_SEED)
         need("transition_s", self.transition_s <= self.control_step_s, f"an integer in [0, control_step_s={self.control_step_s}]")
         need("horizon_s", self.horizon_s % self.control_step_s == 0, f"a multiple of control_step_s={self.control_step_s}")
-        real("demand_scale", 0.0)
+        real("demand_scale", 0.0, MAX_DEMAND_SCALE)
         real("compliance", 0.0, 1.0)
         real("time_to_teleport_s", 0.0)
         if self.wave_range_m is not None:

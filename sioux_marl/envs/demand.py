@@ -4,11 +4,16 @@ Per OD, the flow in period p is ``ratio[p] * peak_flow * demand_scale`` (veh/h).
 departures place the k-th vehicle where the cumulative expected count reaches k - 1/2, so a
 period's fractional vehicle carries over to the next; ``poisson`` draws a Poisson count per period
 with uniform departure times. Compliance (§5.3) is drawn per vehicle from its own stream, so the
-same seed gives the same departures whatever the compliance rate.
+same seed gives the same departures whatever the compliance rate. The expected number of
+departures after ``demand_scale`` may not exceed
+:data:`~sioux_marl.scenario.loader.MAX_EPISODE_VEHICLES` (a ConfigError, raised before any
+departure is drawn).
 """
 
 from __future__ import annotations
 
+import math
+import numbers
 from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
@@ -16,6 +21,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from sioux_marl.errors import ConfigError
+from sioux_marl.scenario.loader import MAX_EPISODE_VEHICLES, expected_vehicles
 from sioux_marl.scenario.model import Scenario
 
 DEPARTURE_MODES = ("even", "poisson")
@@ -51,10 +57,21 @@ def departures(scenario: Scenario, seed: int, *, demand_scale: float = 1.0, mode
     """All departures of one episode, sorted by time then vehicle id."""
     if mode not in DEPARTURE_MODES:
         raise ConfigError("departures", mode, f"one of {DEPARTURE_MODES}")
-    if not demand_scale >= 0:
-        raise ConfigError("demand_scale", demand_scale, "a number >= 0")
-    if not 0.0 <= compliance <= 1.0:
+    if not _real(demand_scale) or not demand_scale >= 0:
+        raise ConfigError("demand_scale", demand_scale, "a finite number >= 0")
+    if not _real(compliance) or not 0.0 <= compliance <= 1.0:
         raise ConfigError("compliance", compliance, "a number in [0, 1]")
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+        raise ConfigError("seed", seed, "an integer >= 0")
+    base = math.fsum(expected_vehicles(od, scenario.profiles, scenario.period_s) for od in scenario.ods)
+    if not math.isfinite(base):  # only a Scenario built by hand gets here: load_scenario refuses these
+        raise ConfigError("scenario", scenario.name, "a scenario whose flows and profile ratios are finite numbers")
+    # Checked on the expectation, before the per-vehicle arrays exist; a Poisson draw exceeds it by
+    # a few standard deviations at most.
+    if not base * demand_scale <= MAX_EPISODE_VEHICLES:
+        cap = MAX_EPISODE_VEHICLES / base if base > 0 else math.inf
+        raise ConfigError("demand_scale", demand_scale, f"a number in [0, {cap:.6g}]: scenario {scenario.name!r} schedules {base:.6g} "
+                          f"vehicles per episode at scale 1, and an episode may hold at most {MAX_EPISODE_VEHICLES:,}")
     demand_rng, compliance_rng = np.random.default_rng(seed).spawn(2)
     out = []
     for od in scenario.ods:
@@ -64,6 +81,10 @@ def departures(scenario: Scenario, seed: int, *, demand_scale: float = 1.0, mode
     out.sort(key=lambda d: (d.depart, d.od, d.vehicle))
     draws = compliance_rng.random(len(out))
     return [Departure(d.vehicle, d.od, d.depart, bool(u < compliance)) for d, u in zip(out, draws)]
+
+
+def _real(x) -> bool:
+    return isinstance(x, numbers.Real) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def write_routes(scenario: Scenario, deps: list[Departure], path: Path) -> Path:

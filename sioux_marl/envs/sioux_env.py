@@ -63,7 +63,8 @@ Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None
     mode: ``joint`` | ``signal`` | ``routing``.
     render_mode: ``None`` | ``"human"`` (sumo-gui if a display exists) | ``"rgb_array"``.
     control_step_s=5, transition_s=5, horizon_s=3600: timing (s); 720 control steps.
-    demand_scale=1.0: multiplies every OD flow (Fig. 12). compliance=1.0: share of vehicles that
+    demand_scale=1.0: multiplies every OD flow (Fig. 12); at most 1000, and at most 10**6 expected
+    vehicles per episode (ConfigError at reset). compliance=1.0: share of vehicles that
     follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: the first
     ``reset()`` without a seed uses it, later ones continue a seed stream started from it (as
     Gymnasium does); ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
@@ -95,7 +96,6 @@ from __future__ import annotations
 import dataclasses
 import numbers
 import os
-import tempfile
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
@@ -106,12 +106,13 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrapper
 
-from sioux_marl.envs.config import EnvConfig
+from sioux_marl.envs.config import MAX_SEED, EnvConfig
 from sioux_marl.envs.cooperation import Cooperation
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
 from sioux_marl.envs.routing import RouteBank
 from sioux_marl.envs.signals import LaneWatch, SignalBank, install_programs
+from sioux_marl.envs.tempdir import OwnedTempDir
 from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario
@@ -162,7 +163,7 @@ class SiouxParallelEnv(ParallelEnv):
         self._watch = LaneWatch(sc.signals)
         lengths = {lane: e.length for e in sc.edges.values() for lane in e.lanes}
         self._lane_lengths = np.array([lengths[lane] for lane in self._watch.lanes])
-        self._tmp = tempfile.TemporaryDirectory(prefix="sioux_marl_")
+        self._tmp = OwnedTempDir()  # also removes the folders of envs whose process was killed
         # Fingerprint pool: each listened-to agent's slice, and its position among the agents.
         self._fp_slices = fp = self.cooperation.fingerprint_slices
         self._fp_size = self.cooperation.pool_sizes()["fingerprint"]
@@ -190,8 +191,8 @@ class SiouxParallelEnv(ParallelEnv):
 
     def reset(self, seed: int | None = None, options: dict | None = None):
         cfg, sc = self.config, self.scenario
-        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0):
-            raise ConfigError("seed", seed, "None or an integer >= 0")
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or not 0 <= seed <= MAX_SEED):
+            raise ConfigError("seed", seed, f"None or an integer in [0, {MAX_SEED}] (SUMO's seeds are 32-bit)")
         if seed is None and self._seeds is not None:
             seed = int(self._seeds.integers(2**31))  # like Gymnasium: later episodes continue the seed stream
         else:
@@ -264,9 +265,13 @@ class SiouxParallelEnv(ParallelEnv):
             raise InvalidActionError(f"no action for agent(s) {missing}; every live agent must act")
         values = list(map(actions.__getitem__, self.agents))
         if all(type(v) in _INTEGER_TYPES for v in values):  # the common case, checked in one vectorised pass
-            out = np.array(values, dtype=np.int64)
-            if np.all((out >= 0) & (out < self._n_actions[: len(out)])):
-                return out
+            try:
+                out = np.array(values, dtype=np.int64)
+            except OverflowError:  # beyond int64 (2**70, a large uint64): the loop below names the agent
+                pass
+            else:
+                if np.all((out >= 0) & (out < self._n_actions[: len(out)])):
+                    return out
         out = np.empty(len(self.agents), dtype=np.int64)
         for i, a in enumerate(self.agents):
             v, n = actions[a], self.action_spaces[a].n

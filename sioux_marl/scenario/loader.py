@@ -5,11 +5,33 @@ sumolib), ``signals.csv`` (junction, phase, name, state, green_s), the OD table 
 (index, origin, destination, peak_flow_veh_h, profile, routes as ``|``-separated node sequences)
 and ``profiles.csv`` (profile, p1..pN with N = horizon_s / period_s). Each bad value raises a
 :class:`~sioux_marl.errors.ScenarioError` naming file, row and field.
+
+Numbers must be finite and within these bounds (inclusive), so that a typo or a unit slip is an
+error at load instead of a simulation that tries to allocate memory for billions of vehicles:
+
+=========================================  =================================================
+``horizon_s``                              integer in [1, 86,400] (:data:`MAX_HORIZON_S`, a day)
+``period_s``                               integer in [1, horizon_s] that divides horizon_s
+``peak_flow_veh_h`` (od.csv)               [0, 100,000] veh/h (:data:`MAX_PEAK_FLOW_VEH_H`)
+ratios p1..pN (profiles.csv)               [0, 10] (:data:`MAX_PROFILE_RATIO`)
+``green_s`` (signals.csv; ``fixed_time``)  [1, 3,600] s (:data:`MAX_GREEN_S`)
+``fixed_time.yellow_s``                    [0, 60] s (:data:`MAX_YELLOW_S`), 5 if absent
+``vehicle`` (:data:`VEHICLE_BOUNDS`)       length_m (0, 50], accel_m_s2 (0, 20],
+                                           decel_m_s2 (0, 20], max_speed_m_s (0, 100]
+total scheduled demand                     (0, 10**6] vehicles (:data:`MAX_EPISODE_VEHICLES`)
+=========================================  =================================================
+
+The total scheduled demand is the expected number of departures of one episode: the sum over ODs
+of peak_flow_veh_h x (sum of the profile's ratios) x period_s / 3600. A table with no demand rows,
+or whose demand sums to zero, is an error too; :func:`~sioux_marl.envs.demand.departures` applies
+the same cap after ``demand_scale``.
 """
 
 from __future__ import annotations
 
 import json
+import math
+import numbers
 from pathlib import Path
 
 from sioux_marl.errors import ScenarioError, UnknownScenarioError
@@ -17,6 +39,15 @@ from sioux_marl.scenario.model import OD, Edge, Phase, Route, Scenario, Signal, 
 from sioux_marl.scenario.sources import read_rows
 
 STATE_CHARS = set("rugGyYoOs")
+
+MAX_HORIZON_S = 86_400
+MAX_PEAK_FLOW_VEH_H = 100_000.0  # about 50 saturated lanes between one origin and destination
+MAX_PROFILE_RATIO = 10.0  # ratios are fractions of the peak flow; 10x the peak is already a slip
+MAX_GREEN_S = 3_600.0
+MAX_YELLOW_S = 60.0
+# Demand, signal and trip bookkeeping is per vehicle: this keeps an episode in the megabytes.
+MAX_EPISODE_VEHICLES = 10**6
+VEHICLE_BOUNDS = {"length_m": 50.0, "accel_m_s2": 20.0, "decel_m_s2": 20.0, "max_speed_m_s": 100.0}
 
 
 def assets_root() -> Path:
@@ -47,28 +78,66 @@ def resolve(scenario: str | Path) -> Path:
 def _spec(path: Path) -> dict:
     file = path / "scenario.json"
     try:
-        spec = json.loads(file.read_text())
+        spec = json.loads(file.read_text(encoding="utf-8"))
     except json.JSONDecodeError as exc:
         raise ScenarioError(file, f"invalid JSON: {exc}") from None
+    except (UnicodeDecodeError, RecursionError) as exc:
+        raise ScenarioError(file, f"not readable as JSON text: {type(exc).__name__}") from None
+    if not isinstance(spec, dict):
+        raise ScenarioError(file, f"must hold a JSON object, got {type(spec).__name__}")
     for key in ("name", "horizon_s", "period_s", "files", "fixed_time"):
         if key not in spec:
             raise ScenarioError(file, "missing key", field=key)
+    if not isinstance(spec["name"], str):
+        raise ScenarioError(file, f"must be a string, got {spec['name']!r}", field="name")
+    for key in ("files", "fixed_time", "vehicle"):
+        if not isinstance(spec.get(key, {}), dict):
+            raise ScenarioError(file, f"must be a JSON object, got {spec[key]!r}", field=key)
     for key in ("network", "signals", "demand", "profiles"):
         if key not in spec["files"]:
             raise ScenarioError(file, "missing key", field=f"files.{key}")
-    h, p = spec["horizon_s"], spec["period_s"]
-    if not (isinstance(h, int) and isinstance(p, int) and h > 0 and p > 0 and h % p == 0):
-        raise ScenarioError(file, f"horizon_s={h!r} must be a positive multiple of period_s={p!r}", field="horizon_s")
+        if not isinstance(spec["files"][key], str):
+            raise ScenarioError(file, f"must be a file name, got {spec['files'][key]!r}", field=f"files.{key}")
+    h = _json_number(file, "horizon_s", spec["horizon_s"], 1, MAX_HORIZON_S, integer=True)
+    _json_number(file, "period_s", spec["period_s"], 1, h, integer=True)
+    if h % spec["period_s"]:
+        raise ScenarioError(file, f"horizon_s={h!r} must be a positive multiple of period_s={spec['period_s']!r}", field="horizon_s")
+    for key, lo, hi in (("green_s", 1.0, MAX_GREEN_S), ("yellow_s", 0.0, MAX_YELLOW_S)):
+        if key in spec["fixed_time"]:
+            _json_number(file, f"fixed_time.{key}", spec["fixed_time"][key], lo, hi)
+    for key, value in spec.get("vehicle", {}).items():
+        if key not in VEHICLE_BOUNDS:
+            raise ScenarioError(file, f"unknown key; known: {sorted(VEHICLE_BOUNDS)}", field=f"vehicle.{key}")
+        _json_number(file, f"vehicle.{key}", value, 0.0, VEHICLE_BOUNDS[key], open_lo=True)
     return spec
 
 
-def _number(file, row, field, text, kind=float, minimum=0.0):
+def _range_text(lo, hi, open_lo: bool = False) -> str:
+    return f"{'(' if open_lo else '['}{lo:g}, {hi:g}]"
+
+
+def _json_number(file, field, value, lo, hi, *, integer=False, open_lo=False):
+    # bool is an int to Python but never a meaningful count of seconds or metres
+    kinds = numbers.Integral if integer else numbers.Real
+    if isinstance(value, bool) or not isinstance(value, kinds):
+        raise ScenarioError(file, f"{value!r} is not {'an integer' if integer else 'a number'}", field=field)
+    if not (integer or math.isfinite(value)) or not (lo < value if open_lo else lo <= value) or value > hi:
+        raise ScenarioError(file, f"{value!r} is outside the allowed range {_range_text(lo, hi, open_lo)}", field=field)
+    return value
+
+
+def _number(file, row, field, text, kind=float, minimum=0.0, maximum=math.inf):
     try:
         value = kind(text)
-    except (TypeError, ValueError):
-        raise ScenarioError(file, f"{text!r} is not a number", row=row, field=field) from None
+    except (TypeError, ValueError, OverflowError):
+        what = "an integer" if kind is int else "a number"
+        raise ScenarioError(file, f"{text!r} is not {what}", row=row, field=field) from None
+    if kind is float and not math.isfinite(value):
+        raise ScenarioError(file, f"{text!r} is not a finite number", row=row, field=field)
     if value < minimum:
         raise ScenarioError(file, f"{value} is below the minimum {minimum}", row=row, field=field)
+    if value > maximum:
+        raise ScenarioError(file, f"{value} is above the maximum {maximum:g}", row=row, field=field)
     return value
 
 
@@ -91,7 +160,7 @@ def _signals(file: Path, net) -> tuple[Signal, ...]:
             raise ScenarioError(file, f"state {state!r} has {len(state)} signals but junction {j!r} controls {len(links[j])} links", row=i, field="state")
         if set(state) - STATE_CHARS:
             raise ScenarioError(file, f"state {state!r} has characters outside {''.join(sorted(STATE_CHARS))}", row=i, field="state")
-        phases[j][k] = Phase(r["name"], state, _number(file, i, "green_s", r["green_s"], minimum=1.0))
+        phases[j][k] = Phase(r["name"], state, _number(file, i, "green_s", r["green_s"], minimum=1.0, maximum=MAX_GREEN_S))
     missing = sorted(set(links) - set(phases), key=natural_key)
     if missing:
         raise ScenarioError(file, f"traffic lights without phases: {missing}", field="junction")
@@ -113,14 +182,17 @@ def _profiles(file: Path, n_periods: int) -> dict[int, tuple[float, ...]]:
         values = [v for key, v in r.items() if key != "profile" and v not in (None, "")]
         if len(values) != n_periods:
             raise ScenarioError(file, f"profile {k} has {len(values)} ratios, expected {n_periods} (horizon_s / period_s)", row=i, field="profile")
-        out[k] = tuple(_number(file, i, f"p{n + 1}", v) for n, v in enumerate(values))
+        out[k] = tuple(_number(file, i, f"p{n + 1}", v, maximum=MAX_PROFILE_RATIO) for n, v in enumerate(values))
     return out
 
 
-def _ods(file: Path, nodes, edge_between, profiles) -> tuple[OD, ...]:
+def _ods(file: Path, nodes, edge_between, profiles, period_s: int) -> tuple[OD, ...]:
     cols = ("index", "origin", "destination", "peak_flow_veh_h", "profile", "routes")
     ods: dict[int, OD] = {}
-    for i, r in enumerate(read_rows(file, cols), start=1):
+    rows = read_rows(file, cols)
+    if not rows:
+        raise ScenarioError(file, "no demand rows: the table has a header only")
+    for i, r in enumerate(rows, start=1):
         idx = _number(file, i, "index", r["index"], int)
         if idx in ods:
             raise ScenarioError(file, f"duplicate OD index {idx}", row=i, field="index")
@@ -148,8 +220,26 @@ def _ods(file: Path, nodes, edge_between, profiles) -> tuple[OD, ...]:
             raise ScenarioError(file, f"OD {idx} has no route", row=i, field="routes")
         if len({r_.edges for r_ in routes}) != len(routes):
             raise ScenarioError(file, f"OD {idx} lists the same route twice", row=i, field="routes")
-        ods[idx] = OD(idx, r["origin"], r["destination"], _number(file, i, "peak_flow_veh_h", r["peak_flow_veh_h"]), profile, tuple(routes))
+        flow = _number(file, i, "peak_flow_veh_h", r["peak_flow_veh_h"], maximum=MAX_PEAK_FLOW_VEH_H)
+        ods[idx] = OD(idx, r["origin"], r["destination"], flow, profile, tuple(routes))
+    _check_total_demand(file, list(ods.values()), profiles, period_s)
     return tuple(ods[k] for k in sorted(ods))
+
+
+def expected_vehicles(od: OD, profiles, period_s: float) -> float:
+    """Expected departures of ``od`` in one episode at demand_scale 1."""
+    return od.peak_flow * math.fsum(profiles[od.profile]) * period_s / 3600.0
+
+
+def _check_total_demand(file: Path, ods: list[OD], profiles, period_s: int) -> None:
+    per_od = [expected_vehicles(od, profiles, period_s) for od in ods]
+    total = math.fsum(per_od)
+    if total <= 0:
+        raise ScenarioError(file, "no demand: every OD's peak_flow_veh_h times its profile's ratios is 0", field="peak_flow_veh_h")
+    if total > MAX_EPISODE_VEHICLES:
+        big = max(range(len(ods)), key=per_od.__getitem__)
+        raise ScenarioError(file, f"the total scheduled demand, {total:.4g} vehicles per episode, is above the cap of "
+                            f"{MAX_EPISODE_VEHICLES:,} (OD {ods[big].index} alone: {per_od[big]:.4g})", row=big + 1, field="peak_flow_veh_h")
 
 
 def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
@@ -176,7 +266,7 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
         edges[e.getID()] = Edge(e.getID(), *pair, e.getLength(), tuple(lane.getID() for lane in e.getLanes()))
     signals = _signals(files["signals"], net)
     profiles = _profiles(files["profiles"], spec["horizon_s"] // spec["period_s"])
-    ods = _ods(files["demand"], nodes, edge_between, profiles)
+    ods = _ods(files["demand"], nodes, edge_between, profiles, spec["period_s"])
     return Scenario(
         name=spec["name"],
         root=root,

@@ -22,6 +22,7 @@ from pathlib import Path
 from sioux_marl.errors import ScenarioError
 
 CONTROLS = ("signal", "priority", "external")
+MAX_COORDINATE_M = 1e7  # 10,000 km from the origin: past it a layout is in the wrong unit
 
 
 @dataclass(frozen=True)
@@ -68,22 +69,38 @@ class NetworkSource:
 
 
 def read_rows(path: Path, required: tuple[str, ...]) -> list[dict[str, str]]:
-    """Rows of a CSV as dicts; ScenarioError if the file or a required column is missing."""
+    """Rows of a CSV as dicts; ScenarioError if the file or a required column or cell is missing,
+    a row has more cells than the header, or the file is not UTF-8 CSV."""
     if not path.is_file():
         raise ScenarioError(path, "file not found")
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        missing = [c for c in required if c not in (reader.fieldnames or [])]
-        if missing:
-            raise ScenarioError(path, f"missing column(s) {missing}; has {reader.fieldnames}")
-        return list(reader)
-
-
-def _number(path: Path, row: int, field: str, text: str, kind=float):
     try:
-        return kind(text)
-    except ValueError:
+        with path.open(newline="", encoding="utf-8") as fh:  # not the locale's: the same file reads alike everywhere
+            reader = csv.DictReader(fh)
+            missing = [c for c in required if c not in (reader.fieldnames or [])]
+            if missing:
+                raise ScenarioError(path, f"missing column(s) {missing}; has {reader.fieldnames}")
+            rows = list(reader)
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise ScenarioError(path, f"not readable as UTF-8 CSV: {exc}") from None
+    for i, r in enumerate(rows, start=1):
+        if None in r:  # DictReader files surplus cells under the key None
+            raise ScenarioError(path, f"{len(reader.fieldnames) + len(r[None])} cells, the header has {len(reader.fieldnames)}", row=i)
+        short = [c for c in required if r[c] is None]
+        if short:
+            raise ScenarioError(path, f"the row ends before column {short[0]!r}", row=i, field=short[0])
+    return rows
+
+
+def _number(path: Path, row: int, field: str, text: str, kind=float, minimum: float = -math.inf, maximum: float = math.inf):
+    try:
+        value = kind(text)
+    except (TypeError, ValueError, OverflowError):
         raise ScenarioError(path, f"'{text}' is not a number", row=row, field=field) from None
+    if kind is float and not math.isfinite(value):
+        raise ScenarioError(path, f"'{text}' is not a finite number", row=row, field=field)
+    if not minimum <= value <= maximum:
+        raise ScenarioError(path, f"{value} is outside the allowed range [{minimum:g}, {maximum:g}]", row=row, field=field)
+    return value
 
 
 def _layout(path: Path, rename) -> list[NodeSource]:
@@ -91,21 +108,23 @@ def _layout(path: Path, rename) -> list[NodeSource]:
     for i, r in enumerate(read_rows(path, ("node", "x_m", "y_m", "control")), start=1):
         if r["control"] not in CONTROLS:
             raise ScenarioError(path, f"control '{r['control']}' not in {CONTROLS}", row=i, field="control")
-        nodes.append(NodeSource(rename(r["node"]), _number(path, i, "x_m", r["x_m"]), _number(path, i, "y_m", r["y_m"]), r["control"]))
+        nodes.append(NodeSource(rename(r["node"]), *(_number(path, i, c, r[c], minimum=-MAX_COORDINATE_M, maximum=MAX_COORDINATE_M) for c in ("x_m", "y_m")), r["control"]))
     return nodes
 
 
 def _ods(path: Path, route_nodes) -> list[ODSource]:
+    from sioux_marl.scenario.loader import MAX_PEAK_FLOW_VEH_H  # here: the loader imports this module
+
     cols = ("index", "origin", "destination", "peak_flow_veh_h", "fluctuation_type", "routes", "route_agents")
     ods = []
     for i, r in enumerate(read_rows(path, cols), start=1):
         routes = tuple(route_nodes(part.split()) for part in r["routes"].split("|") if part.strip())
         ods.append(
             ODSource(
-                index=_number(path, i, "index", r["index"], int),
+                index=_number(path, i, "index", r["index"], int, minimum=0),
                 origin=routes[0][0] if routes else r["origin"],
                 destination=routes[0][-1] if routes else r["destination"],
-                peak_flow=_number(path, i, "peak_flow_veh_h", r["peak_flow_veh_h"]),
+                peak_flow=_number(path, i, "peak_flow_veh_h", r["peak_flow_veh_h"], minimum=0, maximum=MAX_PEAK_FLOW_VEH_H),
                 profile=_number(path, i, "fluctuation_type", r["fluctuation_type"], int),
                 routes=routes,
                 route_agents=tuple(r["route_agents"].split()),

@@ -239,8 +239,11 @@ def test_step_before_reset_and_after_the_episode_raises_episode_ended():
         ({"horizon": 100}, "horizon", "horizon_s"),
         ({"compliance": 1.5}, "compliance", r"\[0.0, 1.0\]"),
         ({"compliance": -0.1}, "compliance", r"\[0.0, 1.0\]"),
-        ({"demand_scale": -1}, "demand_scale", r"\[0.0, inf\]"),
-        ({"demand_scale": float("nan")}, "demand_scale", r"\[0.0, inf\]"),
+        ({"demand_scale": -1}, "demand_scale", r"\[0.0, 1000.0\]"),
+        ({"demand_scale": float("nan")}, "demand_scale", r"\[0.0, 1000.0\]"),
+        ({"demand_scale": 1e9}, "demand_scale", r"\[0.0, 1000.0\]"),
+        ({"seed": 2**70}, "seed", "<= 4294967295"),
+        ({"horizon_s": 10**7}, "horizon_s", "<= 86400"),
         ({"transition_s": 6}, "transition_s", "control_step_s=5"),
         ({"horizon_s": 102}, "horizon_s", "multiple of control_step_s=5"),
         ({"horizon_s": 7200}, "horizon_s", "scenario's horizon 3600"),
@@ -265,8 +268,10 @@ def test_invalid_render_mode_and_reset_seed():
     with pytest.raises(ConfigError, match="render_mode.*rgb_array"):
         sioux_marl.parallel_env(SCENARIO, render_mode="video", horizon_s=HORIZON)
     env = make()
-    with pytest.raises(ConfigError, match=r"'seed' = -3.*>= 0"):
+    with pytest.raises(ConfigError, match=r"'seed' = -3.*\[0, 4294967295\]"):
         env.reset(seed=-3)
+    with pytest.raises(ConfigError, match=r"'seed' = 1099511627776.*32-bit"):  # SUMO would refuse it at start
+        env.reset(seed=2**40)
     env.close()
 
 
