@@ -12,9 +12,10 @@ is full, so a gridlocked network holds demand back here instead of on its roads.
   vehicles out of the network does not raise it); ``arrived_of_departed`` = arrived / departed
   (what ``completion_rate`` was before env v1);
 * ``average_delay_s`` (s): SUMO's time loss (tripinfo ``timeLoss``) of arrived trips, averaged
-  over them (the paper's delay; blind to vehicles still driving or never inserted);
+  over them (blind to vehicles still driving or never inserted);
 * ``average_waiting_s`` (s): SUMO's waiting time (tripinfo ``waitingTime``: seconds spent at
-  speed <= 0.1 m/s) of arrived trips, averaged over them;
+  speed <= 0.1 m/s) of arrived trips, averaged over them: what the paper's authors logged (no
+  time loss), so the metric to hold against the paper's "delay";
 * ``average_delay_all_s`` (s): time lost since the scheduled departure, averaged over every due
   vehicle: departDelay + timeLoss so far, i.e. an arrived trip counts its tripinfo departDelay +
   timeLoss, a running vehicle its departDelay + SUMO's time loss so far, a vehicle not yet
