@@ -64,6 +64,66 @@ class EnvVersionError(ConfigError):
         return (type(self), (self.path, self.recorded, self.current, self.note))
 
 
+class RunDirError(ConfigError):
+    """A training run directory that cannot be used as asked: an existing run that a fresh ``train``
+    would overwrite, or a run file (``args.json``, ``checkpoint.pt``, ``progress.csv``) that is
+    missing, unreadable or inconsistent with the others.
+
+    ``path`` is the file (or directory), ``problem`` what is wrong with it, ``fix`` what the user can
+    do; ``field`` is ``run_dir`` and ``value`` the path, as for the ConfigError it is.
+    """
+
+    def __init__(self, path: str, problem: str, fix: str = ""):
+        self.path, self.problem, self.fix = str(path), problem, fix
+        self.field, self.value, self.allowed = "run_dir", self.path, fix or "a run directory whose files are intact"
+        # ValueError's own init: the file and what is wrong with it say more than ConfigError's template.
+        ValueError.__init__(self, f"{self.path}: {problem}" + (f"; {fix}" if fix else ""))
+
+    def __reduce__(self):
+        return (type(self), (self.path, self.problem, self.fix))
+
+
+class TrainingStopped(SiouxMarlError):
+    """Training was asked to stop (SIGTERM, SIGINT) and did: at the end of the round of episodes it
+    was in, with a checkpoint there (``saved``), so ``sioux-marl train --resume run_dir`` continues
+    it as if it had never stopped. ``saved`` is False where the env workers died first (a signal sent
+    to the whole process group): then the last checkpoint, at ``episode`` (0: none yet), stands.
+    ``sioux-marl train`` prints the message and exits 0."""
+
+    def __init__(self, run_dir: str, episode: int, step: int, signal_name: str, saved: bool = True):
+        self.run_dir, self.episode, self.step, self.signal_name, self.saved = str(run_dir), episode, step, signal_name, saved
+        if saved:
+            what = f"at the end of its round of episodes, checkpoint written at episode {episode} ({step} control steps)"
+        elif episode:
+            what = (f"as its env workers died before the round ended (the signal reached them too), so its last checkpoint, at "
+                    f"episode {episode} ({step} control steps), stands")
+        else:
+            super().__init__(f"stopped by {signal_name} as its env workers died before its first checkpoint: there is nothing to "
+                             f"resume; train it anew with: sioux-marl train --overwrite --out {self.run_dir} (and its other options)")
+            return
+        super().__init__(f"stopped by {signal_name} {what}; resume with: sioux-marl train --resume {self.run_dir}")
+
+    def __reduce__(self):
+        return (type(self), (self.run_dir, self.episode, self.step, self.signal_name, self.saved))
+
+
+class EnvWorkerError(SiouxMarlError, RuntimeError):
+    """A vector env worker process died, or sent nothing within ``step_timeout_s`` (taken as hung
+    and killed). The vector env is then closed: build a new one. ``reason`` says which."""
+
+    def __init__(self, index: int, pid: int | None, reason: str):
+        self.index, self.pid, self.reason = index, pid, reason
+        super().__init__(f"vector env worker {index} {reason} (pid {pid}); the vector env is closed, build a new one")
+
+    def __reduce__(self):
+        return (type(self), (self.index, self.pid, self.reason))
+
+
+class RecoveryWarning(UserWarning):
+    """A run went on past a fault: an unreadable newest checkpoint (the previous one was used) or a
+    dead or hung env worker (training restarted from the last checkpoint)."""
+
+
 class SumoNotFoundError(SiouxMarlError, RuntimeError):
     """SUMO (its binaries or the libsumo/traci bindings) cannot be found."""
 

@@ -5,7 +5,10 @@
     sioux-marl evaluate runs/joint --episodes 10 --greedy         # Table 2's metrics, 95% CIs
 
 Bad values exit with status 2: argparse's own errors, or the package's ConfigError (printed by
-:func:`sioux_marl.cli.main`).
+:func:`sioux_marl.cli.main`), e.g. ``train --out`` onto a directory that holds a run, without
+``--resume`` or ``--overwrite``, or a run file that is unreadable. SIGTERM or SIGINT stop ``train``
+at the end of its current round of episodes with a checkpoint: it prints how to resume and exits 0
+(a second signal stops it at once, status 130, losing the work since the last checkpoint).
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import sys
 from functools import partial
 from pathlib import Path
 
@@ -32,6 +36,24 @@ def _integer(lo: int):
 
     parse.__name__ = f"integer >= {lo}"
     return parse
+
+
+_NO_LIMIT = "none"  # what --step-timeout-s none parses to: None would read as "not given"
+
+
+def _timeout(text: str) -> float | str:
+    if text.lower() == "none":
+        return _NO_LIMIT
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not 0 < value < float("inf"):
+        raise argparse.ArgumentTypeError(f"{value} is invalid; allowed: a finite number > 0 (s), or none")
+    return value
+
+
+_timeout.__name__ = "seconds > 0 or none"
 
 
 def _env_setting(text: str) -> tuple[str, object]:
@@ -59,13 +81,17 @@ _TRAIN_OPTIONS = {
     "precision": dict(choices=PRECISIONS, help="training forward/backward arithmetic; bfloat16: mixed precision GEMMs [float32]"),
     "torch_threads": dict(type=_integer(0), help="the nets' intra-op threads, 0: every core [0]"),
     "device": dict(help="torch device of the nets: cpu, cuda or cuda:N (needs a CUDA build of torch) [cpu]"),
+    "step_timeout_s": dict(type=_timeout, help="seconds an env worker may take per step or reset before it is taken as hung "
+                           "(killed, and the run restarts from its checkpoint); none: no limit [300]"),
+    "worker_retries": dict(type=_integer(0), help="restarts from the last checkpoint after a dead or hung env worker [3]"),
 }
 
 
 def _train(ns: argparse.Namespace) -> int:
     from sioux_marl.agents.maa2c import Args, train
+    from sioux_marl.errors import TrainingStopped
 
-    given = {k: getattr(ns, k) for k in _TRAIN_OPTIONS if getattr(ns, k) is not None}
+    given = {k: None if getattr(ns, k) is _NO_LIMIT else getattr(ns, k) for k in _TRAIN_OPTIONS if getattr(ns, k) is not None}
     given.update({k: getattr(ns, k) for k in ("tensorboard", "pipeline", "pin_cpus", "update_per_env") if getattr(ns, k) is not None})
     if ns.env:
         given["env"] = dict(ns.env)
@@ -73,8 +99,16 @@ def _train(ns: argparse.Namespace) -> int:
         # The run's own Args, changed only where asked; train() rejects changes to run-shaping fields.
         args = dataclasses.replace(Args.load(ns.resume), resume=ns.resume, progress=not ns.no_progress, **given)
     else:
-        args = Args(progress=not ns.no_progress, **given)
-    out = train(args)
+        args = Args(progress=not ns.no_progress, overwrite=ns.overwrite, **given)
+    try:
+        out = train(args)
+    except TrainingStopped as stopped:  # a clean stop (preemption): the checkpoint is written
+        print(f"sioux-marl: {stopped}", flush=True)
+        return 0
+    except KeyboardInterrupt:  # a second signal: no traceback, but say what stands
+        print(f"sioux-marl: stopped at once; the work since the last checkpoint is lost: resume from it with: "
+              f"sioux-marl train --resume {args.resume or args.out}", file=sys.stderr)
+        return 130
     print(f"run directory: {out} (progress.csv, checkpoint.pt{', evaluation.md' if args.eval_episodes else ''})")
     return 0
 
@@ -104,7 +138,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                         description="Train MAA2C; defaults are the paper's (Table B.3, 500 000 steps).")
     for name, kw in _TRAIN_OPTIONS.items():
         tr.add_argument("--" + name.replace("_", "-"), default=None, **kw)
-    tr.add_argument("--resume", metavar="DIR", help="continue the run in DIR from its checkpoint (other options: only those given change)")
+    start = tr.add_mutually_exclusive_group()
+    start.add_argument("--resume", metavar="DIR", help="continue the run in DIR from its checkpoint (other options: only those given change)")
+    start.add_argument("--overwrite", action="store_true",
+                       help="replace the run that --out holds (its files are removed first); without it such a directory is refused")
     tb = tr.add_mutually_exclusive_group()
     tb.add_argument("--tensorboard", dest="tensorboard", action="store_true", default=None, help="log to OUT/tb (needs tensorboard)")
     tb.add_argument("--no-tensorboard", dest="tensorboard", action="store_false", help="do not log to TensorBoard")

@@ -37,14 +37,24 @@ never seen in training. With ``n_envs=1`` the schedule is the paper's: one env, 
 with more envs ``update_per_env`` keeps the paper's number of updates per control step.
 
 Outputs in ``out``: ``args.json``; ``env.json`` (the env id and scenario hash trained on);
-``progress.csv`` (one row per episode); ``tb/`` (TensorBoard); ``checkpoint.pt`` (model, optimiser, Args, counters, RNG states; written atomically). ``resume``
-continues a run bit for bit as if it had never stopped.
+``progress.csv`` (one row per episode); ``tb/`` (TensorBoard); ``checkpoint.pt`` (model, optimiser, Args, counters, RNG states; written atomically)
+and ``checkpoint.prev.pt`` (the one before, the fallback should the newest be unreadable). ``resume``
+continues a run bit for bit as if it had never stopped. A fresh run refuses a directory that holds
+a run, unless ``overwrite`` (:func:`~sioux_marl.agents.rundir.claim_run_dir`).
+
+Faults (:mod:`~sioux_marl.agents.rundir` for the files): SIGTERM or SIGINT stop training at the
+end of the current round of episodes (one per env: checkpoints are only consistent at episode
+ends), with a checkpoint, raising :class:`~sioux_marl.errors.TrainingStopped` (the CLI prints how to
+resume and exits 0); a second signal stops at once. An env worker that dies or sends nothing for
+``step_timeout_s`` restarts training from the last checkpoint, at most ``worker_retries`` times,
+each with a :class:`~sioux_marl.errors.RecoveryWarning`; the finished run is the uninterrupted one.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
+import warnings
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -59,9 +69,11 @@ from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, poli
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic
-from sioux_marl.agents.rundir import RunLog, read_checkpoint, save_checkpoint, write_run_record
+from sioux_marl.agents.rundir import (CHECKPOINT, PREVIOUS, RunLog, claim_run_dir, load_checkpoint, save_checkpoint, set_aside_unreadable,
+                                      write_run_record)
+from sioux_marl.agents.stop import StopSignals, WorkerLost
 from sioux_marl.agents.vector import VectorEnv
-from sioux_marl.errors import ConfigError
+from sioux_marl.errors import ConfigError, EnvWorkerError, RecoveryWarning, RunDirError, TrainingStopped
 
 def train_seed(seed: int, episode: int) -> int:
     """Env seed of training episode ``episode`` (counted over all envs) of run seed ``seed``.
@@ -224,66 +236,67 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
     return local, stats
 
 
-def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimizer, rng: np.random.Generator) -> tuple[int, int, float]:
-    """Load a checkpoint into model, optimiser and RNGs; returns its episode, step and wall time."""
+def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimizer, rng: np.random.Generator,
+                 path: Path | str = "checkpoint") -> tuple[int, int, float]:
+    """Load a checkpoint (read from ``path``, named in errors) into model, optimiser and RNGs;
+    returns its episode, step and wall time."""
     saved = Args.from_dict(state["args"])
     changed = [f.name for f in dataclasses.fields(Args) if f.name not in RESUMABLE and getattr(saved, f.name) != getattr(args, f.name)]
     if changed:
         raise ConfigError("resume", args.resume, f"the run's own settings; these differ from its checkpoint: {changed}")
-    model.load_state_dict(state["model"])
-    optimizer.load_state_dict(state["optimizer"])
-    torch.set_rng_state(state["torch_rng"])
-    rng.bit_generator.state = state["numpy_rng"]
+    try:
+        model.load_state_dict(state["model"])
+        optimizer.load_state_dict(state["optimizer"])
+        torch.set_rng_state(state["torch_rng"])
+        rng.bit_generator.state = state["numpy_rng"]
+    except (RuntimeError, ValueError, TypeError, KeyError) as exc:  # what torch and numpy raise for states of another shape
+        raise RunDirError(path, f"holds state that does not fit its own settings' nets, optimiser or RNGs ({type(exc).__name__}: "
+                          f"{str(exc).strip().splitlines()[0] if str(exc).strip() else 'no detail'})",
+                          "restore it, or start the run anew with --overwrite") from None
     return state["episode"], state["global_step"], state["wall_s"]
 
 
 def train(args: Args) -> Path:
-    """Train MAA2C as ``args`` says (or continue ``args.resume``); returns the run directory."""
+    """Train MAA2C as ``args`` says (or continue ``args.resume``); returns the run directory.
+
+    A fresh run refuses a directory that holds a run unless ``args.overwrite`` (RunDirError). SIGTERM
+    or SIGINT stop it at the end of the current round of episodes with a checkpoint, raising
+    :class:`~sioux_marl.errors.TrainingStopped` (see :class:`~sioux_marl.agents.stop.StopSignals`). A dead or hung env worker
+    restarts it from its last checkpoint, up to ``args.worker_retries`` times (RecoveryWarning each).
+    """
     torch.set_num_threads(args.threads)
     device = torch_device(args)  # an unusable device fails before any worker starts
     out = Path(args.resume or args.out)
-    checkpoint = read_checkpoint(out) if args.resume else None  # a bad run dir fails before any worker starts
+    checkpoint, source = load_checkpoint(out) if args.resume else (None, None)  # a bad run dir fails before any worker starts
+    if not args.resume and not args.overwrite:
+        claim_run_dir(out, overwrite=False)  # an existing run is refused before any worker starts
+    # overwrite acts once, when the run starts: its record says False, so that neither a restart nor
+    # a copy of its Args (Args.load) clears the directory again
+    overwrite, args = args.overwrite, dataclasses.replace(args, overwrite=False)
     make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())
-    vec = VectorEnv(make_env, args.n_envs, args.start_method, args.pin_cpus)
-    try:
-        agents = vec.possible_agents
-        inputs = Inputs(agents, vec.observation_layout, vec.action_spaces)
-        model = build_model(args, agents, vec.observation_layout, vec.action_spaces, device)
-        optimizer = build_optimizer(args, model)
-        rng = np.random.default_rng(args.seed)
-        beta = entropy_coefs(args, agents, device)
-        if checkpoint:
-            episode, step, wall = resume_state(checkpoint, args, model, optimizer, rng)
-            del checkpoint  # its tensors now live in the model and the optimiser
-        else:
-            episode, step, wall = 0, 0, 0.0
-            out.mkdir(parents=True, exist_ok=True)
-            write_run_record(out, args)
-        per_episode = vec.config.num_steps * args.n_envs  # control steps of one round of episodes
-        rounds = -(-args.total_steps // per_episode)
-        log = RunLog(out, agents, episode, args.tensorboard)
-        bar = tqdm(total=rounds * args.n_envs, initial=episode, unit="ep", disable=not args.progress, dynamic_ncols=True)
-        t0 = time.perf_counter() - wall
-        try:
-            while step < args.total_steps:
-                seeds = [train_seed(args.seed, episode + i) for i in range(args.n_envs)]
-                local, stats = run_episode(vec, model, optimizer, args, inputs, rng, beta, seeds)
-                step += per_episode
-                metrics = vec.episode_metrics()
-                mean_stats = {k: float(np.mean([s[k] for s in stats])) for k in stats[0]}
-                for i in range(args.n_envs):
-                    log.episode(episode + i, step, local[i], metrics[i], mean_stats, time.perf_counter() - t0)
-                episode += args.n_envs
-                bar.update(args.n_envs)
-                bar.set_postfix(reward=f"{local.sum(1).mean():.4g}", arrived=f"{np.mean([m['arrived'] for m in metrics]):.0f}",
-                                delay=f"{np.mean([m['average_delay_s'] for m in metrics]):.1f}")
-                if step >= args.total_steps or episode // args.checkpoint_every > (episode - args.n_envs) // args.checkpoint_every:
-                    save_checkpoint(out, args, model, optimizer, rng, episode, step, time.perf_counter() - t0)
-        finally:
-            bar.close()
-            log.close()
-    finally:
-        vec.close()
+    restarts, fresh = 0, not args.resume
+    with StopSignals() as stop:
+        while True:
+            try:
+                episode, step = _train_run(args, out, make_env, device, checkpoint, source, fresh, overwrite, stop)
+                break
+            except WorkerLost as lost:
+                on_disk = (out / CHECKPOINT).is_file() or (out / PREVIOUS).is_file()
+                checkpoint, source = load_checkpoint(out) if on_disk else (None, None)
+                episode, step = (checkpoint["episode"], checkpoint["global_step"]) if checkpoint else (0, 0)
+                if stop.name is not None:  # asked to stop anyway: what is on disk is where it stops
+                    raise TrainingStopped(str(out), episode, step, stop.name, saved=False) from lost.error
+                restarts += 1
+                if restarts > args.worker_retries:
+                    lost.error.add_note(f"the run gave up after {args.worker_retries} restart(s) (worker_retries); its last "
+                                        f"checkpoint stands: resume with 'sioux-marl train --resume {out}'")
+                    raise lost.error from None
+                since = f"its last checkpoint, at episode {episode}" if checkpoint else "the start (no checkpoint yet)"
+                warnings.warn(f"{lost.error}; restart {restarts} of at most {args.worker_retries} (worker_retries): training goes "
+                              f"on from {since}", RecoveryWarning, stacklevel=2)
+                fresh = False
+    if stop.name is not None and args.eval_episodes:  # trained to the end, but asked to stop: no evaluation now
+        raise TrainingStopped(str(out), episode, step, stop.name)
     if args.eval_episodes:
         policy = load_policy(out, greedy=args.greedy_eval)
         results = evaluate(policy, make_env, eval_seeds(args.eval_episodes))
@@ -292,13 +305,77 @@ def train(args: Args) -> Path:
     return out
 
 
+def _train_run(args: Args, out: Path, make_env, device: torch.device, checkpoint: dict | None, source: Path | None, fresh: bool,
+               overwrite: bool, stop: StopSignals) -> tuple[int, int]:
+    """Build the envs and nets, from ``checkpoint`` where given (else the run's initial state), and
+    train to ``args.total_steps``; returns the episode and step reached. ``fresh``: a new run, whose
+    directory is claimed (cleared first with ``overwrite``) and recorded first."""
+    vec = VectorEnv(make_env, args.n_envs, args.start_method, args.pin_cpus, args.step_timeout_s)
+    try:
+        agents = vec.possible_agents
+        inputs = Inputs(agents, vec.observation_layout, vec.action_spaces)
+        model = build_model(args, agents, vec.observation_layout, vec.action_spaces, device)
+        optimizer = build_optimizer(args, model)
+        rng = np.random.default_rng(args.seed)
+        beta = entropy_coefs(args, agents, device)
+        if checkpoint:
+            episode, step, wall = resume_state(checkpoint, args, model, optimizer, rng, source or "checkpoint")
+            del checkpoint  # its tensors now live in the model and the optimiser
+            if source is not None and source.name == PREVIOUS:
+                set_aside_unreadable(out)  # else the next save would rotate the unreadable one over the good one
+        else:
+            episode, step, wall = 0, 0, 0.0
+            if fresh:
+                out.mkdir(parents=True, exist_ok=True)
+                claim_run_dir(out, overwrite)
+                write_run_record(out, args)
+        per_episode = vec.config.num_steps * args.n_envs  # control steps of one round of episodes
+        rounds = -(-args.total_steps // per_episode)
+        log = RunLog(out, agents, episode, args.tensorboard, step)
+        bar = tqdm(total=rounds * args.n_envs, initial=episode, unit="ep", disable=not args.progress, dynamic_ncols=True)
+        t0 = time.perf_counter() - wall
+        try:
+            while step < args.total_steps:
+                seeds = [train_seed(args.seed, episode + i) for i in range(args.n_envs)]
+                try:
+                    local, stats = run_episode(vec, model, optimizer, args, inputs, rng, beta, seeds)
+                    metrics = vec.episode_metrics()
+                except EnvWorkerError as exc:
+                    raise WorkerLost(exc) from None
+                step += per_episode
+                mean_stats = {k: float(np.mean([s[k] for s in stats])) for k in stats[0]}
+                for i in range(args.n_envs):
+                    log.episode(episode + i, step, local[i], metrics[i], mean_stats, time.perf_counter() - t0)
+                episode += args.n_envs
+                bar.update(args.n_envs)
+                bar.set_postfix(reward=f"{local.sum(1).mean():.4g}", arrived=f"{np.mean([m['arrived'] for m in metrics]):.0f}",
+                                delay=f"{np.mean([m['average_delay_s'] for m in metrics]):.1f}")
+                if (step >= args.total_steps or stop.name is not None
+                        or episode // args.checkpoint_every > (episode - args.n_envs) // args.checkpoint_every):
+                    save_checkpoint(out, args, model, optimizer, rng, episode, step, time.perf_counter() - t0)
+                if stop.name is not None and step < args.total_steps:
+                    raise TrainingStopped(str(out), episode, step, stop.name)
+        finally:
+            bar.close()
+            log.close()
+    finally:
+        vec.close()
+    return episode, step
+
+
 def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
-    """The policy saved in ``run_dir/checkpoint.pt`` (greedy: argmax actions; else sampled). A
+    """The policy saved in ``run_dir/checkpoint.pt`` (greedy: argmax actions; else sampled), or in
+    ``checkpoint.prev.pt`` where that one is unreadable (RecoveryWarning; neither: RunDirError). A
     checkpoint of another env version or scenario hash is refused (EnvVersionError): its nets fit another task."""
-    state = read_checkpoint(run_dir)  # checks the identity before any env is built
+    state, path = load_checkpoint(run_dir)  # checks the identity before any env is built
     args = Args.from_dict(state["args"])
     env = sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config())  # no reset: no SUMO starts
     model = build_model(args, env.possible_agents, env.observation_layout, env.action_spaces)
-    model.load_state_dict(state["model"])
+    try:
+        model.load_state_dict(state["model"])
+    except (RuntimeError, TypeError, KeyError) as exc:  # tensors of other shapes or names
+        raise RunDirError(path, f"holds nets that do not fit its own settings ({type(exc).__name__}: "
+                          f"{str(exc).strip().splitlines()[0] if str(exc).strip() else 'no detail'})",
+                          "restore it from a backup, or train the run anew") from None
     return MAA2CPolicy(model, env.possible_agents, greedy, mode=args.mode, scenario=args.scenario, env_config=args.env_config(),
                        trained_steps=int(state["global_step"]))

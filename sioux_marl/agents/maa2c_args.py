@@ -16,13 +16,14 @@ from pathlib import Path
 from typing import Any
 
 from sioux_marl.agents import PRECISIONS
+from sioux_marl.agents.vector import STEP_TIMEOUT_S
 from sioux_marl.envs.config import MODES
-from sioux_marl.errors import ConfigError
+from sioux_marl.errors import ConfigError, RunDirError
 
 RUN_SEEDS, EPISODE_SEEDS = 1_000, 10_000  # run seeds 0..999; 10 000 distinct episode seeds per run, all < 10**7
 # Fields a resumed run may change; every other one shapes the run and must match the checkpoint.
 RESUMABLE = ("total_steps", "checkpoint_every", "out", "resume", "tensorboard", "progress", "eval_episodes", "greedy_eval", "start_method",
-             "pin_cpus")
+             "pin_cpus", "overwrite", "step_timeout_s", "worker_retries")
 
 
 @dataclass
@@ -82,6 +83,21 @@ class Args:
     """Run directory."""
     resume: str | None = None
     """Run directory to continue from its checkpoint (it is then the run directory)."""
+    overwrite: bool = False
+    """A fresh run onto a directory that holds a run (``args.json``, ``checkpoint.pt``,
+    ``checkpoint.prev.pt`` or ``progress.csv``) first removes that run's files (only those a run
+    writes); False refuses it (:class:`~sioux_marl.errors.RunDirError`). Not with ``resume``. Acts
+    once, at the start: the run records False."""
+    step_timeout_s: float | None = STEP_TIMEOUT_S
+    """Seconds an env worker may take to answer one call (a step, a reset) before it is taken as
+    hung, killed and handled as dead (see ``worker_retries``); None: wait for ever. The default is
+    far above a step of Sioux Falls (well under 1 s) or a reset (SUMO's start, seconds), so only a
+    stuck worker trips it. Workers only: with ``n_envs=1`` the env runs in this process."""
+    worker_retries: int = 3
+    """Times a run may restart after an env worker died or hung: it restores the last checkpoint
+    (or starts over before the first) and goes on, so the finished run is the one an uninterrupted
+    run gives; each restart warns (:class:`~sioux_marl.errors.RecoveryWarning`). 0: the first dead
+    worker ends the run (:class:`~sioux_marl.errors.EnvWorkerError`)."""
     tensorboard: bool | None = None
     """Log to ``out/tb/``: True requires tensorboard, None uses it if installed, False never."""
     progress: bool = True
@@ -134,7 +150,7 @@ class Args:
                   ("scenario", isinstance(self.scenario, str) and bool(self.scenario), "a scenario name or folder"),
                   *((n, integer(getattr(self, n), lo), f"an integer >= {lo}") for n, lo in (
                       ("total_steps", 1), ("n_envs", 1), ("n_steps", 1), ("lstm_size", 1), ("checkpoint_every", 1),
-                      ("eval_episodes", 0), ("torch_threads", 0))),
+                      ("eval_episodes", 0), ("torch_threads", 0), ("worker_retries", 0))),
                   ("seed", integer(self.seed, 0) and self.seed < RUN_SEEDS, f"an integer in [0, {RUN_SEEDS - 1}]"),
                   ("gamma", real(self.gamma, 0.0, 1.0), "a number in [0, 1]"),
                   *((n, real(getattr(self, n), 0.0, open_lo=True), "a finite number > 0") for n in (
@@ -147,7 +163,11 @@ class Args:
                   ("env", isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
                    "a dict of env settings other than mode and horizon_s (Args fields)"),
                   ("tensorboard", self.tensorboard in (None, True, False), "None, True or False"),
-                  *((n, isinstance(getattr(self, n), bool), "True or False") for n in ("pipeline", "pin_cpus", "update_per_env"))]
+                  *((n, isinstance(getattr(self, n), bool), "True or False") for n in ("pipeline", "pin_cpus", "update_per_env",
+                                                                                         "overwrite")),
+                  ("overwrite", not (self.overwrite and self.resume), "False with resume (a resumed run keeps its files)"),
+                  ("step_timeout_s", self.step_timeout_s is None or real(self.step_timeout_s, 0.0, open_lo=True),
+                   "None or a finite number > 0 (s)")]
         for name, ok, allowed in checks:
             if not ok:
                 raise ConfigError(name, getattr(self, name), allowed)
@@ -178,8 +198,19 @@ class Args:
 
     @classmethod
     def load(cls, run_dir: str | Path) -> Args:
-        """The Args a run was started with (its ``args.json``)."""
+        """The Args a run was started with (its ``args.json``); one that is not valid JSON of Args is a
+        :class:`~sioux_marl.errors.RunDirError` naming the file and what is wrong."""
         path = Path(run_dir) / "args.json"
         if not path.is_file():
             raise ConfigError("run_dir", str(run_dir), "a training run directory holding args.json and checkpoint.pt")
-        return cls.from_dict(json.loads(path.read_text()))
+        fix = "restore it (the checkpoint records the same settings under 'args'), or start the run anew with --overwrite"
+        try:
+            data = json.loads(path.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+            raise RunDirError(path, f"is not valid JSON ({exc})", fix) from None
+        if not isinstance(data, dict):
+            raise RunDirError(path, f"holds a JSON {type(data).__name__}, not an object of training settings", fix)
+        try:
+            return cls.from_dict(data)
+        except (ConfigError, TypeError) as exc:
+            raise RunDirError(path, f"records invalid training settings ({exc})", fix) from None

@@ -1,58 +1,170 @@
-"""A training run's directory: ``args.json``, ``env.json``, ``checkpoint.pt`` (atomic), ``progress.csv``
-and TensorBoard ``tb/``.
+"""A training run's directory: ``args.json``, ``env.json``, ``checkpoint.pt`` (atomic) with the one
+before it, ``checkpoint.prev.pt``, ``progress.csv`` and TensorBoard ``tb/``.
 
 ``env.json`` and the checkpoint's ``identity`` record the env version and scenario content hash the
 run trained on (:func:`~sioux_marl.scenario.identity.env_identity`); ``args.json`` stays exactly
 the :class:`Args`, so ``Args.from_dict`` can stay strict. :func:`read_checkpoint` refuses a
 checkpoint of another identity with :class:`~sioux_marl.errors.EnvVersionError`, which stops both
 evaluation and ``resume`` of it; a checkpoint that records none predates versioning: ``sioux_marl_v0``.
+
+What a kill at any moment leaves: every file is replaced whole (a temporary file renamed over it)
+or appended to one flushed row at a time, so a kill loses at most the row being written and the
+episodes since the last checkpoint. A checkpoint that is nevertheless unreadable (a full disk, a
+bad copy) is a :class:`~sioux_marl.errors.RunDirError` naming it, unless ``checkpoint.prev.pt`` is
+readable: then that one is used, with a :class:`~sioux_marl.errors.RecoveryWarning`. On resume,
+``progress.csv`` is cut to the checkpoint's episode (the later rows are trained again); a log that
+does not hold exactly the checkpoint's episodes before that is refused, saying what is wrong.
 """
 
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
+import shutil
+import warnings
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
 
-from sioux_marl.errors import ConfigError, EnvVersionError
+from sioux_marl.agents.maa2c_args import Args
+from sioux_marl.errors import ConfigError, EnvVersionError, RecoveryWarning, RunDirError
 from sioux_marl.scenario.identity import env_identity
 
 # Episode metrics logged per episode (the env's infos; Table 2's four first).
 METRICS = ("arrived", "average_delay_s", "average_speed_m_s", "average_queue_veh", "departed", "completion_rate", "teleports")
 # What a checkpoint that records no identity was trained on: versions before ids were recorded.
 UNVERSIONED_ENV = "sioux_marl_v0"
+CHECKPOINT, PREVIOUS, UNREADABLE = "checkpoint.pt", "checkpoint.prev.pt", "checkpoint.bad.pt"
+PROGRESS = "progress.csv"
+# Any of these in a directory means a run lives there, which a fresh run must not overwrite by accident.
+RUN_FILES = ("args.json", CHECKPOINT, PREVIOUS, PROGRESS)
+# Everything a run writes (what ``overwrite`` clears): no other file of the directory is touched.
+WRITTEN = (*RUN_FILES, "env.json", UNREADABLE, *(f"{name}.tmp" for name in (*RUN_FILES, "env.json")), "evaluation.json",
+           "evaluation.md", "tb")
+# What a checkpoint holds; one lacking any of these was not written by save_checkpoint.
+STATE_KEYS = ("args", "model", "optimizer", "episode", "global_step", "wall_s", "torch_rng", "numpy_rng")
+_FRESH_FIX = "restore the file, or start the run anew with 'sioux-marl train --overwrite' (Args.overwrite=True)"
+
+
+def claim_run_dir(out: Path, overwrite: bool) -> None:
+    """Make ``out`` ready for a fresh run: an existing run there is refused, or with ``overwrite``
+    its files are removed first (only the files a run writes, see ``WRITTEN``)."""
+    found = [name for name in RUN_FILES if (out / name).exists()]
+    if found and not overwrite:
+        raise RunDirError(out, f"already holds a training run ({', '.join(found)})",
+                          f"continue it with 'sioux-marl train --resume {out}' (Args.resume), replace it with --overwrite "
+                          "(Args.overwrite=True), or choose another --out")
+    if overwrite:
+        for name in WRITTEN:
+            path = out / name
+            if path.is_dir() and not path.is_symlink():
+                shutil.rmtree(path)
+            elif path.exists() or path.is_symlink():
+                path.unlink()
 
 
 def write_run_record(out: Path, args: Any) -> None:
     """``args.json`` (the Args, loadable by ``Args.load``) and ``env.json`` (what the run trains on)."""
-    (out / "args.json").write_text(json.dumps(args.to_dict(), indent=2))
-    (out / "env.json").write_text(json.dumps(env_identity(args.scenario), indent=2))
+    for name, record in (("args.json", args.to_dict()), ("env.json", env_identity(args.scenario))):
+        tmp = out / f"{name}.tmp"  # renamed in whole: a kill never leaves half a file for resume to trip on
+        tmp.write_text(json.dumps(record, indent=2))
+        os.replace(tmp, out / name)
 
 
 def save_checkpoint(out: Path, args: Any, model: torch.nn.Module, optimizer: torch.optim.Optimizer, rng: np.random.Generator,
                     episode: int, step: int, wall_s: float) -> None:
-    """Everything a resumed run needs, written to a temporary file and renamed (never half-written)."""
+    """Everything a resumed run needs, written to a temporary file and renamed (never half-written);
+    the checkpoint it replaces becomes ``checkpoint.prev.pt``, the fallback if the new one is ever
+    found unreadable (one more checkpoint's worth of disk)."""
     state = {"args": args.to_dict(), "identity": env_identity(args.scenario), "model": model.state_dict(),
              "optimizer": optimizer.state_dict(), "episode": episode, "global_step": step, "wall_s": wall_s,
              "torch_rng": torch.get_rng_state(), "numpy_rng": rng.bit_generator.state}
-    tmp = out / "checkpoint.pt.tmp"
+    tmp = out / f"{CHECKPOINT}.tmp"
     torch.save(state, tmp)
-    os.replace(tmp, out / "checkpoint.pt")
+    if (out / CHECKPOINT).is_file():
+        _keep_previous(out)
+    os.replace(tmp, out / CHECKPOINT)
+
+
+def _keep_previous(out: Path) -> None:
+    """``checkpoint.pt`` also as ``checkpoint.prev.pt``, atomically. A hard link, not a rename: a
+    rename would leave no ``checkpoint.pt`` until the new one is renamed in, and a kill in between
+    would make the next resume fall back a checkpoint further than it needs to."""
+    tmp = out / f"{PREVIOUS}.tmp"
+    tmp.unlink(missing_ok=True)
+    try:
+        os.link(out / CHECKPOINT, tmp)
+    except OSError:  # a filesystem without hard links: a copy, renamed in as well
+        shutil.copyfile(out / CHECKPOINT, tmp)
+    os.replace(tmp, out / PREVIOUS)
 
 
 def read_checkpoint(run_dir: str | Path) -> dict[str, Any]:
-    """The checkpoint of a run directory; a missing one is a ConfigError naming the directory, one
-    trained on another env version or scenario content an EnvVersionError (see :func:`check_identity`)."""
-    path = Path(run_dir) / "checkpoint.pt"
-    if not path.is_file():
+    """The checkpoint of a run directory (see :func:`load_checkpoint`)."""
+    return load_checkpoint(run_dir)[0]
+
+
+def load_checkpoint(run_dir: str | Path) -> tuple[dict[str, Any], Path]:
+    """The checkpoint of a run directory and the file it came from: ``checkpoint.pt``, or
+    ``checkpoint.prev.pt`` (with a RecoveryWarning) where the newest is missing or unreadable.
+
+    A directory with neither is a ConfigError naming it; unreadable ones a RunDirError naming the
+    file and what is wrong; one trained on another env version or scenario content an
+    EnvVersionError (see :func:`check_identity`), with no fallback, as the previous one shares it.
+    """
+    run_dir = Path(run_dir)
+    newest, previous = run_dir / CHECKPOINT, run_dir / PREVIOUS
+    if not newest.is_file() and not previous.is_file():
         raise ConfigError("run_dir", str(run_dir), "a training run directory holding checkpoint.pt")
-    state = torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
+    try:
+        state, path = _read_state(newest), newest
+    except RunDirError as bad:
+        if not previous.is_file():
+            raise
+        try:
+            state, path = _read_state(previous), previous
+        except RunDirError as also_bad:
+            raise RunDirError(newest, f"{bad.problem}, and so is the previous checkpoint {previous}: {also_bad.problem}",
+                              _FRESH_FIX) from None
+        warnings.warn(f"{bad}; using the previous checkpoint {previous} (episode {state['episode']}) instead: the episodes after "
+                      "it are trained again", RecoveryWarning, stacklevel=2)
     check_identity(state, path)
+    return state, path
+
+
+def set_aside_unreadable(run_dir: Path) -> None:
+    """After a resume fell back to ``checkpoint.prev.pt``: move the unreadable ``checkpoint.pt`` to
+    ``checkpoint.bad.pt`` (kept to look at), so that the next save does not rotate it over the good
+    previous one."""
+    if (run_dir / CHECKPOINT).exists():
+        os.replace(run_dir / CHECKPOINT, run_dir / UNREADABLE)
+
+
+def _read_state(path: Path) -> dict[str, Any]:
+    if not path.is_file():
+        raise RunDirError(path, "is missing", _FRESH_FIX)
+    if path.stat().st_size == 0:
+        raise RunDirError(path, "is empty (0 bytes)", _FRESH_FIX)
+    try:
+        state = torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
+    except Exception as exc:  # torch, zipfile and pickle raise many types for a truncated or garbled file
+        why = f"{type(exc).__name__}: {str(exc).strip().splitlines()[0] if str(exc).strip() else 'no detail'}"
+        raise RunDirError(path, f"is not a readable checkpoint (truncated or corrupt; torch.load says {why})", _FRESH_FIX) from None
+    missing = [k for k in STATE_KEYS if k not in state] if isinstance(state, dict) else list(STATE_KEYS)
+    if missing:
+        raise RunDirError(path, f"is not a sioux_marl training checkpoint: it lacks {missing}", _FRESH_FIX)
+    try:
+        Args.from_dict(state["args"])
+    except (ConfigError, TypeError) as exc:
+        raise RunDirError(path, f"records invalid training settings ({exc})", _FRESH_FIX) from None
+    for key in ("episode", "global_step"):
+        value = state[key]
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise RunDirError(path, f"records {key} = {value!r}, not an integer >= 0", _FRESH_FIX)
     return state
 
 
@@ -70,11 +182,18 @@ def check_identity(state: dict[str, Any], path: str | Path) -> None:
 
 
 class RunLog:
-    """``progress.csv`` (one row per episode) and, when available or asked for, TensorBoard ``tb/``."""
+    """``progress.csv`` (one row per episode) and, when available or asked for, TensorBoard ``tb/``.
 
-    def __init__(self, out: Path, agents: list[str], first_episode: int, tensorboard: bool | None):
+    ``first_episode`` is the checkpoint's episode on resume (0 for a fresh run) and ``step`` its
+    global step: the log is checked against them and cut to them (:func:`kept_rows`), then
+    rewritten whole (a temporary file renamed over it) and appended to, one flushed row per episode.
+    """
+
+    def __init__(self, out: Path, agents: list[str], first_episode: int, tensorboard: bool | None, step: int | None = None):
         self.columns = ["episode", "global_step", "total_reward", *(f"reward/{a}" for a in agents), *METRICS,
                         "policy_loss", "value_loss", "entropy", "wall_s"]
+        path = out / PROGRESS
+        kept = kept_rows(path, self.columns, first_episode, step) if first_episode else []  # before tb/ is touched
         self._tb = None
         if tensorboard is not False:
             try:
@@ -85,22 +204,22 @@ class RunLog:
                                       "pip install sioux-marl[tensorboard]") from None
             else:
                 self._tb = SummaryWriter(str(out / "tb"), purge_step=first_episode or None)
-        path = out / "progress.csv"
-        kept = []  # on resume, drop rows written after the checkpoint: they will be trained again
-        if first_episode and path.is_file():
-            with path.open(newline="") as f:
-                kept = [row for row in csv.DictReader(f) if int(row["episode"]) < first_episode]
-        self._file = path.open("w", newline="")
+        tmp = path.with_name(f"{PROGRESS}.tmp")
+        with tmp.open("w", newline="") as f:
+            csv.writer(f).writerow(self.columns)
+            f.writelines(kept)  # the lines as they were: a resume changes no byte of what it keeps
+            f.flush()
+            os.fsync(f.fileno())  # the kept rows are on disk before the old log is replaced
+        os.replace(tmp, path)
+        self._file = path.open("a", newline="")
         self._csv = csv.DictWriter(self._file, self.columns)
-        self._csv.writeheader()
-        self._csv.writerows(kept)
 
     def episode(self, episode: int, step: int, local: np.ndarray, metrics: dict, stats: dict, wall_s: float) -> None:
         row = {"episode": episode, "global_step": step, "total_reward": float(local.sum()),  # Eq. 17
                **{c: float(v) for c, v in zip(self.columns[3:], local)}, **{m: metrics[m] for m in METRICS}, **stats,
                "wall_s": round(wall_s, 3)}
         self._csv.writerow(row)
-        self._file.flush()
+        self._file.flush()  # one write of the whole row: a kill loses at most this row, never a part of another
         if self._tb is not None:
             for key, value in row.items():
                 if key not in ("episode", "wall_s"):
@@ -110,3 +229,50 @@ class RunLog:
         self._file.close()
         if self._tb is not None:
             self._tb.close()
+
+
+def kept_rows(path: Path, columns: list[str], episodes: int, step: int | None = None) -> list[str]:
+    """The lines of ``progress.csv`` that a run resumed at episode ``episodes`` keeps: exactly one
+    complete row for each episode ``0 .. episodes - 1``, in order, the last one at ``step`` (the
+    checkpoint's global step) where given. Rows after them were written after the checkpoint (the
+    resumed run writes them again) and are dropped, partial or not; anything else (a missing, partial,
+    repeated or stray row before the checkpoint, other columns) is a RunDirError saying which line:
+    the checkpoint cannot tell which rows to believe, and a resumed log with a gap or a duplicate
+    would no longer be the run's history."""
+    if not path.is_file():
+        raise RunDirError(path, f"is missing, but the checkpoint is at episode {episodes}: the log of episodes 0-{episodes - 1} "
+                          "is lost", _FRESH_FIX)
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise RunDirError(path, f"cannot be read as text ({exc})", _FRESH_FIX) from None
+    lines = text.splitlines(keepends=True)
+    if not lines:
+        raise RunDirError(path, f"is empty, but the checkpoint is at episode {episodes}", _FRESH_FIX)
+    header = next(csv.reader(io.StringIO(lines[0])), [])
+    if header != columns:
+        raise RunDirError(path, f"has the columns {header[:4]}... ({len(header)}), not this run's {columns[:4]}... ({len(columns)}): "
+                          "it is not this run's log", _FRESH_FIX)
+    kept = lines[1 : episodes + 1]
+    for i, line in enumerate(kept):
+        where = f"line {i + 2}"
+        cells = next(csv.reader(io.StringIO(line)), [])
+        if not line.endswith("\n") or len(cells) != len(columns):
+            raise RunDirError(path, f"{where} (episode {i} of the checkpoint's {episodes}) is incomplete: {len(cells)} of "
+                              f"{len(columns)} cells", _FRESH_FIX)
+        try:
+            values = [float(c) for c in cells]
+        except ValueError:
+            raise RunDirError(path, f"{where} (episode {i}) has a cell that is not a number: {line.strip()[:80]!r}", _FRESH_FIX) from None
+        if values[0] != i:
+            what = (f"repeats episode {values[0]:g} (a duplicate or stray row)" if values[0] < i
+                    else f"is episode {values[0]:g}: episodes {i}-{values[0] - 1:g} are missing")
+            raise RunDirError(path, f"{where} should be episode {i} but {what}", _FRESH_FIX)
+    if len(kept) < episodes:
+        raise RunDirError(path, f"logs episodes 0-{len(kept) - 1} only, but the checkpoint is at episode {episodes}: "
+                          f"episodes {len(kept)}-{episodes - 1} are missing", _FRESH_FIX)
+    last = float(next(csv.reader(io.StringIO(kept[-1])))[1])
+    if step is not None and last != step:
+        raise RunDirError(path, f"line {episodes + 1} (episode {episodes - 1}) is at global_step {last:g}, but the checkpoint "
+                          f"is at {step}: the log is of another run, or was edited", _FRESH_FIX)
+    return kept

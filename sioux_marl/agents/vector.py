@@ -17,41 +17,57 @@ needs the usual ``if __name__ == "__main__":`` guard.
 
 ``pin_cpus=True`` pins worker i to this process's i-th allowed CPU, cycling, so the kernel cannot
 wake a worker on the parent's core and migrate it back; it is off by default, as MAA2C training
-measured no gain from it (README, Speed), and two pinned runs on one machine need disjoint CPU
+measured no gain from it (docs: performance), and two pinned runs on one machine need disjoint CPU
 sets (``taskset``). Without CPU affinity (macOS, Windows) it does nothing.
 
 A package error (:mod:`sioux_marl.errors`) in a worker is re-raised here with its type, message and
 attributes (worker traceback as a note), any other as RuntimeError with the worker's traceback; the
-worker stays usable, but the other envs did run the call (e.g. stepped). A worker that dies closes
-the vector env and raises RuntimeError. Workers ignore SIGINT: Ctrl-C reaches the parent.
+worker stays usable, but the other envs did run the call (e.g. stepped). A worker that dies, or
+sends nothing for ``step_timeout_s`` after a call was sent to it (default :data:`STEP_TIMEOUT_S`;
+it is then killed: a hung SUMO, a stopped process), closes the vector env and raises
+:class:`~sioux_marl.errors.EnvWorkerError` (a RuntimeError). Workers ignore SIGINT: Ctrl-C reaches the parent.
 """
 
 from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from sioux_marl.agents.worker import array_sizes, pack, rebuild_error, run_worker, unpack, worker_cpus
-from sioux_marl.errors import ConfigError, InvalidActionError
+from sioux_marl.errors import ConfigError, EnvWorkerError, InvalidActionError
 
 if TYPE_CHECKING:
     from sioux_marl.envs.sioux_env import SiouxParallelEnv
 
 _POLL_S = 0.5  # how often a waiting parent checks that the worker is still alive
 _JOIN_S = 5.0  # how long close() waits for a worker to shut SUMO down before terminating it
+# Seconds a worker may take to answer one call before it is taken as hung: far above a Sioux Falls
+# step (well under 1 s) or a reset (SUMO's start, seconds) even on a loaded machine, so only a
+# worker that is stuck trips it, and still minutes, not the hours a frozen run would wait.
+STEP_TIMEOUT_S = 300.0
+# A worker's start (a fresh interpreter importing the package) gets at least this long: on a loaded
+# machine or a cold file system it can take tens of seconds, which a timeout sized for steps must not trip.
+_START_S = 60.0
 
 
 class VectorEnv:
     """``n_envs`` envs from ``make_env``; every call takes and returns one item per env."""
 
     def __init__(self, make_env: Callable[[], SiouxParallelEnv], n_envs: int, start_method: str = "spawn",
-                 pin_cpus: bool = False):
+                 pin_cpus: bool = False, step_timeout_s: float | None = STEP_TIMEOUT_S):
         self._closed, self._procs, self._conns = True, [], []
         self._pending: set[int] = set()  # envs whose step was started and not yet collected
+        self._sent_at: dict[int, float] = {}  # when each worker's outstanding call was sent: its deadline's start
+        self._starting = False
+        if step_timeout_s is not None and (isinstance(step_timeout_s, bool) or not isinstance(step_timeout_s, (int, float))
+                                           or not step_timeout_s > 0 or step_timeout_s == float("inf")):
+            raise ConfigError("step_timeout_s", step_timeout_s, "None or a finite number > 0 (s)")
+        self.step_timeout_s = step_timeout_s
         if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
             raise ConfigError("n_envs", n_envs, "an integer >= 1")
         if not isinstance(pin_cpus, bool):
@@ -82,9 +98,12 @@ class VectorEnv:
                 proc = ctx.Process(target=run_worker, args=(i, child, make_env, cpu), name=f"sioux_marl-vector-{i}", daemon=True)
                 proc.start()  # pickles make_env under spawn/forkserver (a lambda fails here)
                 self._procs.append(proc)
+                self._sent_at[i] = time.monotonic()  # its "ready" counts against the timeout too
                 child.close()  # only the worker holds its end, so its death shows here as EOF
+            self._starting = True
             for i in range(n_envs):
                 self._recv(i)  # "ready": the worker now ignores SIGINT
+            self._starting = False
         except BaseException:
             self.close()
             raise
@@ -94,19 +113,31 @@ class VectorEnv:
         """The worker processes' ids, env order (empty with ``n_envs=1``): to watch their CPU use."""
         return [proc.pid for proc in self._procs]
 
-    def _died(self, index: int) -> RuntimeError:
+    def _died(self, index: int, hung: bool = False) -> EnvWorkerError:
         proc = self._procs[index]
+        if hung:  # SIGKILL: a stopped (SIGSTOP) or wedged process ignores anything gentler
+            proc.kill()
         proc.join(timeout=1.0)
         self.close()  # the other pipes may hold unread replies: this vector env cannot go on
-        return RuntimeError(f"vector env worker {index} died (pid {proc.pid}, exit code {proc.exitcode}); "
-                            "the vector env is closed, build a new one")
+        if not hung:
+            reason = f"died with exit code {proc.exitcode}"
+        elif self._starting:
+            reason = (f"sent nothing for {max(self.step_timeout_s, _START_S):g} s at its start (step_timeout_s, at least "
+                      f"{_START_S:g} s), so it was taken as hung and killed")
+        else:
+            reason = f"sent nothing for {self.step_timeout_s:g} s (step_timeout_s), so it was taken as hung and killed"
+        return EnvWorkerError(index, proc.pid, reason)
 
     def _recv(self, index: int) -> tuple[bool, Any]:
         conn, proc = self._conns[index], self._procs[index]
+        limit = self.step_timeout_s if self.step_timeout_s is None or not self._starting else max(self.step_timeout_s, _START_S)
+        deadline = None if limit is None else self._sent_at.get(index, time.monotonic()) + limit
         try:
-            while not conn.poll(_POLL_S):  # poll returns as soon as the reply is there
+            while not conn.poll(_POLL_S if deadline is None else max(0.0, min(_POLL_S, deadline - time.monotonic()))):
                 if not proc.is_alive():
                     raise self._died(index)
+                if deadline is not None and time.monotonic() >= deadline:
+                    raise self._died(index, hung=True)
             return conn.recv()
         except (EOFError, OSError):
             raise self._died(index) from None
@@ -118,6 +149,7 @@ class VectorEnv:
                     self._conns[i].send(msg)
                 except OSError:
                     raise self._died(i) from None
+                self._sent_at[i] = time.monotonic()
         except BaseException:
             self.close()
             raise
@@ -229,6 +261,9 @@ class VectorEnv:
             proc.join(timeout=_JOIN_S)
             if proc.is_alive():
                 proc.terminate()
+                proc.join(timeout=1.0)
+            if proc.is_alive():  # a stopped process (SIGSTOP) keeps SIGTERM pending; SIGKILL still ends it
+                proc.kill()
                 proc.join(timeout=1.0)
         for conn in self._conns:
             conn.close()

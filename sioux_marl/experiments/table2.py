@@ -90,9 +90,9 @@ def train_task(task: TrainTask) -> str:
         return str(path)
     if trained_steps(path) > 0:
         args = dataclasses.replace(Args.load(path), resume=str(path), total_steps=task.total_steps, progress=False)
-    else:
+    else:  # nothing checkpointed: what a run killed before its first checkpoint left is started over
         args = Args(scenario=task.scenario, mode=task.mode, seed=task.seed, total_steps=task.total_steps, out=str(path),
-                    horizon_s=task.horizon_s, progress=False, **dict(task.trainer))
+                    horizon_s=task.horizon_s, progress=False, overwrite=True, **dict(task.trainer))
     return str(train(args))
 
 

@@ -179,7 +179,7 @@ def test_cli_train_resume_and_evaluate_write_reports(tmp_path, capsys):
     assert read_checkpoint(out)["episode"] == 2 and len(rows(out)) == 2
     assert main(["evaluate", str(out), "--episodes", "2", "--sampled", "--out", str(tmp_path / "ev.json"), "--no-progress"]) == 0
     printed = capsys.readouterr().out
-    assert "arrived (veh)" in printed and "delay (s)" in printed and "| maa2c joint |" in printed
+    assert "arrived (veh)" in printed and "time loss (s)" in printed and "| maa2c joint |" in printed
     report = json.loads((tmp_path / "ev.json").read_text())
     assert report["summary"]["arrived"]["n"] == 2 and len(report["episodes"]) == 2
     assert report["episodes"][0]["seed"] == eval_seeds(1)[0]

@@ -1,0 +1,60 @@
+"""How a training run stops: on request (SIGTERM, SIGINT) at a point it can resume from, or when an
+env worker is lost (the trainer then restarts from its checkpoint)."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+from typing import Any
+
+from sioux_marl.errors import EnvWorkerError
+
+
+class StopSignals:
+    """While training: the first SIGTERM or SIGINT asks it to stop at the end of the current round of
+    episodes (:attr:`name` is set; the loop then checkpoints and raises TrainingStopped), a second one
+    stops it at once (KeyboardInterrupt; the work since the last checkpoint is lost).
+
+    Why the end of the round, not of the current step: a checkpoint holds the nets, Adam and the RNGs,
+    not the SUMO simulations, the LSTM states and the half-built batch of the episodes in flight;
+    stopping mid-episode would need those saved too (SUMO's own saved state does not cover libsumo's
+    RNG and routing state), or the resumed run would not be the uninterrupted one. So a stop waits at
+    most for the rest of the current round (one episode per env) and loses nothing. A handler only
+    sets a flag, and Python runs it between bytecodes, so no SUMO call is cut short either way.
+    Handlers can only be set from the main thread: elsewhere the signals keep their own behaviour.
+    """
+
+    SIGNALS = (signal.SIGTERM, signal.SIGINT)
+
+    def __init__(self) -> None:
+        self.name: str | None = None
+        self._old: dict[int, Any] = {}
+
+    def __enter__(self) -> StopSignals:
+        if threading.current_thread() is threading.main_thread():
+            for sig in self.SIGNALS:
+                self._old[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, old in self._old.items():
+            signal.signal(sig, signal.SIG_DFL if old is None else old)  # None: set outside Python
+
+    def _handle(self, signum: int, frame: Any) -> None:
+        name = signal.Signals(signum).name
+        if self.name is not None:
+            raise KeyboardInterrupt(f"a second stop signal ({name}): stopped at once")
+        self.name = name
+        # os.write, not print: the handler may run inside a print of the main code (tqdm's bar)
+        os.write(2, f"\nsioux-marl: {name}: stopping at the end of the current round of episodes, with a checkpoint "
+                    "(send it again to stop at once, losing the work since the last checkpoint)\n".encode())
+
+
+class WorkerLost(Exception):
+    """An env worker died or hung during the training loop: the run can restart from its checkpoint
+    (unlike one lost while the vector env was being built, which would most likely fail again)."""
+
+    def __init__(self, error: EnvWorkerError):
+        super().__init__(str(error))
+        self.error = error
