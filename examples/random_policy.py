@@ -12,12 +12,13 @@ import numpy as np
 from tqdm import tqdm
 
 import sioux_marl
+from sioux_marl.envs.config import MODES
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="sioux_falls")
-    parser.add_argument("--mode", default="joint", choices=["joint", "signal", "routing"])
+    parser.add_argument("--mode", default="joint", choices=MODES)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
 

@@ -3,6 +3,7 @@
     python examples/train_maa2c.py                          # short demo: 10 episodes, 2 envs
     python examples/train_maa2c.py --total-steps 500000     # the paper's budget (695 episodes)
     python examples/train_maa2c.py --resume runs/maa2c_demo --total-steps 14400   # continue it
+    python examples/train_maa2c.py --overwrite              # start the demo over in the same folder
 
 Everything lands in the run directory (``--out``, default ``runs/maa2c_demo``): ``args.json``,
 ``progress.csv`` (one row per episode: Eq. 17 total reward, each agent's reward, arrived vehicles,
@@ -18,19 +19,21 @@ import dataclasses
 from functools import partial
 
 import sioux_marl
+from sioux_marl.envs.config import MODES
 from sioux_marl.agents.evaluation import eval_seeds, evaluate, markdown_table, summarise, write_report
 from sioux_marl.agents.maa2c import Args, load_policy, train
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--mode", default="joint", choices=("joint", "signal", "routing"))
+    p.add_argument("--mode", default="joint", choices=MODES)
     p.add_argument("--total-steps", type=int, default=10 * 720, help="control steps, summed over envs [7200: 10 episodes]")
     p.add_argument("--n-envs", type=int, default=2, help="envs in parallel worker processes [2]")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--device", default="cpu", help="torch device of the nets: cpu, or cuda with a CUDA build of torch [cpu]")
     p.add_argument("--out", default="runs/maa2c_demo")
     p.add_argument("--resume", metavar="DIR", help="continue this run directory instead of starting a new one")
+    p.add_argument("--overwrite", action="store_true", help="replace the run already in --out (otherwise refused)")
     p.add_argument("--eval-episodes", type=int, default=2, help="held-out evaluation episodes [2; the paper: 10]")
     # A demo's policy is still exploring: its argmax locks signals on one phase and jams the network,
     # so the demo samples; after the paper's budget, compare with --greedy.
@@ -42,7 +45,7 @@ def main() -> None:
         args = dataclasses.replace(Args.load(a.resume), resume=a.resume, total_steps=a.total_steps)
     else:
         args = Args(scenario="sioux_falls", mode=a.mode, total_steps=a.total_steps, n_envs=a.n_envs, seed=a.seed,
-                    device=a.device, out=a.out, checkpoint_every=10)
+                    device=a.device, out=a.out, checkpoint_every=10, overwrite=a.overwrite)
     run_dir = train(args)
 
     # 2. Evaluate the trained policy on held-out seeds (never used in training), one episode each.

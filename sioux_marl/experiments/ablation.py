@@ -11,7 +11,10 @@ so the order of sharing and normalising changes no reward (``source`` only matte
 Runs already complete in ``--runs-dir`` are reused (``--no-train``: only those). Written to
 ``--out``: ``ablation.csv`` (per variant and episode: arrived, delay, entropy over the uniform
 policy's, wall time), ``ablation.md`` / ``ablation.json`` (the last ``--window`` episodes' means,
-the updates made and the run's wall time, with its ratio to v1's) and ``ablation.png``.
+the updates made and the run's wall time, with its ratio to v1's) and ``ablation.png``. With
+``--eval-episodes N`` each variant's policy also plays the first N held-out episodes with sampled
+actions (as it trained), written as ``evaluations/<variant>_sampled.json`` (reused when there)
+and reported with their 95 % CIs.
 """
 
 from __future__ import annotations
@@ -26,7 +29,9 @@ from typing import Any
 import numpy as np
 
 import sioux_marl
+from sioux_marl.agents.evaluation import markdown_table
 from sioux_marl.agents.maa2c_args import Args
+from sioux_marl.envs.config import MODES
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.curves import read_progress
@@ -39,7 +44,7 @@ class Variant:
     label: str
     changes: dict[str, Any] = field(default_factory=dict)  # Args fields
     phase_design: str | None = None  # the scenario rebuilt with this design
-    modes: tuple[str, ...] = ("joint", "signal", "routing")  # where it changes anything
+    modes: tuple[str, ...] = MODES  # where it changes anything
 
 
 VARIANTS = {
@@ -84,7 +89,8 @@ def uniform_entropy(scenario: str, mode: str) -> float:
 
 
 def ablation(mode: str, runs: Path, out: Path, *, episodes: int = 100, seed: int = 0, variants: list[str] | None = None,
-             scenario: str = "sioux_falls", horizon_s: int | None = None, train: bool = True, window: int = 10) -> dict:
+             scenario: str = "sioux_falls", horizon_s: int | None = None, train: bool = True, window: int = 10,
+             eval_episodes: int = 0) -> dict:
     from sioux_marl.agents.maa2c import train as train_run
 
     unknown = sorted(set(variants or ()) - set(VARIANTS))
@@ -102,7 +108,8 @@ def ablation(mode: str, runs: Path, out: Path, *, episodes: int = 100, seed: int
             if not train:
                 raise ConfigError("runs_dir", str(run), f"a run of {episodes} episodes (it has {len(logged)}); train it or drop --no-train")
             resume = (run / "checkpoint.pt").is_file()
-            train_run(replace(args, resume=str(run)) if resume else args)
+            # Nothing checkpointed: what a run killed before its first checkpoint left is started over.
+            train_run(replace(args, resume=str(run)) if resume else replace(args, overwrite=True))
             logged = read_progress(run)
         uniform = uniform_entropy(args.scenario, mode)
         rows = [{**r, "entropy_ratio": r["entropy"] / uniform} for r in logged[:episodes]]
@@ -117,11 +124,35 @@ def ablation(mode: str, runs: Path, out: Path, *, episodes: int = 100, seed: int
             "arrived_sd_last": float(np.std([r["arrived"] for r in last], ddof=1)) if len(last) > 1 else 0.0,
             "wall_s": rows[-1]["wall_s"],
         }
+        if eval_episodes:
+            summary[name]["held_out"] = held_out(run, out / "evaluations" / f"{name}_sampled.json", eval_episodes)
     if "v1" in summary:
         for s in summary.values():
             s["wall_ratio_to_v1"] = s["wall_s"] / summary["v1"]["wall_s"]
     write_report(series, summary, out, mode=mode, episodes=episodes, seed=seed, window=window)
     return summary
+
+
+def held_out(run: Path, path: Path, episodes: int) -> dict:
+    """The run's policy on the first ``episodes`` held-out seeds, sampled: read from ``path``, or
+    played and written there."""
+    from functools import partial
+
+    from sioux_marl.agents.evaluation import eval_seeds, evaluate, policy_about, summarise, write_report
+    from sioux_marl.agents.maa2c import load_policy
+    from sioux_marl.experiments.table2 import same_task
+
+    if path.is_file():
+        report = json.loads(path.read_text())
+        same_task(report, path, report.get("scenario", "sioux_falls"))
+        if len(report["episodes"]) >= episodes and report.get("greedy") is False:
+            return summarise(report["episodes"][:episodes])
+    policy = load_policy(run, greedy=False)
+    results = evaluate(policy, partial(sioux_marl.parallel_env, policy.scenario, mode=policy.mode, **policy.env_config),
+                       eval_seeds(episodes))
+    write_report(summarise(results), path, results, title=f"MAA2C (sampled), {policy.mode} control, {run.name}",
+                 label=run.name, about=policy_about(policy, run))
+    return summarise(results)
 
 
 def write_report(series: dict, summary: dict, out: Path, *, mode: str, episodes: int, seed: int, window: int) -> None:
@@ -141,5 +172,11 @@ def write_report(series: dict, summary: dict, out: Path, *, mode: str, episodes:
              f"| {s.get('wall_ratio_to_v1', float('nan')):.2f} |" for s in summary.values()]
     note = (f"{mode} control, {episodes} training episodes per variant, run seed {seed}; means of the last {window} training "
             f"episodes (± their sd), sampled actions as in training.\n\n")
-    (out / "ablation.md").write_text(f"## Ablation, {mode} control\n\n{note}{head}" + "\n".join(lines) + "\n")
+    text = f"## Ablation, {mode} control\n\n{note}{head}" + "\n".join(lines) + "\n"
+    evaluated = {s["label"]: s["held_out"] for s in summary.values() if "held_out" in s}
+    if evaluated:
+        n = next(iter(evaluated.values()))["arrived"]["n"]
+        text += (f"\nThe same policies on {n} held-out episodes (seeds 10 000 000 + i), sampled actions, mean ± 95 % CI:\n\n"
+                 + markdown_table(evaluated))
+    (out / "ablation.md").write_text(text)
     plots.curves(series, list(SERIES), out / "ablation.png", f"One change at a time, {mode} control", smooth=10)

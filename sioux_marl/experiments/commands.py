@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from sioux_marl.agents import PRECISIONS
+from sioux_marl.envs.config import MODES
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments.parallel import add_parallel_args, parallel_kwargs
 
@@ -52,7 +53,7 @@ def _ablation(ns: argparse.Namespace) -> int:
     from sioux_marl.experiments.ablation import ablation
 
     ablation(ns.mode, Path(ns.runs_dir), Path(ns.out), episodes=ns.episodes, seed=ns.seed, variants=ns.variants, scenario=ns.scenario,
-             horizon_s=ns.horizon_s, train=not ns.no_train, window=ns.window)
+             horizon_s=ns.horizon_s, train=not ns.no_train, window=ns.window, eval_episodes=ns.eval_episodes)
     print((Path(ns.out) / "ablation.md").read_text())
     return 0
 
@@ -76,7 +77,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     t2.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="training seeds [0 1 2]")
     t2.add_argument("--total-steps", type=_positive, default=500_000, help="control steps per run [500000, the paper's]")
     t2.add_argument("--episodes", type=_positive, default=10, help="held-out evaluation episodes per run/baseline [10]")
-    t2.add_argument("--modes", nargs="*", choices=["joint", "signal", "routing"], default=None,
+    t2.add_argument("--modes", nargs="*", choices=MODES, default=None,
                     help="MAA2C modes [all three]; give the flag alone for none (a table of the baselines)")
     t2.add_argument("--baselines", nargs="*", default=None, help="baseline names [all]; give the flag alone for none")
     t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
@@ -96,7 +97,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     cv.set_defaults(func=_curves)
 
     ab = cmds.add_parser("ablation", help="which change of sioux_marl_v1 moves learning: one change at a time, same budget")
-    ab.add_argument("--mode", choices=["joint", "signal", "routing"], default="signal")
+    ab.add_argument("--mode", choices=MODES, default="signal")
     ab.add_argument("--episodes", type=_positive, default=100, help="training episodes per variant [100]")
     ab.add_argument("--seed", type=int, default=0, help="run seed [0]")
     ab.add_argument("--variants", nargs="+", default=None, help="variant names [every one that changes anything in --mode]")
@@ -105,6 +106,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     ab.add_argument("--window", type=_positive, default=10, help="last episodes averaged in the table [10]")
     ab.add_argument("--runs-dir", default="runs/ablation", help="where the variants' runs live [runs/ablation]")
     ab.add_argument("--out", default="results/ablation")
+    ab.add_argument("--eval-episodes", type=int, default=0, help="held-out episodes each variant's policy plays, sampled [0]")
     ab.add_argument("--no-train", action="store_true", help="only read the runs already in --runs-dir")
     ab.set_defaults(func=_ablation)
 

@@ -35,6 +35,10 @@ def test_ablation_trains_the_variants_and_reports(tmp_path, capsys):
     capsys.readouterr()
     assert main([*argv, "--no-train", "--out", str(tmp_path / "again")]) == 0  # reads the runs, trains nothing
     assert json.loads((tmp_path / "again" / "ablation.json").read_text())["variants"] == report
+    assert main([*argv, "--no-train", "--eval-episodes", "2", "--variants", "v1"]) == 0
+    held = json.loads((out / "ablation.json").read_text())["variants"]["v1"]["held_out"]
+    assert held["arrived"]["n"] == 2 and (out / "evaluations" / "v1_sampled.json").is_file()
+    assert "held-out episodes" in (out / "ablation.md").read_text()
 
 
 @pytest.mark.parametrize(("extra", "expected"), [(["--variants", "source"], "change anything"), (["--variants", "nope"], "nope"),
