@@ -25,6 +25,8 @@ from sioux_marl.agents.a2c import select_actions
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.errors import ConfigError
+from sioux_marl.scenario.identity import env_identity
+from sioux_marl.version import ENV_ID
 
 EVAL_SEED_BASE = 10_000_000
 # Table 2's metrics, then Fig. 12's completion rate and Eq. 17's total reward: (key, Markdown header).
@@ -163,9 +165,6 @@ def write_report(summary: Mapping[str, Any], path: str | Path, results: Sequence
     whether actions were greedy) goes into the JSON as fields, so that a reader need not parse the title.
     The JSON also records the env id (``env``) and, for ``scenario`` (default: ``about["scenario"]``),
     its ``scenario_hash``: numbers of another env version or scenario content do not compare."""
-    from sioux_marl.envs.sioux_env import ENV_ID
-    from sioux_marl.scenario.identity import env_identity
-
     about = dict(about or {})
     scenario = about.get("scenario") if scenario is None else scenario
     identity = {"env": ENV_ID} if scenario is None else env_identity(scenario)

@@ -117,6 +117,7 @@ from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario
 from sioux_marl.sim import Simulation
+from sioux_marl.version import ENV_ID
 
 
 def _in_range(p: np.ndarray) -> np.ndarray:
@@ -124,8 +125,6 @@ def _in_range(p: np.ndarray) -> np.ndarray:
 
 
 RENDER_MODES = ("human", "rgb_array")
-# The task's version: bumped with any change to what an agent sees, does or is rewarded for.
-ENV_ID = "sioux_marl_v1"
 # Exact types, so bools (a subclass of int) take the checked path and are refused there.
 _INTEGER_TYPES = frozenset({int, *(t for t in np.sctypeDict.values() if issubclass(t, np.integer))})
 

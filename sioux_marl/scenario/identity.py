@@ -15,20 +15,17 @@ changes the hash.
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 from typing import Any
 
 from sioux_marl.errors import ConfigError, ScenarioError
-
-# Bumped if what goes into the hash changes, so that hashes of different schemes never compare equal.
-_SCHEME = b"sioux_marl scenario_hash 1\0"
-
+from sioux_marl.scenario.digest import files_digest
+from sioux_marl.scenario.loader import _spec, resolve
+from sioux_marl.scenario.model import Scenario
+from sioux_marl.version import ENV_ID
 
 def loaded_files(folder: str | Path) -> dict[str, Path]:
     """The files the loader reads from a scenario folder: relative path -> path, sorted."""
-    from sioux_marl.scenario.loader import _spec
-
     root = Path(folder)
     if not (root / "scenario.json").is_file():
         raise ScenarioError(root / "scenario.json", "file not found")
@@ -45,23 +42,12 @@ def loaded_files(folder: str | Path) -> dict[str, Path]:
 
 def scenario_hash(folder: str | Path) -> str:
     """sha256 (hex) over the sorted relative paths and bytes of the files the loader reads."""
-    h = hashlib.sha256(_SCHEME)
-    for name, path in loaded_files(folder).items():
-        data = path.read_bytes()
-        # Length-prefixed fields: no two different file sets can concatenate to the same stream.
-        encoded = name.encode()
-        h.update(len(encoded).to_bytes(8, "big") + encoded + len(data).to_bytes(8, "big"))
-        h.update(data)
-    return h.hexdigest()
+    return files_digest(loaded_files(folder))
 
 
 def env_identity(source: Any) -> dict[str, str]:
     """``{"env", "scenario", "scenario_hash"}`` of an env, a :class:`~sioux_marl.scenario.Scenario`,
     or a bundled scenario name or folder (read as the current package's env would load it)."""
-    from sioux_marl.envs.sioux_env import ENV_ID
-    from sioux_marl.scenario.loader import _spec, resolve
-    from sioux_marl.scenario.model import Scenario
-
     env = ENV_ID
     inner = getattr(source, "unwrapped", source)  # the env under PettingZoo's AEC wrappers
     if isinstance(getattr(inner, "scenario", None), Scenario):

@@ -35,13 +35,15 @@ import numbers
 from pathlib import Path
 
 from sioux_marl.errors import ScenarioError, UnknownScenarioError
+from sioux_marl.scenario.digest import files_digest
 from sioux_marl.scenario.model import OD, Edge, Phase, Route, Scenario, Signal, Vehicle, natural_key
-from sioux_marl.scenario.sources import read_rows
+from sioux_marl.scenario.relevance import relevance_graph
+from sioux_marl.scenario.route_agents import derive_route_agents
+from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H, read_rows
 
 STATE_CHARS = set("rugGyYoOs")
 
 MAX_HORIZON_S = 86_400
-MAX_PEAK_FLOW_VEH_H = 100_000.0  # about 50 saturated lanes between one origin and destination
 MAX_PROFILE_RATIO = 10.0  # ratios are fractions of the peak flow; 10x the peak is already a slip
 MAX_GREEN_S = 3_600.0
 MAX_YELLOW_S = 60.0
@@ -267,6 +269,9 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
     signals = _signals(files["signals"], net)
     profiles = _profiles(files["profiles"], spec["horizon_s"] // spec["period_s"])
     ods = _ods(files["demand"], nodes, edge_between, profiles, spec["period_s"])
+    route_agents = derive_route_agents(ods, {s.junction for s in signals})
+    edges = {k: edges[k] for k in sorted(edges)}
+    loaded = {"scenario.json": root / "scenario.json", **{Path(v).as_posix(): root / v for v in spec["files"].values()}}
     return Scenario(
         name=spec["name"],
         root=root,
@@ -277,9 +282,12 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
         fixed_yellow_s=float(spec["fixed_time"].get("yellow_s", 5)),
         vehicle=Vehicle(**spec.get("vehicle", {})),
         nodes=nodes,
-        edges={k: edges[k] for k in sorted(edges)},
+        edges=edges,
         signals=signals,
         ods=ods,
         profiles=profiles,
+        route_agents=route_agents,
+        relevance=relevance_graph(signals, edges.values(), route_agents),
+        content_hash=files_digest(loaded),
         edge_between=edge_between,
     )

@@ -131,26 +131,10 @@ class Scenario:
     signals: tuple[Signal, ...]
     ods: tuple[OD, ...]
     profiles: Mapping[int, tuple[float, ...]]
+    route_agents: tuple[RouteAgent, ...]  # derived from the route sets (scenario.route_agents)
+    relevance: Relevance  # derived from signals, edges and RAs (scenario.relevance)
+    content_hash: str  # of the files it was loaded from (scenario.identity)
     edge_between: Mapping[tuple[str, str], str] = field(repr=False)
-
-    @cached_property
-    def route_agents(self) -> tuple[RouteAgent, ...]:
-        from sioux_marl.scenario.route_agents import derive_route_agents
-
-        return derive_route_agents(self.ods, {s.junction for s in self.signals})
-
-    @cached_property
-    def relevance(self) -> Relevance:
-        from sioux_marl.scenario.relevance import relevance_graph
-
-        return relevance_graph(self.signals, self.edges.values(), self.route_agents)
-
-    @cached_property
-    def content_hash(self) -> str:
-        """:func:`~sioux_marl.scenario.identity.scenario_hash` of ``root``, taken when first asked."""
-        from sioux_marl.scenario.identity import scenario_hash
-
-        return scenario_hash(self.root)
 
     @property
     def signal_ids(self) -> tuple[str, ...]:

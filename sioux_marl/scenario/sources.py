@@ -23,6 +23,7 @@ from sioux_marl.errors import ScenarioError
 
 CONTROLS = ("signal", "priority", "external")
 MAX_COORDINATE_M = 1e7  # 10,000 km from the origin: past it a layout is in the wrong unit
+MAX_PEAK_FLOW_VEH_H = 100_000.0  # about 50 saturated lanes between one origin and destination
 
 
 @dataclass(frozen=True)
@@ -113,8 +114,6 @@ def _layout(path: Path, rename) -> list[NodeSource]:
 
 
 def _ods(path: Path, route_nodes) -> list[ODSource]:
-    from sioux_marl.scenario.loader import MAX_PEAK_FLOW_VEH_H  # here: the loader imports this module
-
     cols = ("index", "origin", "destination", "peak_flow_veh_h", "fluctuation_type", "routes", "route_agents")
     ods = []
     for i, r in enumerate(read_rows(path, cols), start=1):

@@ -1,0 +1,5 @@
+"""The env id: bumped with any change to what an agent sees, does or is rewarded for (the env
+docstring's "Version history" says what each changed). A leaf module, so that every part that
+records or checks it imports it without importing the env."""
+
+ENV_ID = "sioux_marl_v1"
