@@ -20,7 +20,7 @@ from functools import partial
 
 import sioux_marl
 from sioux_marl.envs.config import MODES
-from sioux_marl.agents.evaluation import eval_seeds, evaluate, markdown_table, summarise, write_report
+from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
 from sioux_marl.agents.maa2c import Args, load_policy, train
 
 

@@ -6,7 +6,7 @@ keeping the pre-defined route — the ``fixed_time`` baseline — so its numbers
 
 from __future__ import annotations
 
-from sioux_marl.agents.baselines import PredefinedRoutePolicy
+from sioux_marl.benchmark.baselines import PredefinedRoutePolicy
 from sioux_marl.envs.sioux_env import parallel_env
 from sioux_marl.scenario.model import Scenario
 

@@ -115,7 +115,8 @@ def _train(ns: argparse.Namespace) -> int:
 
 def _evaluate(ns: argparse.Namespace) -> int:
     import sioux_marl
-    from sioux_marl.agents.evaluation import eval_seeds, evaluate, markdown_table, policy_about, summarise, write_report
+    from sioux_marl.agents.evaluation import policy_about
+    from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
     from sioux_marl.agents.maa2c import load_policy
 
     policy = load_policy(ns.run_dir, greedy=not ns.sampled)

@@ -32,7 +32,7 @@ workers; the sampling stays numpy's, so a GPU run draws what a CPU run draws.
 Training runs whole episodes: it stops at the end of the episode in which ``total_steps`` control
 steps (summed over envs) are reached — 695 episodes for the paper's 500 000 steps.
 Training seeds: episode k (counted over all envs) runs with env seed ``1000 * (k mod 10**4) + seed``
-(:func:`train_seed`); evaluation uses ``10**7 + i`` (:data:`~sioux_marl.agents.evaluation.EVAL_SEED_BASE`),
+(:func:`train_seed`); evaluation uses ``10**7 + i`` (:data:`~sioux_marl.benchmark.protocol.EVAL_SEED_BASE`),
 never seen in training. With ``n_envs=1`` the schedule is the paper's: one env, 144-step batches, 5 per episode;
 with more envs ``update_per_env`` keeps the paper's number of updates per control step.
 
@@ -65,7 +65,8 @@ from tqdm import tqdm
 
 import sioux_marl
 from sioux_marl.agents import a2c
-from sioux_marl.agents.evaluation import MAA2CPolicy, eval_seeds, evaluate, policy_about, summarise, write_report
+from sioux_marl.agents.evaluation import MAA2CPolicy, policy_about
+from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic

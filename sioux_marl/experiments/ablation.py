@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 import sioux_marl
-from sioux_marl.agents.evaluation import markdown_table
+from sioux_marl.benchmark.stats import markdown_table
 from sioux_marl.agents.maa2c_args import Args
 from sioux_marl.envs.config import MODES
 from sioux_marl.errors import ConfigError
@@ -138,7 +138,8 @@ def held_out(run: Path, path: Path, episodes: int) -> dict:
     played and written there."""
     from functools import partial
 
-    from sioux_marl.agents.evaluation import eval_seeds, evaluate, policy_about, summarise, write_report
+    from sioux_marl.agents.evaluation import policy_about
+    from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
     from sioux_marl.agents.maa2c import load_policy
     from sioux_marl.experiments.table2 import same_task
 

@@ -1,6 +1,6 @@
 """One evaluation episode as a picklable task, so sweeps can run episodes in worker processes.
 
-A policy is named by a string: ``baseline:<name>`` (see :data:`BASELINES`) or ``maa2c:<run dir>``
+A policy is named by a string: ``baseline:<name>`` (see :data:`~sioux_marl.benchmark.registry.BASELINES`) or ``maa2c:<run dir>``
 (a trained checkpoint). Each baseline fixes the env mode and settings it needs: e.g. the fixed-time
 plan and SUMO's actuated control run the signals inside SUMO (routing mode, everyone on the
 pre-defined route), max-pressure acts for the signal agents.
@@ -11,20 +11,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from sioux_marl.agents import baselines as bl
-from sioux_marl.agents.evaluation import EVAL_SEED_BASE, play_episode
-
-# name -> (env mode, env settings, policy factory)
-BASELINES: dict[str, tuple[str, dict, Callable[[], object]]] = {
-    "fixed_time": ("routing", {"signal_program": "fixed"}, bl.PredefinedRoutePolicy),
-    "actuated": ("routing", {"signal_program": "actuated"}, bl.PredefinedRoutePolicy),
-    "max_pressure": ("signal", {}, bl.MaxPressurePolicy),
-    "longest_queue": ("signal", {}, bl.LongestQueuePolicy),
-    "random_split": ("routing", {}, bl.RandomSplitPolicy),
-    "travel_time": ("routing", {}, bl.TravelTimePolicy),
-    "max_pressure+travel_time": ("joint", {}, lambda: bl.CombinedPolicy(bl.MaxPressurePolicy(), bl.TravelTimePolicy())),
-}
-
+from sioux_marl.benchmark.protocol import EVAL_SEED_BASE, play_episode
+from sioux_marl.benchmark.registry import BASELINES
 
 @dataclass(frozen=True)
 class EpisodeTask:

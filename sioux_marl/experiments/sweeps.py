@@ -13,7 +13,8 @@ import csv
 import json
 from pathlib import Path
 
-from sioux_marl.agents.evaluation import EVAL_SEED_BASE, summarise
+from sioux_marl.benchmark.protocol import EVAL_SEED_BASE
+from sioux_marl.benchmark.stats import summarise
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks

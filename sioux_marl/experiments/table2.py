@@ -29,11 +29,13 @@ from pathlib import Path
 
 import numpy as np
 
-from sioux_marl.agents.evaluation import EVAL_SEED_BASE, markdown_table, summarise, t_quantile_975
+from sioux_marl.benchmark.protocol import EVAL_SEED_BASE
+from sioux_marl.benchmark.registry import BASELINES
+from sioux_marl.benchmark.stats import markdown_table, summarise, t_quantile_975
 from sioux_marl.envs.config import MODES
 from sioux_marl.errors import ConfigError, EnvVersionError
 from sioux_marl.experiments import plots
-from sioux_marl.experiments.episodes import BASELINES, EpisodeTask, run_episode
+from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
 from sioux_marl.scenario.identity import env_identity
 

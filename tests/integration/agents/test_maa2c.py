@@ -11,9 +11,9 @@ import pytest
 import torch
 
 import sioux_marl
-from sioux_marl.agents.evaluation import eval_seeds, evaluate, summarise
+from sioux_marl.benchmark import eval_seeds, evaluate, summarise
 from sioux_marl.agents.maa2c import Args, load_policy, train, train_seed
-from sioux_marl.agents.policies import RandomPolicy
+from sioux_marl.benchmark.policy import RandomPolicy
 from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.cli import main
 from sioux_marl.errors import ConfigError

@@ -91,7 +91,7 @@ def test_a_changed_scenario_file_is_refused_and_a_copy_of_the_folder_is_not(run,
 
 
 def test_table2_json_records_the_env_and_scenario_hash(tmp_path):
-    from sioux_marl.agents.evaluation import METRICS
+    from sioux_marl.benchmark.stats import METRICS
     from sioux_marl.experiments.table2 import write_report
 
     rows = [{"label": "fixed_time", "policy": "baseline:fixed_time", "seed": 10_000_000 + i, "train_seed": -1,

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 import sioux_marl
-from sioux_marl.agents import baselines as bl
-from sioux_marl.experiments.episodes import BASELINES, EpisodeTask, run_episode
+from sioux_marl.benchmark import baselines as bl
+from sioux_marl.benchmark.registry import BASELINES
+from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 
 
 @pytest.mark.parametrize("name", sorted(BASELINES))

@@ -1,7 +1,7 @@
 import numpy as np
 
 from sioux_marl import load_scenario
-from sioux_marl.agents.baselines import fastest_route, green_matrix, longest_queue_phase, max_pressure_phase
+from sioux_marl.benchmark.baselines import fastest_route, green_matrix, longest_queue_phase, max_pressure_phase
 
 
 def test_green_matrix_of_paper_example_junction_1():
