@@ -27,6 +27,7 @@ import numpy as np
 from tqdm import tqdm
 
 import sioux_marl
+from sioux_marl.envs.config import EnvConfig
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.signals import SignalBank, install_programs
 from sioux_marl.sim import install_program, sumo_command
@@ -67,7 +68,7 @@ def run_raw(scenario: str, plan, seed: int, bare: bool = False, mode: str = "joi
     sets_signals, reroutes = mode != "routing", mode != "signal"
     with tempfile.TemporaryDirectory(prefix="bench_") as tmp:
         routes = write_routes(sc, departures(sc, seed), Path(tmp) / "routes.rou.xml")
-        cmd = sumo_command(sc.net_file, routes, seed=seed)
+        cmd = sumo_command(sc.net_file, routes, seed=seed, time_to_teleport=EnvConfig().time_to_teleport_s)  # the env's own
         if bare:
             at = cmd.index(STATISTICS_OPTION)
             del cmd[at : at + 2]

@@ -98,7 +98,7 @@ class _HotCalls:
         self.set_signal_state = pick("trafficlight_setRedYellowGreenState", api.trafficlight.setRedYellowGreenState)
 
 
-def sumo_command(net_file, route_file, *, seed: int, additional: Sequence[str] = (), time_to_teleport: float = 300.0,
+def sumo_command(net_file, route_file, *, seed: int, additional: Sequence[str] = (), time_to_teleport: float,
                  gui: bool = False, options: Sequence[str] = ()) -> list[str]:
     """The SUMO command line of a run (public so that benchmarks drive SUMO exactly as the env does)."""
     binary = find_binary("sumo-gui" if gui else "sumo")
@@ -141,7 +141,7 @@ class Simulation:
         _libsumo_owner = weakref.ref(self)
         return True
 
-    def start(self, net_file, route_file, *, seed: int, additional: Sequence[str] = (), time_to_teleport: float = 300.0,
+    def start(self, net_file, route_file, *, seed: int, additional: Sequence[str] = (), time_to_teleport: float,
               gui: bool = False, options: Sequence[str] = ()) -> None:
         if self.running:
             self.close()

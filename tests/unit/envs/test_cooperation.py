@@ -252,3 +252,13 @@ def test_observations_finite_and_clipped(scenario, data):
     lo, hi = coop.coefficients.state_clip
     for o in coop.observe(wave, wait, arrival, down, fps).values():
         assert np.all(np.isfinite(o)) and np.all(o >= lo) and np.all(o <= hi)
+
+
+@pytest.mark.parametrize("agents", [SAS, RAS], ids=["signal mode", "routing mode"])
+def test_reward_order_changes_nothing_with_one_agent_type(scenario, agents):
+    """With one agent type every factor is the same, so sharing then normalising equals the reverse:
+    the order only matters in joint mode (why the ablation runs it only there)."""
+    local = {a: LOCAL[a] for a in agents}
+    receiver = make(scenario, agents).rewards(local)
+    source = make(scenario, agents, Coefficients(reward_norm_by="source")).rewards(local)
+    assert receiver == pytest.approx(source, rel=1e-12)
