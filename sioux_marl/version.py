@@ -3,3 +3,5 @@ docstring's "Version history" says what each changed). A leaf module, so that ev
 records or checks it imports it without importing the env."""
 
 ENV_ID = "sioux_marl_v1"
+# What a result that records no env id was computed on: the versions before ids were recorded.
+UNVERSIONED_ENV = "sioux_marl_v0"

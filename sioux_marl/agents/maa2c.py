@@ -70,7 +70,7 @@ from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic
-from sioux_marl.agents.rundir import (CHECKPOINT, PREVIOUS, RunLog, claim_run_dir, load_checkpoint, save_checkpoint, set_aside_unreadable,
+from sioux_marl.agents.rundir import (CHECKPOINT, PREVIOUS, RunLog, claim_run_dir, load_checkpoint, save_checkpoint, set_aside_unreadable, why,
                                       write_run_record)
 from sioux_marl.agents.stop import StopSignals, WorkerLost
 from sioux_marl.agents.vector import VectorEnv
@@ -251,8 +251,7 @@ def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimize
         torch.set_rng_state(state["torch_rng"])
         rng.bit_generator.state = state["numpy_rng"]
     except (RuntimeError, ValueError, TypeError, KeyError) as exc:  # what torch and numpy raise for states of another shape
-        raise RunDirError(path, f"holds state that does not fit its own settings' nets, optimiser or RNGs ({type(exc).__name__}: "
-                          f"{str(exc).strip().splitlines()[0] if str(exc).strip() else 'no detail'})",
+        raise RunDirError(path, f"holds state that does not fit its own settings' nets, optimiser or RNGs ({why(exc)})",
                           "restore it, or start the run anew with --overwrite") from None
     return state["episode"], state["global_step"], state["wall_s"]
 
@@ -375,8 +374,7 @@ def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
     try:
         model.load_state_dict(state["model"])
     except (RuntimeError, TypeError, KeyError) as exc:  # tensors of other shapes or names
-        raise RunDirError(path, f"holds nets that do not fit its own settings ({type(exc).__name__}: "
-                          f"{str(exc).strip().splitlines()[0] if str(exc).strip() else 'no detail'})",
+        raise RunDirError(path, f"holds nets that do not fit its own settings ({why(exc)})",
                           "restore it from a backup, or train the run anew") from None
     return MAA2CPolicy(model, env.possible_agents, greedy, mode=args.mode, scenario=args.scenario, env_config=args.env_config(),
                        trained_steps=int(state["global_step"]))

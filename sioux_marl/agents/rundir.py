@@ -31,13 +31,11 @@ import numpy as np
 import torch
 
 from sioux_marl.agents.maa2c_args import Args
-from sioux_marl.errors import ConfigError, EnvVersionError, RecoveryWarning, RunDirError
-from sioux_marl.scenario.identity import env_identity
+from sioux_marl.errors import ConfigError, RecoveryWarning, RunDirError
+from sioux_marl.scenario.identity import env_identity, require_same_task
 
 # Episode metrics logged per episode (the env's infos; Table 2's four first).
 METRICS = ("arrived", "average_delay_s", "average_speed_m_s", "average_queue_veh", "departed", "completion_rate", "teleports")
-# What a checkpoint that records no identity was trained on: versions before ids were recorded.
-UNVERSIONED_ENV = "sioux_marl_v0"
 CHECKPOINT, PREVIOUS, UNREADABLE = "checkpoint.pt", "checkpoint.prev.pt", "checkpoint.bad.pt"
 PROGRESS = "progress.csv"
 # Any of these in a directory means a run lives there, which a fresh run must not overwrite by accident.
@@ -144,6 +142,12 @@ def set_aside_unreadable(run_dir: Path) -> None:
         os.replace(run_dir / CHECKPOINT, run_dir / UNREADABLE)
 
 
+def why(exc: BaseException) -> str:
+    """An exception as one line for an error message: its type and the first line of its text."""
+    text = str(exc).strip()
+    return f"{type(exc).__name__}: {text.splitlines()[0] if text else 'no detail'}"
+
+
 def _read_state(path: Path) -> dict[str, Any]:
     if not path.is_file():
         raise RunDirError(path, "is missing", _FRESH_FIX)
@@ -152,8 +156,7 @@ def _read_state(path: Path) -> dict[str, Any]:
     try:
         state = torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
     except Exception as exc:  # torch, zipfile and pickle raise many types for a truncated or garbled file
-        why = f"{type(exc).__name__}: {str(exc).strip().splitlines()[0] if str(exc).strip() else 'no detail'}"
-        raise RunDirError(path, f"is not a readable checkpoint (truncated or corrupt; torch.load says {why})", _FRESH_FIX) from None
+        raise RunDirError(path, f"is not a readable checkpoint (truncated or corrupt; torch.load says {why(exc)})", _FRESH_FIX) from None
     missing = [k for k in STATE_KEYS if k not in state] if isinstance(state, dict) else list(STATE_KEYS)
     if missing:
         raise RunDirError(path, f"is not a sioux_marl training checkpoint: it lacks {missing}", _FRESH_FIX)
@@ -170,15 +173,9 @@ def _read_state(path: Path) -> dict[str, Any]:
 
 def check_identity(state: dict[str, Any], path: str | Path) -> None:
     """Refuse a checkpoint whose env id or scenario hash is not what its scenario gives today: its
-    nets were fitted to another task (other signals, rewards or network), so evaluating them would
-    report that task's policy as this one's, and resuming would mix the two."""
-    current = env_identity(state["args"]["scenario"])
-    recorded, note = state.get("identity"), ""
-    if recorded is None:
-        recorded = {"env": UNVERSIONED_ENV, "scenario": current["scenario"], "scenario_hash": None}
-        note = f" (it records no env id: made before ids were recorded, so taken as {UNVERSIONED_ENV})"
-    if (recorded.get("env"), recorded.get("scenario_hash")) != (current["env"], current["scenario_hash"]):
-        raise EnvVersionError(str(path), recorded, current, note)
+    nets were fitted to another task, so evaluating them would report that task's policy as this
+    one's, and resuming would mix the two (:func:`~sioux_marl.scenario.identity.require_same_task`)."""
+    require_same_task(state.get("identity"), state["args"]["scenario"], path)
 
 
 class RunLog:

@@ -31,11 +31,11 @@ import numpy as np
 import sioux_marl
 from sioux_marl.benchmark.stats import markdown_table
 from sioux_marl.agents.maa2c_args import Args
-from sioux_marl.envs.config import MODES
+from sioux_marl.envs.config import MODES, EnvConfig
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.curves import read_progress
-from sioux_marl.scenario.identity import env_identity
+from sioux_marl.scenario.identity import env_identity, require_same_task
 from sioux_marl.scenario.loader import resolve
 
 
@@ -66,7 +66,8 @@ def run_args(name: str, mode: str, episodes: int, seed: int, runs: Path, scenari
 
 
 def steps_per_episode(args: Args) -> int:
-    return sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config()).config.num_steps
+    """Control steps of one of the run's episodes (from its settings alone: no scenario is loaded)."""
+    return EnvConfig.from_kwargs(mode=args.mode, **args.env_config()).num_steps
 
 
 def variant_scenario(name: str, scenario: str, runs: Path) -> str:
@@ -141,11 +142,11 @@ def held_out(run: Path, path: Path, episodes: int) -> dict:
     from sioux_marl.agents.evaluation import policy_about
     from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
     from sioux_marl.agents.maa2c import load_policy
-    from sioux_marl.experiments.table2 import same_task
+    from sioux_marl.experiments.table2 import recorded_identity
 
     if path.is_file():
         report = json.loads(path.read_text())
-        same_task(report, path, report.get("scenario", "sioux_falls"))
+        require_same_task(recorded_identity(report), report.get("scenario", "sioux_falls"), path)
         if len(report["episodes"]) >= episodes and report.get("greedy") is False:
             return summarise(report["episodes"][:episodes])
     policy = load_policy(run, greedy=False)

@@ -8,7 +8,6 @@ pre-defined route), max-pressure acts for the signal agents.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from sioux_marl.benchmark.protocol import EVAL_SEED_BASE, play_episode

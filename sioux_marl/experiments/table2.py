@@ -33,11 +33,11 @@ from sioux_marl.benchmark.protocol import EVAL_SEED_BASE
 from sioux_marl.benchmark.registry import BASELINES
 from sioux_marl.benchmark.stats import markdown_table, summarise, t_quantile_975
 from sioux_marl.envs.config import MODES
-from sioux_marl.errors import ConfigError, EnvVersionError
+from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
-from sioux_marl.scenario.identity import env_identity
+from sioux_marl.scenario.identity import env_identity, require_same_task
 
 PAPER_TABLE_2 = """| paper (their network) | arrived (veh) | delay (s) | speed (m/s) | queue (veh) |
 |---|---|---|---|---|
@@ -164,7 +164,7 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
                 episodes = report["episodes"]
             except (json.JSONDecodeError, KeyError, TypeError) as exc:
                 raise ConfigError("from_evaluations", str(file), f"a JSON report of 'sioux-marl evaluate' ({exc!r})") from None
-            same_task(report, file, scenario)
+            require_same_task(recorded_identity(report), scenario, file)
             # Checkpoints are too big to keep with the results, so the evaluation's own record
             # counts; older reports lack it, and then the run's log does.
             steps = report.get("trained_steps") or logged_steps(path)
@@ -177,14 +177,9 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
     return rows
 
 
-def same_task(report: dict, file: Path, scenario: str) -> None:
-    """Refuse a result file made on another env version or scenario content (one that records
-    neither predates versioning: sioux_marl_v0), so no table mixes versions."""
-    current = env_identity(scenario)
-    recorded = {"env": report.get("env", "sioux_marl_v0"), "scenario": report.get("scenario", scenario),
-                "scenario_hash": report.get("scenario_hash")}
-    if (recorded["env"], recorded["scenario_hash"]) != (current["env"], current["scenario_hash"]):
-        raise EnvVersionError(str(file), recorded, current)
+def recorded_identity(report: dict) -> dict | None:
+    """The identity a result file records (None where it records none: made before versioning)."""
+    return {k: report.get(k) for k in ("env", "scenario", "scenario_hash")} if "env" in report else None
 
 
 def baseline_rows(path: Path, baselines: list[str] | None, scenario: str) -> list[dict]:
@@ -195,7 +190,7 @@ def baseline_rows(path: Path, baselines: list[str] | None, scenario: str) -> lis
     report = path.with_name("table2.json")
     if not report.is_file():
         raise ConfigError("baselines_from", str(path), f"an episodes.csv with the table2.json that recorded its env beside it ({report})")
-    same_task(json.loads(report.read_text()), report, scenario)
+    require_same_task(recorded_identity(json.loads(report.read_text())), scenario, report)
     rows = [r for r in read_episodes(path) if not str(r["label"]).startswith("maa2c ")]
     found = sorted({r["label"] for r in rows})
     if baselines is None:

@@ -16,13 +16,14 @@ changes the hash.
 from __future__ import annotations
 
 from pathlib import Path
+from collections.abc import Mapping
 from typing import Any
 
-from sioux_marl.errors import ConfigError, ScenarioError
+from sioux_marl.errors import ConfigError, EnvVersionError, ScenarioError
 from sioux_marl.scenario.digest import files_digest
 from sioux_marl.scenario.loader import _spec, resolve
 from sioux_marl.scenario.model import Scenario
-from sioux_marl.version import ENV_ID
+from sioux_marl.version import ENV_ID, UNVERSIONED_ENV
 
 def loaded_files(folder: str | Path) -> dict[str, Path]:
     """The files the loader reads from a scenario folder: relative path -> path, sorted."""
@@ -59,3 +60,17 @@ def env_identity(source: Any) -> dict[str, str]:
         raise ConfigError("source", type(source).__name__, "a sioux_marl env, a Scenario, or a bundled scenario name or folder")
     root = resolve(source)
     return {"env": env, "scenario": _spec(root)["name"], "scenario_hash": scenario_hash(root)}
+
+
+def require_same_task(recorded: Mapping[str, Any] | None, scenario: Any, path: str | Path) -> None:
+    """Refuse a result (a checkpoint, an evaluation, a table) whose ``recorded`` identity is not what
+    ``scenario`` gives today: it was computed on another task (other signals, rewards or network),
+    so it must neither be reported as this one's nor mixed with it. ``None``: the result records no
+    identity, so it predates versioning (:data:`~sioux_marl.version.UNVERSIONED_ENV`)."""
+    current = env_identity(scenario)
+    note = ""
+    if recorded is None:
+        recorded = {"env": UNVERSIONED_ENV, "scenario": current["scenario"], "scenario_hash": None}
+        note = f" (it records no env id: made before ids were recorded, so taken as {UNVERSIONED_ENV})"
+    if (recorded.get("env"), recorded.get("scenario_hash")) != (current["env"], current["scenario_hash"]):
+        raise EnvVersionError(str(path), dict(recorded), current, note)

@@ -39,7 +39,7 @@ from sioux_marl.scenario.digest import files_digest
 from sioux_marl.scenario.model import OD, Edge, Phase, Route, Scenario, Signal, Vehicle, natural_key
 from sioux_marl.scenario.relevance import relevance_graph
 from sioux_marl.scenario.route_agents import derive_route_agents
-from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H, read_rows
+from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H, read_number, read_rows
 
 STATE_CHARS = set("rugGyYoOs")
 
@@ -128,21 +128,6 @@ def _json_number(file, field, value, lo, hi, *, integer=False, open_lo=False):
     return value
 
 
-def _number(file, row, field, text, kind=float, minimum=0.0, maximum=math.inf):
-    try:
-        value = kind(text)
-    except (TypeError, ValueError, OverflowError):
-        what = "an integer" if kind is int else "a number"
-        raise ScenarioError(file, f"{text!r} is not {what}", row=row, field=field) from None
-    if kind is float and not math.isfinite(value):
-        raise ScenarioError(file, f"{text!r} is not a finite number", row=row, field=field)
-    if value < minimum:
-        raise ScenarioError(file, f"{value} is below the minimum {minimum}", row=row, field=field)
-    if value > maximum:
-        raise ScenarioError(file, f"{value} is above the maximum {maximum:g}", row=row, field=field)
-    return value
-
-
 def _signals(file: Path, net) -> tuple[Signal, ...]:
     links, out_links = {}, {}
     for tls in net.getTrafficLights():
@@ -154,7 +139,7 @@ def _signals(file: Path, net) -> tuple[Signal, ...]:
         j = r["junction"]
         if j not in links:
             raise ScenarioError(file, f"unknown traffic-light junction {j!r}; the network has {sorted(links, key=natural_key)}", row=i, field="junction")
-        k = _number(file, i, "phase", r["phase"], int)
+        k = read_number(file, i, "phase", r["phase"], int)
         if k in phases.setdefault(j, {}):
             raise ScenarioError(file, f"duplicate phase {k} of junction {j!r}", row=i, field="phase")
         state = r["state"]
@@ -162,7 +147,7 @@ def _signals(file: Path, net) -> tuple[Signal, ...]:
             raise ScenarioError(file, f"state {state!r} has {len(state)} signals but junction {j!r} controls {len(links[j])} links", row=i, field="state")
         if set(state) - STATE_CHARS:
             raise ScenarioError(file, f"state {state!r} has characters outside {''.join(sorted(STATE_CHARS))}", row=i, field="state")
-        phases[j][k] = Phase(r["name"], state, _number(file, i, "green_s", r["green_s"], minimum=1.0, maximum=MAX_GREEN_S))
+        phases[j][k] = Phase(r["name"], state, read_number(file, i, "green_s", r["green_s"], minimum=1.0, maximum=MAX_GREEN_S))
     missing = sorted(set(links) - set(phases), key=natural_key)
     if missing:
         raise ScenarioError(file, f"traffic lights without phases: {missing}", field="junction")
@@ -178,13 +163,13 @@ def _profiles(file: Path, n_periods: int) -> dict[int, tuple[float, ...]]:
     rows = read_rows(file, ("profile",))
     out: dict[int, tuple[float, ...]] = {}
     for i, r in enumerate(rows, start=1):
-        k = _number(file, i, "profile", r["profile"], int)
+        k = read_number(file, i, "profile", r["profile"], int)
         if k in out:
             raise ScenarioError(file, f"duplicate profile {k}", row=i, field="profile")
         values = [v for key, v in r.items() if key != "profile" and v not in (None, "")]
         if len(values) != n_periods:
             raise ScenarioError(file, f"profile {k} has {len(values)} ratios, expected {n_periods} (horizon_s / period_s)", row=i, field="profile")
-        out[k] = tuple(_number(file, i, f"p{n + 1}", v, maximum=MAX_PROFILE_RATIO) for n, v in enumerate(values))
+        out[k] = tuple(read_number(file, i, f"p{n + 1}", v, maximum=MAX_PROFILE_RATIO) for n, v in enumerate(values))
     return out
 
 
@@ -195,13 +180,13 @@ def _ods(file: Path, nodes, edge_between, profiles, period_s: int) -> tuple[OD, 
     if not rows:
         raise ScenarioError(file, "no demand rows: the table has a header only")
     for i, r in enumerate(rows, start=1):
-        idx = _number(file, i, "index", r["index"], int)
+        idx = read_number(file, i, "index", r["index"], int)
         if idx in ods:
             raise ScenarioError(file, f"duplicate OD index {idx}", row=i, field="index")
         for fld in ("origin", "destination"):
             if r[fld] not in nodes:
                 raise ScenarioError(file, f"unknown node {r[fld]!r}", row=i, field=fld)
-        profile = _number(file, i, "profile", r["profile"], int)
+        profile = read_number(file, i, "profile", r["profile"], int)
         if profile not in profiles:
             raise ScenarioError(file, f"unknown profile {profile}; profiles.csv has {sorted(profiles)}", row=i, field="profile")
         routes = []
@@ -222,7 +207,7 @@ def _ods(file: Path, nodes, edge_between, profiles, period_s: int) -> tuple[OD, 
             raise ScenarioError(file, f"OD {idx} has no route", row=i, field="routes")
         if len({r_.edges for r_ in routes}) != len(routes):
             raise ScenarioError(file, f"OD {idx} lists the same route twice", row=i, field="routes")
-        flow = _number(file, i, "peak_flow_veh_h", r["peak_flow_veh_h"], maximum=MAX_PEAK_FLOW_VEH_H)
+        flow = read_number(file, i, "peak_flow_veh_h", r["peak_flow_veh_h"], maximum=MAX_PEAK_FLOW_VEH_H)
         ods[idx] = OD(idx, r["origin"], r["destination"], flow, profile, tuple(routes))
     _check_total_demand(file, list(ods.values()), profiles, period_s)
     return tuple(ods[k] for k in sorted(ods))

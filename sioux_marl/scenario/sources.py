@@ -92,15 +92,20 @@ def read_rows(path: Path, required: tuple[str, ...]) -> list[dict[str, str]]:
     return rows
 
 
-def _number(path: Path, row: int, field: str, text: str, kind=float, minimum: float = -math.inf, maximum: float = math.inf):
+def read_number(file, row, field, text, kind=float, minimum=0.0, maximum=math.inf):
+    """``kind(text)`` of a table cell, finite and in [minimum, maximum], else a ScenarioError naming
+    file, row and field (the one number reader of the scenario files and their sources)."""
     try:
         value = kind(text)
     except (TypeError, ValueError, OverflowError):
-        raise ScenarioError(path, f"'{text}' is not a number", row=row, field=field) from None
+        what = "an integer" if kind is int else "a number"
+        raise ScenarioError(file, f"{text!r} is not {what}", row=row, field=field) from None
     if kind is float and not math.isfinite(value):
-        raise ScenarioError(path, f"'{text}' is not a finite number", row=row, field=field)
-    if not minimum <= value <= maximum:
-        raise ScenarioError(path, f"{value} is outside the allowed range [{minimum:g}, {maximum:g}]", row=row, field=field)
+        raise ScenarioError(file, f"{text!r} is not a finite number", row=row, field=field)
+    if value < minimum:
+        raise ScenarioError(file, f"{value} is below the minimum {minimum}", row=row, field=field)
+    if value > maximum:
+        raise ScenarioError(file, f"{value} is above the maximum {maximum:g}", row=row, field=field)
     return value
 
 
@@ -109,7 +114,7 @@ def _layout(path: Path, rename) -> list[NodeSource]:
     for i, r in enumerate(read_rows(path, ("node", "x_m", "y_m", "control")), start=1):
         if r["control"] not in CONTROLS:
             raise ScenarioError(path, f"control '{r['control']}' not in {CONTROLS}", row=i, field="control")
-        nodes.append(NodeSource(rename(r["node"]), *(_number(path, i, c, r[c], minimum=-MAX_COORDINATE_M, maximum=MAX_COORDINATE_M) for c in ("x_m", "y_m")), r["control"]))
+        nodes.append(NodeSource(rename(r["node"]), *(read_number(path, i, c, r[c], minimum=-MAX_COORDINATE_M, maximum=MAX_COORDINATE_M) for c in ("x_m", "y_m")), r["control"]))
     return nodes
 
 
@@ -120,11 +125,11 @@ def _ods(path: Path, route_nodes) -> list[ODSource]:
         routes = tuple(route_nodes(part.split()) for part in r["routes"].split("|") if part.strip())
         ods.append(
             ODSource(
-                index=_number(path, i, "index", r["index"], int, minimum=0),
+                index=read_number(path, i, "index", r["index"], int),
                 origin=routes[0][0] if routes else r["origin"],
                 destination=routes[0][-1] if routes else r["destination"],
-                peak_flow=_number(path, i, "peak_flow_veh_h", r["peak_flow_veh_h"], minimum=0, maximum=MAX_PEAK_FLOW_VEH_H),
-                profile=_number(path, i, "fluctuation_type", r["fluctuation_type"], int),
+                peak_flow=read_number(path, i, "peak_flow_veh_h", r["peak_flow_veh_h"], maximum=MAX_PEAK_FLOW_VEH_H),
+                profile=read_number(path, i, "fluctuation_type", r["fluctuation_type"], int, minimum=-math.inf),
                 routes=routes,
                 route_agents=tuple(r["route_agents"].split()),
             )
