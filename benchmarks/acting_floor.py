@@ -67,9 +67,15 @@ def measure(scenario: str, n_envs: list[int], repeats: int, evict_mb: int) -> di
             w.sum()
 
     evict = np.ones(evict_mb * 2**20 // 8)
-    out = {"scenario": scenario, "policy_bytes": sum(w.numel() * w.element_size() for w in weights), "evict_mb": evict_mb,
-           "read_ms": fastest(read, repeats) * 1e3, "cold_read_ms": fastest(read, repeats, evict) * 1e3,
-           "act_ms": {}, "cold_act_ms": {}}
+    out = {
+        "scenario": scenario,
+        "policy_bytes": sum(w.numel() * w.element_size() for w in weights),
+        "evict_mb": evict_mb,
+        "read_ms": fastest(read, repeats) * 1e3,
+        "cold_read_ms": fastest(read, repeats, evict) * 1e3,
+        "act_ms": {},
+        "cold_act_ms": {},
+    }
     with torch.no_grad():
         for n in n_envs:
             x, state = inputs.pack([obs] * n), model.zero_state(n)
@@ -88,9 +94,18 @@ def against_sumo(floor_ms: float, cold_floor_ms: float, throughput: list[dict]) 
         steps = r["control_steps"] / r["n_envs"]  # control steps of each env
         sumo_ms = r["raw_sumo_s"] / steps * 1e3  # raw SUMO for one control step of all envs
         calls = 2 if r["pipeline"] else 1
-        rows.append({"n_envs": r["n_envs"], "pipeline": r["pipeline"], "from_run": r["from_run"], "sumo_ms_per_step": sumo_ms,
-                     "acting_calls_per_step": calls, "floor_over_sumo": calls * floor_ms / sumo_ms,
-                     "cold_floor_over_sumo": calls * cold_floor_ms / sumo_ms, "training_act_ms": r["act_s"] / (calls * steps) * 1e3})
+        rows.append(
+            {
+                "n_envs": r["n_envs"],
+                "pipeline": r["pipeline"],
+                "from_run": r["from_run"],
+                "sumo_ms_per_step": sumo_ms,
+                "acting_calls_per_step": calls,
+                "floor_over_sumo": calls * floor_ms / sumo_ms,
+                "cold_floor_over_sumo": calls * cold_floor_ms / sumo_ms,
+                "training_act_ms": r["act_s"] / (calls * steps) * 1e3,
+            }
+        )
     return rows
 
 
@@ -106,18 +121,24 @@ def main() -> None:
     if a.evict_mb < 1:
         p.error(f"--evict-mb must be at least 1 (MB), got {a.evict_mb}")
     r = measure(a.scenario, a.n_envs, a.repeats, a.evict_mb)
-    print(f"{a.scenario}: policy nets {r['policy_bytes'] / 1e6:.1f} MB; fastest read, one thread: warm {r['read_ms']:.3f} ms "
-          f"({r['read_gb_s']:.1f} GB/s), cold {r['cold_read_ms']:.3f} ms ({r['cold_read_gb_s']:.1f} GB/s)")
+    print(
+        f"{a.scenario}: policy nets {r['policy_bytes'] / 1e6:.1f} MB; fastest read, one thread: warm {r['read_ms']:.3f} ms "
+        f"({r['read_gb_s']:.1f} GB/s), cold {r['cold_read_ms']:.3f} ms ({r['cold_read_gb_s']:.1f} GB/s)"
+    )
     for n, ms in r["act_ms"].items():
         cold = r["cold_act_ms"][n]
-        print(f"  acting forward for {n} env(s): warm {ms:.3f} ms = {ms / r['read_ms']:.2f} x the warm read, "
-              f"cold {cold:.3f} ms = {cold / r['cold_read_ms']:.2f} x the cold read")
+        print(
+            f"  acting forward for {n} env(s): warm {ms:.3f} ms = {ms / r['read_ms']:.2f} x the warm read, "
+            f"cold {cold:.3f} ms = {cold / r['cold_read_ms']:.2f} x the cold read"
+        )
     if a.throughput_json:
         r["against_sumo"] = against_sumo(r["read_ms"], r["cold_read_ms"], json.loads(a.throughput_json.read_text()))
         for row in r["against_sumo"]:
-            print(f"  {row['n_envs']} envs, {'pipelined' if row['pipeline'] else 'lockstep'}: raw SUMO {row['sumo_ms_per_step']:.1f} ms "
-                  f"per control step, {row['acting_calls_per_step']} acting call(s) of {row['training_act_ms']:.2f} ms in training: "
-                  f"floor / SUMO = {row['floor_over_sumo']:.3f} warm, {row['cold_floor_over_sumo']:.3f} cold")
+            print(
+                f"  {row['n_envs']} envs, {'pipelined' if row['pipeline'] else 'lockstep'}: raw SUMO {row['sumo_ms_per_step']:.1f} ms "
+                f"per control step, {row['acting_calls_per_step']} acting call(s) of {row['training_act_ms']:.2f} ms in training: "
+                f"floor / SUMO = {row['floor_over_sumo']:.3f} warm, {row['cold_floor_over_sumo']:.3f} cold"
+            )
     if a.json:
         a.json.write_text(json.dumps(r, indent=2))
 

@@ -37,8 +37,12 @@ def action_plan(env, steps: int, seed: int = 0) -> list[dict[str, int]]:
     rng = np.random.default_rng(seed)
     plan = []
     for t in range(steps):
-        plan.append({a: (t // 6) % env.action_space(a).n if a.startswith("signal_") else int(rng.integers(env.action_space(a).n))
-                     for a in env.possible_agents})
+        plan.append(
+            {
+                a: (t // 6) % env.action_space(a).n if a.startswith("signal_") else int(rng.integers(env.action_space(a).n))
+                for a in env.possible_agents
+            }
+        )
     return plan
 
 
@@ -120,17 +124,28 @@ def main() -> None:
     if env_arrived != raw_arrived:
         raise SystemExit(f"traffic differs: env arrived {env_arrived}, raw {raw_arrived}; the comparison is void")
     pair_ratios = sorted(e / r for e, r in zip(env_times, raw_times))
-    result = {"scenario": a.scenario, "steps": len(plan), "arrived": env_arrived, "raw_s": min(raw_times), "env_s": min(env_times),
-              "ratio": min(env_times) / min(raw_times), "median_pair_ratio": float(np.median(pair_ratios)), "pair_ratios": pair_ratios,
-              "bare_sumo_s": min(bare_times), "ratio_vs_bare_sumo": min(env_times) / min(bare_times),
-              "median_pair_ratio_vs_bare_sumo": float(np.median([e / b for e, b in zip(env_times, bare_times)]))}
+    result = {
+        "scenario": a.scenario,
+        "steps": len(plan),
+        "arrived": env_arrived,
+        "raw_s": min(raw_times),
+        "env_s": min(env_times),
+        "ratio": min(env_times) / min(raw_times),
+        "median_pair_ratio": float(np.median(pair_ratios)),
+        "pair_ratios": pair_ratios,
+        "bare_sumo_s": min(bare_times),
+        "ratio_vs_bare_sumo": min(env_times) / min(bare_times),
+        "median_pair_ratio_vs_bare_sumo": float(np.median([e / b for e, b in zip(env_times, bare_times)])),
+    }
     print(f"{a.scenario}: {len(plan)} control steps, {env_arrived:.0f} arrived, {a.repeats} runs each")
     print(f"  raw libsumo  {result['raw_s']:.2f} s  (the env's SUMO command line)")
     print(f"  env          {result['env_s']:.2f} s")
     print(f"  ratio        {result['ratio']:.3f}  (fastest env / fastest raw; target <= 1.15)")
     print(f"  median ratio {result['median_pair_ratio']:.3f}  (of {len(pair_ratios)} back-to-back raw/env pairs)")
-    print(f"  bare SUMO    {result['bare_sumo_s']:.2f} s  (without SUMO's trip statistics): ratio {result['ratio_vs_bare_sumo']:.3f}, "
-          f"median {result['median_pair_ratio_vs_bare_sumo']:.3f}")
+    print(
+        f"  bare SUMO    {result['bare_sumo_s']:.2f} s  (without SUMO's trip statistics): ratio {result['ratio_vs_bare_sumo']:.3f}, "
+        f"median {result['median_pair_ratio_vs_bare_sumo']:.3f}"
+    )
     if a.json:
         a.json.write_text(json.dumps(result, indent=2))
 

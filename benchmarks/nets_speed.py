@@ -90,9 +90,19 @@ def measure(scenario: str, device: str, n_envs: int, precision: str, pipeline: b
         maa2c.update = update
     steps = batches * n_steps  # control steps of each env (each one step of every env)
     act, learn = clock.total["act"], clock.total["update"]
-    return {"scenario": scenario, "device": device, "n_envs": n_envs, "precision": precision, "pipeline": pipeline and n_envs > 1,
-            "n_steps": n_steps, "batches": batches, "act_ms_per_step": act / steps * 1e3, "update_ms_per_step": learn / steps * 1e3,
-            "rest_ms_per_step": (wall - act - learn) / steps * 1e3, "nets_ms_per_step": wall / steps * 1e3}
+    return {
+        "scenario": scenario,
+        "device": device,
+        "n_envs": n_envs,
+        "precision": precision,
+        "pipeline": pipeline and n_envs > 1,
+        "n_steps": n_steps,
+        "batches": batches,
+        "act_ms_per_step": act / steps * 1e3,
+        "update_ms_per_step": learn / steps * 1e3,
+        "rest_ms_per_step": (wall - act - learn) / steps * 1e3,
+        "nets_ms_per_step": wall / steps * 1e3,
+    }
 
 
 def against_sumo(nets_ms: float, n_envs: int, throughput: list[dict]) -> list[dict]:
@@ -101,8 +111,15 @@ def against_sumo(nets_ms: float, n_envs: int, throughput: list[dict]) -> list[di
     rows = []
     for r in throughput:
         sumo_ms = r["raw_sumo_s"] / r["control_steps"] * 1e3  # one env's control step (control_steps counts every env's)
-        rows.append({"from_run": r["from_run"], "n_envs": r["n_envs"], "pipeline": r["pipeline"], "sumo_ms_per_env_step": sumo_ms,
-                     "nets_over_sumo": nets_ms / n_envs / sumo_ms})
+        rows.append(
+            {
+                "from_run": r["from_run"],
+                "n_envs": r["n_envs"],
+                "pipeline": r["pipeline"],
+                "sumo_ms_per_env_step": sumo_ms,
+                "nets_over_sumo": nets_ms / n_envs / sumo_ms,
+            }
+        )
     return rows
 
 
@@ -112,11 +129,18 @@ def main() -> None:
     p.add_argument("--device", default="cpu", help="torch device of the nets: cpu, cuda or cuda:N")
     p.add_argument("--n-envs", type=int, nargs="+", default=[4], help="envs the nets act for; each is measured")
     p.add_argument("--precision", default="bfloat16", choices=PRECISIONS, help="training arithmetic")
-    p.add_argument("--pipeline", default="on", choices=["on", "off"], help="two acting calls per step, one per half of the envs (on)")
+    p.add_argument(
+        "--pipeline", default="on", choices=["on", "off"], help="two acting calls per step, one per half of the envs (on)"
+    )
     p.add_argument("--batches", type=int, default=3, help="timed batches (the fastest counts)")
     p.add_argument("--n-steps", type=int, default=144, help="control steps per batch [144, the paper's]")
-    p.add_argument("--throughput-json", type=Path, nargs="+", default=[],
-                   help="train_throughput.py JSONs: relate the nets' time to their runs' raw SUMO time")
+    p.add_argument(
+        "--throughput-json",
+        type=Path,
+        nargs="+",
+        default=[],
+        help="train_throughput.py JSONs: relate the nets' time to their runs' raw SUMO time",
+    )
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     if a.batches < 1 or a.n_steps < 1 or min(a.n_envs) < 1:
@@ -128,15 +152,19 @@ def main() -> None:
             r = measure(a.scenario, a.device, n, a.precision, a.pipeline == "on", a.batches, a.n_steps)
         except ConfigError as exc:  # e.g. --device cuda without a GPU
             raise SystemExit(f"nets_speed.py: {exc}") from None
-        print(f"{a.scenario}, nets on {a.device}, {n} envs, {a.precision}, pipeline {'on' if r['pipeline'] else 'off'}: per control step "
-              f"acting {r['act_ms_per_step']:.2f} ms + updates {r['update_ms_per_step']:.2f} ms + the rest {r['rest_ms_per_step']:.2f} ms"
-              f" = {r['nets_ms_per_step']:.2f} ms")
+        print(
+            f"{a.scenario}, nets on {a.device}, {n} envs, {a.precision}, pipeline {'on' if r['pipeline'] else 'off'}: per control step "
+            f"acting {r['act_ms_per_step']:.2f} ms + updates {r['update_ms_per_step']:.2f} ms + the rest {r['rest_ms_per_step']:.2f} ms"
+            f" = {r['nets_ms_per_step']:.2f} ms"
+        )
         if throughput is not None:
             r["against_sumo"] = against_sumo(r["nets_ms_per_step"], n, throughput)
             for row in r["against_sumo"]:
-                print(f"  against raw SUMO {row['sumo_ms_per_env_step']:.2f} ms per env step ({row['from_run'] or 'fresh nets'}, "
-                      f"{row['n_envs']} envs, {'pipelined' if row['pipeline'] else 'lockstep'}): nets / SUMO = {row['nets_over_sumo']:.3f}"
-                      " (target <= 0.15)")
+                print(
+                    f"  against raw SUMO {row['sumo_ms_per_env_step']:.2f} ms per env step ({row['from_run'] or 'fresh nets'}, "
+                    f"{row['n_envs']} envs, {'pipelined' if row['pipeline'] else 'lockstep'}): nets / SUMO = {row['nets_over_sumo']:.3f}"
+                    " (target <= 0.15)"
+                )
         results.append(r)
     if a.json:
         a.json.write_text(json.dumps(results, indent=2))

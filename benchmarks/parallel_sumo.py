@@ -70,8 +70,11 @@ def round_of(k: int, scenario: str, plan, seed: int, mode: str) -> dict:
     arrived = sorted({a for *_, a in runs})
     if len(arrived) != 1:
         raise SystemExit(f"concurrent runs of the same episode ended with different arrivals {arrived}; the comparison is void")
-    return {"wall_s": max(e for _, e, _, _ in runs) - min(s for s, _, _, _ in runs), "run_s": sum(dt for _, _, dt, _ in runs) / k,
-            "arrived": arrived[0]}
+    return {
+        "wall_s": max(e for _, e, _, _ in runs) - min(s for s, _, _, _ in runs),
+        "run_s": sum(dt for _, _, dt, _ in runs) / k,
+        "arrived": arrived[0],
+    }
 
 
 def measure(scenario: str, procs: list[int], repeats: int, seed: int, mode: str) -> dict:
@@ -84,15 +87,24 @@ def measure(scenario: str, procs: list[int], repeats: int, seed: int, mode: str)
             if k not in best or r["wall_s"] < best[k]["wall_s"]:
                 best[k] = r
     alone = best[1]["run_s"] if 1 in best else None
-    rows = [{"procs": k, **r, "slowdown": None if alone is None else r["run_s"] / alone,
-             "speedup": None if alone is None else k * alone / r["wall_s"]} for k, r in sorted(best.items())]
+    rows = [
+        {
+            "procs": k,
+            **r,
+            "slowdown": None if alone is None else r["run_s"] / alone,
+            "speedup": None if alone is None else k * alone / r["wall_s"],
+        }
+        for k, r in sorted(best.items())
+    ]
     return {"scenario": scenario, "mode": mode, "steps": len(plan), "repeats": repeats, "alone_s": alone, "rounds": rows}
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sioux_falls")
-    p.add_argument("--procs", type=int, nargs="+", default=[1, 2, 4], help="concurrent runs per round; include 1 for the speed-up")
+    p.add_argument(
+        "--procs", type=int, nargs="+", default=[1, 2, 4], help="concurrent runs per round; include 1 for the speed-up"
+    )
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--mode", choices=MODES, default="joint")

@@ -83,6 +83,7 @@ class Clock:
                     self.sync()
                 self.total[label] = self.total.get(label, 0.0) + time.perf_counter() - t0
                 self.cpu[label] = self.cpu.get(label, 0.0) + time.process_time() - c0
+
         return timed
 
 
@@ -109,13 +110,36 @@ def run_mode(from_run: Path | None, mode: str | None) -> str:
     return mode or saved or "joint"
 
 
-def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 0, precision: str = "float32",
-            pipeline: bool = True, from_run: Path | None = None, pin_cpus: bool = False, mode: str = "joint",
-            device: str = "cpu", update_per_env: bool = True) -> dict:
+def measure(
+    scenario: str,
+    n_envs: int,
+    batches: int,
+    seed: int,
+    threads: int = 0,
+    precision: str = "float32",
+    pipeline: bool = True,
+    from_run: Path | None = None,
+    pin_cpus: bool = False,
+    mode: str = "joint",
+    device: str = "cpu",
+    update_per_env: bool = True,
+) -> dict:
     horizon = batches * 144 * 5
-    args = maa2c.Args(scenario=scenario, mode=mode, n_envs=n_envs, horizon_s=horizon, total_steps=1, seed=seed, progress=False,
-                      torch_threads=threads, precision=precision, pipeline=pipeline, pin_cpus=pin_cpus, device=device,
-                      update_per_env=update_per_env)
+    args = maa2c.Args(
+        scenario=scenario,
+        mode=mode,
+        n_envs=n_envs,
+        horizon_s=horizon,
+        total_steps=1,
+        seed=seed,
+        progress=False,
+        torch_threads=threads,
+        precision=precision,
+        pipeline=pipeline,
+        pin_cpus=pin_cpus,
+        device=device,
+        update_per_env=update_per_env,
+    )
     torch.set_num_threads(args.threads)
     nets_on = maa2c.torch_device(args)
     vec = VectorEnv(partial(sioux_marl.parallel_env, scenario, mode=mode, **args.env_config()), n_envs, pin_cpus=args.pin_cpus)
@@ -128,7 +152,9 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
             state = read_checkpoint(from_run)
             saved = maa2c.Args.from_dict(state["args"])
             if (saved.scenario, saved.mode) != (scenario, mode):
-                raise SystemExit(f"--from-run {from_run}: a {mode} run on {scenario} is needed, not {saved.mode} on {saved.scenario}")
+                raise SystemExit(
+                    f"--from-run {from_run}: a {mode} run on {scenario} is needed, not {saved.mode} on {saved.scenario}"
+                )
             model.load_state_dict(state["model"])
             optimizer.load_state_dict(state["optimizer"])
         plans: list[list[dict]] = [[] for _ in range(n_envs)]
@@ -146,8 +172,16 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
         w0, idle0, total0 = cpu_seconds(vec.worker_pids, cpus)
         t0, c0 = time.perf_counter(), time.process_time()
         try:
-            maa2c.run_episode(vec, model, optimizer, args, Inputs(agents, vec.observation_layout, vec.action_spaces),
-                              np.random.default_rng(seed), beta, seeds)
+            maa2c.run_episode(
+                vec,
+                model,
+                optimizer,
+                args,
+                Inputs(agents, vec.observation_layout, vec.action_spaces),
+                np.random.default_rng(seed),
+                beta,
+                seeds,
+            )
         finally:
             maa2c.update = update
         wall, trainer_cpu = time.perf_counter() - t0, time.process_time() - c0
@@ -160,18 +194,38 @@ def measure(scenario: str, n_envs: int, batches: int, seed: int, threads: int = 
     steps = batches * 144 * n_envs
     net = clock.total["act"] + clock.total["update"]
     net_cpu = clock.cpu["act"] + clock.cpu["update"]
-    return {"mode": mode, "device": device, "n_envs": n_envs, "torch_threads": args.threads, "precision": precision,
-            "pipeline": pipeline and n_envs > 1, "update_per_env": update_per_env,
-            "pin_cpus": vec.worker_cpus is not None, "from_run": None if from_run is None else str(from_run),
-            "control_steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
-            "env_s": clock.total["env"], "act_s": clock.total["act"], "update_s": clock.total["update"],
-            "other_s": wall - clock.total["env"] - net, "raw_sumo_s": raw, "network_over_sumo": net / raw,
-            "network_cpu_s": net_cpu, "network_cpu_over_sumo": net_cpu / raw,
-            "wall_over_sumo": wall / raw, "projected_500k_min": 500_000 / (steps / wall) / 60,
-            "cores": len(cpus), "workers_cpu_s": w1 - w0, "trainer_cpu_s": trainer_cpu,
-            "workers_cpu_over_sumo": (w1 - w0) / raw, "idle_share": (idle1 - idle0) / max(total1 - total0, 1e-9),
-            "projected_500k_min_full_use": 500_000 / steps * (w1 - w0 + trainer_cpu) / len(cpus) / 60,
-            "arrived": arrived, "raw_arrived": [n for _, n in replays]}
+    return {
+        "mode": mode,
+        "device": device,
+        "n_envs": n_envs,
+        "torch_threads": args.threads,
+        "precision": precision,
+        "pipeline": pipeline and n_envs > 1,
+        "update_per_env": update_per_env,
+        "pin_cpus": vec.worker_cpus is not None,
+        "from_run": None if from_run is None else str(from_run),
+        "control_steps": steps,
+        "wall_s": wall,
+        "steps_per_s": steps / wall,
+        "env_s": clock.total["env"],
+        "act_s": clock.total["act"],
+        "update_s": clock.total["update"],
+        "other_s": wall - clock.total["env"] - net,
+        "raw_sumo_s": raw,
+        "network_over_sumo": net / raw,
+        "network_cpu_s": net_cpu,
+        "network_cpu_over_sumo": net_cpu / raw,
+        "wall_over_sumo": wall / raw,
+        "projected_500k_min": 500_000 / (steps / wall) / 60,
+        "cores": len(cpus),
+        "workers_cpu_s": w1 - w0,
+        "trainer_cpu_s": trainer_cpu,
+        "workers_cpu_over_sumo": (w1 - w0) / raw,
+        "idle_share": (idle1 - idle0) / max(total1 - total0, 1e-9),
+        "projected_500k_min_full_use": 500_000 / steps * (w1 - w0 + trainer_cpu) / len(cpus) / 60,
+        "arrived": arrived,
+        "raw_arrived": [n for _, n in replays],
+    }
 
 
 def main() -> None:
@@ -181,42 +235,76 @@ def main() -> None:
     p.add_argument("--batches", type=int, default=5, help="144-step batches per env (5 = one 3600 s episode)")
     p.add_argument("--n-envs", type=int, nargs="+", default=[1, 2])
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--torch-threads", type=int, nargs="+", default=[0], help="nets' intra-op threads (0: every core); each is measured")
-    p.add_argument("--precision", nargs="+", default=["float32"], choices=PRECISIONS, help="training arithmetic; each is measured")
-    p.add_argument("--pipeline", nargs="+", default=["on"], choices=["on", "off"],
-                   help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured")
-    p.add_argument("--pin", nargs="+", default=["off"], choices=["on", "off"],
-                   help="n_envs >= 2: pin env worker i to the i-th CPU (on) or let the OS place them (off, the default); each is measured")
-    p.add_argument("--updates", nargs="+", default=["per-env"], choices=["per-env", "pooled"],
-                   help="n_envs >= 2: one update per env's batch (per-env, the default) or one over all envs' (pooled); each is measured")
+    p.add_argument(
+        "--torch-threads", type=int, nargs="+", default=[0], help="nets' intra-op threads (0: every core); each is measured"
+    )
+    p.add_argument(
+        "--precision", nargs="+", default=["float32"], choices=PRECISIONS, help="training arithmetic; each is measured"
+    )
+    p.add_argument(
+        "--pipeline",
+        nargs="+",
+        default=["on"],
+        choices=["on", "off"],
+        help="n_envs >= 2: act for one half of the envs while the other steps (on, the default) or not; each is measured",
+    )
+    p.add_argument(
+        "--pin",
+        nargs="+",
+        default=["off"],
+        choices=["on", "off"],
+        help="n_envs >= 2: pin env worker i to the i-th CPU (on) or let the OS place them (off, the default); each is measured",
+    )
+    p.add_argument(
+        "--updates",
+        nargs="+",
+        default=["per-env"],
+        choices=["per-env", "pooled"],
+        help="n_envs >= 2: one update per env's batch (per-env, the default) or one over all envs' (pooled); each is measured",
+    )
     p.add_argument("--from-run", type=Path, metavar="RUN_DIR", help="start from this run's checkpoint instead of fresh nets")
     p.add_argument("--device", default="cpu", help="torch device of the nets: cpu, cuda or cuda:N (the envs stay on the CPU)")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     mode = run_mode(a.from_run, a.mode)
     results = []
-    runs = [(n, t, x, pipe == "on", pin == "on", upd) for n in a.n_envs for t in a.torch_threads for x in a.precision
-            for pipe in (a.pipeline if n > 1 else a.pipeline[:1])  # one env: nothing to pipeline or pin
-            for pin in (a.pin if n > 1 else a.pin[:1])
-            for upd in (a.updates if n > 1 else a.updates[:1])]
+    runs = [
+        (n, t, x, pipe == "on", pin == "on", upd)
+        for n in a.n_envs
+        for t in a.torch_threads
+        for x in a.precision
+        for pipe in (a.pipeline if n > 1 else a.pipeline[:1])  # one env: nothing to pipeline or pin
+        for pin in (a.pin if n > 1 else a.pin[:1])
+        for upd in (a.updates if n > 1 else a.updates[:1])
+    ]
     for n, threads, precision, pipeline, pin, upd in runs:
         try:
-            r = measure(a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin, mode, a.device, upd == "per-env")
+            r = measure(
+                a.scenario, n, a.batches, a.seed, threads, precision, pipeline, a.from_run, pin, mode, a.device, upd == "per-env"
+            )
         except ConfigError as exc:  # e.g. --device cuda without a GPU
             raise SystemExit(f"train_throughput.py: {exc}") from None
         results.append(r)
         w = r["wall_s"]
-        print(f"{a.scenario} {mode}, nets on {a.device}, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
-              f"pinned {'yes' if r['pin_cpus'] else 'no'}, updates {'per env' if upd == 'per-env' else 'pooled'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s")
-        print(f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
-              f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})")
+        print(
+            f"{a.scenario} {mode}, nets on {a.device}, n_envs={n}, torch threads={r['torch_threads']}, {precision}, pipeline {'on' if r['pipeline'] else 'off'}, "
+            f"pinned {'yes' if r['pin_cpus'] else 'no'}, updates {'per env' if upd == 'per-env' else 'pooled'}: {r['control_steps']} control steps in {w:.1f} s = {r['steps_per_s']:.0f} steps/s"
+        )
+        print(
+            f"  waiting for envs {r['env_s']:6.1f} s ({r['env_s'] / w:4.0%})   acting forward {r['act_s']:5.1f} s ({r['act_s'] / w:4.0%})"
+            f"   updates {r['update_s']:5.1f} s ({r['update_s'] / w:4.0%})   other {r['other_s']:4.1f} s ({r['other_s'] / w:4.0%})"
+        )
         print(f"  raw SUMO replaying the same actions: {r['raw_sumo_s']:.1f} s (arrived {r['arrived']}, raw {r['raw_arrived']})")
-        print(f"  network / raw SUMO = {r['network_over_sumo']:.2f} (target <= 0.15; network CPU time: {r['network_cpu_over_sumo']:.2f}),"
-              f" wall / SUMO = {r['wall_over_sumo']:.2f}")
+        print(
+            f"  network / raw SUMO = {r['network_over_sumo']:.2f} (target <= 0.15; network CPU time: {r['network_cpu_over_sumo']:.2f}),"
+            f" wall / SUMO = {r['wall_over_sumo']:.2f}"
+        )
         print(f"  projected wall time for 500 000 control steps: {r['projected_500k_min']:.0f} min (target <= 45)")
-        print(f"  CPU budget: env workers {r['workers_cpu_s']:.1f} s ({r['workers_cpu_over_sumo']:.2f} x raw SUMO), trainer "
-              f"{r['trainer_cpu_s']:.1f} s (nets {r['network_cpu_s']:.1f} s), {r['idle_share']:.0%} of {r['cores']} cores idle; "
-              f"at full use of the cores: {r['projected_500k_min_full_use']:.0f} min for 500 000 steps")
+        print(
+            f"  CPU budget: env workers {r['workers_cpu_s']:.1f} s ({r['workers_cpu_over_sumo']:.2f} x raw SUMO), trainer "
+            f"{r['trainer_cpu_s']:.1f} s (nets {r['network_cpu_s']:.1f} s), {r['idle_share']:.0%} of {r['cores']} cores idle; "
+            f"at full use of the cores: {r['projected_500k_min_full_use']:.0f} min for 500 000 steps"
+        )
     if a.json:
         a.json.write_text(json.dumps(results, indent=2))
 

@@ -34,19 +34,29 @@ def main(argv: list[str] | None = None) -> list[dict]:
     if started:
         ray.init(address=args.address, num_cpus=None if args.address else args.num_cpus)
     try:
-        config = (ppo_config(args.scenario, args.mode, group_by=args.group_by, num_env_runners=args.num_env_runners,
-                             horizon_s=args.horizon_s)
-                  # Fragments split the batch over the runners, so each iteration samples every runner.
-                  .env_runners(rollout_fragment_length=max(1, args.train_batch_size // max(1, args.num_env_runners)))
-                  .training(train_batch_size_per_learner=args.train_batch_size, minibatch_size=max(1, args.train_batch_size // 2),
-                            num_epochs=2, lr=3e-4))
+        config = (
+            ppo_config(
+                args.scenario, args.mode, group_by=args.group_by, num_env_runners=args.num_env_runners, horizon_s=args.horizon_s
+            )
+            # Fragments split the batch over the runners, so each iteration samples every runner.
+            .env_runners(rollout_fragment_length=max(1, args.train_batch_size // max(1, args.num_env_runners)))
+            .training(
+                train_batch_size_per_learner=args.train_batch_size,
+                minibatch_size=max(1, args.train_batch_size // 2),
+                num_epochs=2,
+                lr=3e-4,
+            )
+        )
         algo = config.build_algo()
         results = []
         for i in range(args.iterations):
             r = algo.train()
             runners = r.get("env_runners", {})
-            print(f"iteration {i}: env steps {runners.get('num_env_steps_sampled_lifetime', 0)}  "
-                  f"episode return mean {runners.get('episode_return_mean', float('nan')):.3f}", flush=True)
+            print(
+                f"iteration {i}: env steps {runners.get('num_env_steps_sampled_lifetime', 0)}  "
+                f"episode return mean {runners.get('episode_return_mean', float('nan')):.3f}",
+                flush=True,
+            )
             results.append(r)
         algo.stop()
         return results

@@ -15,6 +15,7 @@ import argparse
 import torch
 from tensordict.nn import TensorDictModule, TensorDictSequential
 from torch import nn
+
 try:  # torchrl >= 0.11 renamed SyncDataCollector
     from torchrl.collectors import Collector
 except ImportError:  # pragma: no cover - older torchrl
@@ -30,19 +31,46 @@ def build(env, group: str, centralised_critic: bool):
     n_agents = len(env.group_map[group])
     obs_dim = env.observation_spec[group, "observation"].shape[-1]
     n_actions = env.full_action_spec[group, "action"].space.n
-    actor_net = MultiAgentMLP(obs_dim, n_actions, n_agents=n_agents, centralized=False, share_params=True, depth=2, num_cells=64,
-                              activation_class=nn.Tanh)
+    actor_net = MultiAgentMLP(
+        obs_dim,
+        n_actions,
+        n_agents=n_agents,
+        centralized=False,
+        share_params=True,
+        depth=2,
+        num_cells=64,
+        activation_class=nn.Tanh,
+    )
     actor = ProbabilisticActor(
         TensorDictModule(actor_net, in_keys=[(group, "observation")], out_keys=[(group, "logits")]),
         in_keys={"logits": (group, "logits"), "mask": (group, "action_mask")},  # padded actions never sampled
-        out_keys=[(group, "action")], distribution_class=MaskedCategorical, return_log_prob=True,
-        spec=env.full_action_spec[group, "action"])
-    critic_net = MultiAgentMLP(obs_dim, 1, n_agents=n_agents, centralized=centralised_critic, share_params=True, depth=2, num_cells=64,
-                               activation_class=nn.Tanh)
+        out_keys=[(group, "action")],
+        distribution_class=MaskedCategorical,
+        return_log_prob=True,
+        spec=env.full_action_spec[group, "action"],
+    )
+    critic_net = MultiAgentMLP(
+        obs_dim,
+        1,
+        n_agents=n_agents,
+        centralized=centralised_critic,
+        share_params=True,
+        depth=2,
+        num_cells=64,
+        activation_class=nn.Tanh,
+    )
     critic = TensorDictModule(critic_net, in_keys=[(group, "observation")], out_keys=[(group, "state_value")])
-    loss = ClipPPOLoss(actor_network=actor, critic_network=critic, clip_epsilon=0.2, entropy_coeff=0.01, normalize_advantage=False)
-    loss.set_keys(reward=(group, "reward"), action=(group, "action"), value=(group, "state_value"),
-                  done=(group, "done"), terminated=(group, "terminated"), sample_log_prob=(group, "action_log_prob"))
+    loss = ClipPPOLoss(
+        actor_network=actor, critic_network=critic, clip_epsilon=0.2, entropy_coeff=0.01, normalize_advantage=False
+    )
+    loss.set_keys(
+        reward=(group, "reward"),
+        action=(group, "action"),
+        value=(group, "state_value"),
+        done=(group, "done"),
+        terminated=(group, "terminated"),
+        sample_log_prob=(group, "action_log_prob"),
+    )
     loss.make_value_estimator(ValueEstimators.GAE, gamma=0.99, lmbda=0.95)
     return actor, loss
 
@@ -65,13 +93,14 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     policy = TensorDictSequential(*(actor for actor, _ in built.values()))
     params = [q for _, loss in built.values() for q in loss.parameters()]
     optim = torch.optim.Adam(params, lr=3e-4)
-    collector = Collector(env, policy, frames_per_batch=args.frames_per_batch,
-                                  total_frames=args.frames_per_batch * args.iterations)
+    collector = Collector(
+        env, policy, frames_per_batch=args.frames_per_batch, total_frames=args.frames_per_batch * args.iterations
+    )
     stats: dict[str, float] = {}
     for i, data in enumerate(collector):
-        for epoch in range(args.epochs):
+        for _ in range(args.epochs):
             total = 0.0
-            for group, (_, loss) in built.items():
+            for _group, (_, loss) in built.items():
                 with torch.no_grad():  # advantages with the current critic
                     loss.value_estimator(data, params=loss.critic_network_params, target_params=loss.target_critic_network_params)
                 out = loss(data)

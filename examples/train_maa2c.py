@@ -19,9 +19,9 @@ import dataclasses
 from functools import partial
 
 import sioux_marl
-from sioux_marl.envs.config import MODES
-from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
 from sioux_marl.agents.maa2c import Args, load_policy, train
+from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
+from sioux_marl.envs.config import MODES
 
 
 def main() -> None:
@@ -44,8 +44,17 @@ def main() -> None:
     if a.resume:
         args = dataclasses.replace(Args.load(a.resume), resume=a.resume, total_steps=a.total_steps)
     else:
-        args = Args(scenario="sioux_falls", mode=a.mode, total_steps=a.total_steps, n_envs=a.n_envs, seed=a.seed,
-                    device=a.device, out=a.out, checkpoint_every=10, overwrite=a.overwrite)
+        args = Args(
+            scenario="sioux_falls",
+            mode=a.mode,
+            total_steps=a.total_steps,
+            n_envs=a.n_envs,
+            seed=a.seed,
+            device=a.device,
+            out=a.out,
+            checkpoint_every=10,
+            overwrite=a.overwrite,
+        )
     run_dir = train(args)
 
     # 2. Evaluate the trained policy on held-out seeds (never used in training), one episode each.
@@ -54,8 +63,14 @@ def main() -> None:
     results = evaluate(policy, make_env, eval_seeds(a.eval_episodes), workers=min(2, a.eval_episodes), progress=True)
     summary = summarise(results)
     how = "greedy" if a.greedy else "sampled"
-    write_report(summary, run_dir / "evaluation.json", results, title=f"MAA2C ({how}), {args.mode} control, {args.scenario}",
-                 label=f"maa2c {args.mode}", scenario=args.scenario)
+    write_report(
+        summary,
+        run_dir / "evaluation.json",
+        results,
+        title=f"MAA2C ({how}), {args.mode} control, {args.scenario}",
+        label=f"maa2c {args.mode}",
+        scenario=args.scenario,
+    )
 
     print(f"\n{len(results)} held-out episodes, mean ± 95% CI:\n")
     print(markdown_table({f"maa2c {args.mode}": summary}))

@@ -16,7 +16,9 @@ def _simulate(args: argparse.Namespace) -> int:
     from sioux_marl.simulate import simulate_fixed_time
 
     scenario = load_scenario(args.scenario)
-    result = simulate_fixed_time(scenario, seed=args.seed, demand_scale=args.demand_scale, mode=args.departures, progress=not args.no_progress)
+    result = simulate_fixed_time(
+        scenario, seed=args.seed, demand_scale=args.demand_scale, mode=args.departures, progress=not args.no_progress
+    )
     if args.json:
         print(json.dumps(result, indent=2))
     else:

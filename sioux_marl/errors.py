@@ -55,10 +55,14 @@ class EnvVersionError(ConfigError):
         self.field = next((k for k in ("env", "scenario_hash") if recorded.get(k) != current.get(k)), "env")
         self.value, self.allowed = recorded.get(self.field), current.get(self.field)
         # ValueError's own init: ConfigError's message would not say which checkpoint or why.
-        ValueError.__init__(self, (
-            f"{self.path} was trained on {_identity_text(recorded)}{note}, but this package runs {_identity_text(current)}: "
-            f"field '{self.field}' = {self.value!r} is invalid; allowed: {self.allowed!r}. A policy fits only the task it "
-            "was trained on: train a new run, or use the sioux_marl version that made this one."))
+        ValueError.__init__(
+            self,
+            (
+                f"{self.path} was trained on {_identity_text(recorded)}{note}, but this package runs {_identity_text(current)}: "
+                f"field '{self.field}' = {self.value!r} is invalid; allowed: {self.allowed!r}. A policy fits only the task it "
+                "was trained on: train a new run, or use the sioux_marl version that made this one."
+            ),
+        )
 
     def __reduce__(self):
         return (type(self), (self.path, self.recorded, self.current, self.note))
@@ -95,11 +99,15 @@ class TrainingStopped(SiouxMarlError):
         if saved:
             what = f"at the end of its round of episodes, checkpoint written at episode {episode} ({step} control steps)"
         elif episode:
-            what = (f"as its env workers died before the round ended (the signal reached them too), so its last checkpoint, at "
-                    f"episode {episode} ({step} control steps), stands")
+            what = (
+                f"as its env workers died before the round ended (the signal reached them too), so its last checkpoint, at "
+                f"episode {episode} ({step} control steps), stands"
+            )
         else:
-            super().__init__(f"stopped by {signal_name} as its env workers died before its first checkpoint: there is nothing to "
-                             f"resume; train it anew with: sioux-marl train --overwrite --out {self.run_dir} (and its other options)")
+            super().__init__(
+                f"stopped by {signal_name} as its env workers died before its first checkpoint: there is nothing to "
+                f"resume; train it anew with: sioux-marl train --overwrite --out {self.run_dir} (and its other options)"
+            )
             return
         super().__init__(f"stopped by {signal_name} {what}; resume with: sioux-marl train --resume {self.run_dir}")
 
@@ -150,5 +158,7 @@ def _rebuild_scenario_error(file: str, message: str, row: int | None, field: str
 
 def _identity_text(identity: dict) -> str:
     digest = identity.get("scenario_hash")
-    return (f"env {identity.get('env')} with scenario {identity.get('scenario')!r} "
-            f"(scenario_hash {digest[:12] + '...' if digest else 'not recorded'})")
+    return (
+        f"env {identity.get('env')} with scenario {identity.get('scenario')!r} "
+        f"(scenario_hash {digest[:12] + '...' if digest else 'not recorded'})"
+    )

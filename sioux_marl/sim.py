@@ -98,13 +98,40 @@ class _HotCalls:
         self.set_signal_state = pick("trafficlight_setRedYellowGreenState", api.trafficlight.setRedYellowGreenState)
 
 
-def sumo_command(net_file, route_file, *, seed: int, additional: Sequence[str] = (), time_to_teleport: float,
-                 gui: bool = False, options: Sequence[str] = ()) -> list[str]:
+def sumo_command(
+    net_file,
+    route_file,
+    *,
+    seed: int,
+    additional: Sequence[str] = (),
+    time_to_teleport: float,
+    gui: bool = False,
+    options: Sequence[str] = (),
+) -> list[str]:
     """The SUMO command line of a run (public so that benchmarks drive SUMO exactly as the env does)."""
     binary = find_binary("sumo-gui" if gui else "sumo")
-    cmd = [binary, "-n", str(net_file), "-r", str(route_file), "--seed", str(int(seed)), "--step-length", "1",
-           "--time-to-teleport", f"{time_to_teleport:g}", "--no-step-log", "true", "--no-warnings", "true",
-           "--duration-log.statistics", "true", "--collision.action", "warn", *options]
+    cmd = [
+        binary,
+        "-n",
+        str(net_file),
+        "-r",
+        str(route_file),
+        "--seed",
+        str(int(seed)),
+        "--step-length",
+        "1",
+        "--time-to-teleport",
+        f"{time_to_teleport:g}",
+        "--no-step-log",
+        "true",
+        "--no-warnings",
+        "true",
+        "--duration-log.statistics",
+        "true",
+        "--collision.action",
+        "warn",
+        *options,
+    ]
     if "--log" not in options:  # the statistics would otherwise be printed at close
         cmd += ["--verbose", "false", "--log", os.devnull]
     if additional:
@@ -141,11 +168,22 @@ class Simulation:
         _libsumo_owner = weakref.ref(self)
         return True
 
-    def start(self, net_file, route_file, *, seed: int, additional: Sequence[str] = (), time_to_teleport: float,
-              gui: bool = False, options: Sequence[str] = ()) -> None:
+    def start(
+        self,
+        net_file,
+        route_file,
+        *,
+        seed: int,
+        additional: Sequence[str] = (),
+        time_to_teleport: float,
+        gui: bool = False,
+        options: Sequence[str] = (),
+    ) -> None:
         if self.running:
             self.close()
-        cmd = sumo_command(net_file, route_file, seed=seed, additional=additional, time_to_teleport=time_to_teleport, gui=gui, options=options)
+        cmd = sumo_command(
+            net_file, route_file, seed=seed, additional=additional, time_to_teleport=time_to_teleport, gui=gui, options=options
+        )
         use_libsumo = self.requested_backend != "traci" and not gui and self._take_libsumo()
         if use_libsumo:
             try:
@@ -200,7 +238,14 @@ class Simulation:
         start). One tight loop, as it runs every simulated second."""
         hot, alive = self._hot, self._alive
         step, departed_ids, arrived_ids, teleported, set_state, halting, loaded_ids = (
-            hot.step, hot.departed, hot.arrived, hot.teleports, hot.set_signal_state, hot.halting, hot.loaded)
+            hot.step,
+            hot.departed,
+            hot.arrived,
+            hot.teleports,
+            hot.set_signal_state,
+            hot.halting,
+            hot.loaded,
+        )
         rows: list[list[int]] = []
         arrived: list[str] = []
         departed = vehicle_seconds = teleports = 0
@@ -230,8 +275,14 @@ class Simulation:
             teleports += teleported()
             rows.append(list(map(halting, lanes)))
         self._departure_sum += departure_sum
-        return Stretch(departed, arrived, vehicle_seconds, teleports, len(alive),
-                       np.array(rows, dtype=float).reshape(len(schedule), len(lanes)))
+        return Stretch(
+            departed,
+            arrived,
+            vehicle_seconds,
+            teleports,
+            len(alive),
+            np.array(rows, dtype=float).reshape(len(schedule), len(lanes)),
+        )
 
     # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
     # dict-of-dicts that getAllSubscriptionResults builds every second.
@@ -297,8 +348,12 @@ class Simulation:
             if count == 0:
                 self._trips = TripStats(0, 0.0, 0.0)
             else:
-                self._trips = TripStats(count, float(p("", "device.tripinfo.timeLoss")), float(p("", "device.tripinfo.routeLength")),
-                                        float(p("", "device.tripinfo.waitingTime")))
+                self._trips = TripStats(
+                    count,
+                    float(p("", "device.tripinfo.timeLoss")),
+                    float(p("", "device.tripinfo.routeLength")),
+                    float(p("", "device.tripinfo.waitingTime")),
+                )
         return self._trips
 
     def _read_loaded(self) -> float:
@@ -334,8 +389,13 @@ class Simulation:
             self._scheduled += k
             self._scheduled_depart_sum += float(self._not_due[:k].sum())
             self._not_due = self._not_due[k:]
-        return Demand(self._scheduled, self._scheduled_depart_sum, self._departure_sum,
-                      float(sum(map(self._hot.time_loss, self._alive))), now)
+        return Demand(
+            self._scheduled,
+            self._scheduled_depart_sum,
+            self._departure_sum,
+            float(sum(map(self._hot.time_loss, self._alive))),
+            now,
+        )
 
     def running_distance(self) -> float:
         """Metres driven so far by the vehicles departed and not yet arrived (teleporting ones too,
@@ -347,8 +407,15 @@ class Simulation:
         get = self.api.trafficlight.getRedYellowGreenState
         return {j: get(j) for j in junctions}
 
-    def install_program(self, junction: str, program_id: str, phases: Sequence[tuple[float, str]], *,
-                        bounds: Sequence[tuple[float, float]] | None = None, actuated: bool = False) -> None:
+    def install_program(
+        self,
+        junction: str,
+        program_id: str,
+        phases: Sequence[tuple[float, str]],
+        *,
+        bounds: Sequence[tuple[float, float]] | None = None,
+        actuated: bool = False,
+    ) -> None:
         """See :func:`install_program`."""
         install_program(self.api, junction, program_id, phases, bounds=bounds, actuated=actuated)
 
@@ -360,8 +427,15 @@ class Simulation:
         self._hot.set_signal_state(junction, state)
 
 
-def install_program(api, junction: str, program_id: str, phases: Sequence[tuple[float, str]], *,
-                    bounds: Sequence[tuple[float, float]] | None = None, actuated: bool = False) -> None:
+def install_program(
+    api,
+    junction: str,
+    program_id: str,
+    phases: Sequence[tuple[float, str]],
+    *,
+    bounds: Sequence[tuple[float, float]] | None = None,
+    actuated: bool = False,
+) -> None:
     """Install and switch to a program of (duration, state) phases on a started ``api`` (libsumo or a
     TraCI connection); ``actuated`` makes SUMO extend greens within ``bounds`` (min, max) using
     detectors it places itself. A function of the api, so a raw-libsumo baseline installs the very

@@ -11,13 +11,27 @@ from sioux_marl.envs.sioux_env import parallel_env
 from sioux_marl.scenario.model import Scenario
 
 
-def simulate_fixed_time(scenario: Scenario, *, seed: int = 0, demand_scale: float = 1.0, mode: str = "even",
-                        backend: str = "auto", progress: bool = True) -> dict[str, float]:
+def simulate_fixed_time(
+    scenario: Scenario,
+    *,
+    seed: int = 0,
+    demand_scale: float = 1.0,
+    mode: str = "even",
+    backend: str = "auto",
+    progress: bool = True,
+) -> dict[str, float]:
     """Run one episode of ``scenario.horizon_s`` seconds and return the episode metrics."""
     from tqdm.auto import tqdm
 
-    env = parallel_env(scenario, mode="routing", signal_program="fixed", horizon_s=scenario.horizon_s, demand_scale=demand_scale,
-                       departures=mode, backend=backend)
+    env = parallel_env(
+        scenario,
+        mode="routing",
+        signal_program="fixed",
+        horizon_s=scenario.horizon_s,
+        demand_scale=demand_scale,
+        departures=mode,
+        backend=backend,
+    )
     policy = PredefinedRoutePolicy()
     try:
         obs, _ = env.reset(seed=seed)

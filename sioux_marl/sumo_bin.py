@@ -46,4 +46,6 @@ def find_binary(name: str) -> str:
     found = shutil.which(name)
     if found:
         return found
-    raise SumoNotFoundError(f"SUMO binary '{name}' not found (looked in {[str(c) for c in candidates]} and PATH); {_INSTALL_HINT}")
+    raise SumoNotFoundError(
+        f"SUMO binary '{name}' not found (looked in {[str(c) for c in candidates]} and PATH); {_INSTALL_HINT}"
+    )

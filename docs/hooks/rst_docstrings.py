@@ -74,7 +74,7 @@ def _table(rows: list[str]) -> list[str]:
 
     def cells(line: str) -> list[str]:
         bounds = [start for start, _ in spans] + [len(line) + 1]
-        return [line[bounds[i]:bounds[i + 1]].strip() for i in range(len(spans))]
+        return [line[bounds[i] : bounds[i + 1]].strip() for i in range(len(spans))]
 
     rules = sum(1 for r in rows if RULE.match(r))
     body = [cells(r) for r in rows if not RULE.match(r)]

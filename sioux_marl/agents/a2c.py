@@ -49,8 +49,9 @@ def entropy(log_probs: Tensor) -> Tensor:
     return -(log_probs.exp() * log_probs.masked_fill(torch.isinf(log_probs), 0.0)).sum(dim=-1)
 
 
-def policy_loss(log_probs: Tensor, actions: Tensor, adv: Tensor, beta: Tensor | float,
-                reduce_dims: tuple[int, ...] = (0,)) -> Tensor:
+def policy_loss(
+    log_probs: Tensor, actions: Tensor, adv: Tensor, beta: Tensor | float, reduce_dims: tuple[int, ...] = (0,)
+) -> Tensor:
     """Minus Eq. 16's objective per net: ``-(1/n) sum_t (log pi(a_t|s_t) A_t + beta_en H(pi(s_t)))``.
 
     ``log_probs`` (..., n_actions), ``actions`` and ``adv`` (...), ``beta`` broadcast against the kept
@@ -80,8 +81,9 @@ def clip_grad_norm_per_net_(params: Iterable[tuple[Tensor, Tensor]], n_nets: int
     return norms
 
 
-def select_actions(logits: Tensor, rng: np.random.Generator | None, greedy: bool,
-                   noise: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+def select_actions(
+    logits: Tensor, rng: np.random.Generator | None, greedy: bool, noise: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Actions (...) and probabilities (..., n_actions) from masked logits (..., n_actions).
 
     Sampling is Gumbel-max, ``argmax(log pi + Gumbel noise)``, with numpy's generator (a checkpoint

@@ -81,8 +81,11 @@ _TRAIN_OPTIONS = {
     "precision": dict(choices=PRECISIONS, help="training forward/backward arithmetic; bfloat16: mixed precision GEMMs [float32]"),
     "torch_threads": dict(type=_integer(0), help="the nets' intra-op threads, 0: every core [0]"),
     "device": dict(help="torch device of the nets: cpu, cuda or cuda:N (needs a CUDA build of torch) [cpu]"),
-    "step_timeout_s": dict(type=_timeout, help="seconds an env worker may take per step or reset before it is taken as hung "
-                           "(killed, and the run restarts from its checkpoint); none: no limit [300]"),
+    "step_timeout_s": dict(
+        type=_timeout,
+        help="seconds an env worker may take per step or reset before it is taken as hung "
+        "(killed, and the run restarts from its checkpoint); none: no limit [300]",
+    ),
     "worker_retries": dict(type=_integer(0), help="restarts from the last checkpoint after a dead or hung env worker [3]"),
 }
 
@@ -92,7 +95,9 @@ def _train(ns: argparse.Namespace) -> int:
     from sioux_marl.errors import TrainingStopped
 
     given = {k: None if getattr(ns, k) is _NO_LIMIT else getattr(ns, k) for k in _TRAIN_OPTIONS if getattr(ns, k) is not None}
-    given.update({k: getattr(ns, k) for k in ("tensorboard", "pipeline", "pin_cpus", "update_per_env") if getattr(ns, k) is not None})
+    given.update(
+        {k: getattr(ns, k) for k in ("tensorboard", "pipeline", "pin_cpus", "update_per_env") if getattr(ns, k) is not None}
+    )
     if ns.env:
         given["env"] = dict(ns.env)
     if ns.resume:
@@ -106,8 +111,11 @@ def _train(ns: argparse.Namespace) -> int:
         print(f"sioux-marl: {stopped}", flush=True)
         return 0
     except KeyboardInterrupt:  # a second signal: no traceback, but say what stands
-        print(f"sioux-marl: stopped at once; the work since the last checkpoint is lost: resume from it with: "
-              f"sioux-marl train --resume {args.resume or args.out}", file=sys.stderr)
+        print(
+            f"sioux-marl: stopped at once; the work since the last checkpoint is lost: resume from it with: "
+            f"sioux-marl train --resume {args.resume or args.out}",
+            file=sys.stderr,
+        )
         return 130
     print(f"run directory: {out} (progress.csv, checkpoint.pt{', evaluation.md' if args.eval_episodes else ''})")
     return 0
@@ -116,17 +124,22 @@ def _train(ns: argparse.Namespace) -> int:
 def _evaluate(ns: argparse.Namespace) -> int:
     import sioux_marl
     from sioux_marl.agents.evaluation import policy_about
-    from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
     from sioux_marl.agents.maa2c import load_policy
+    from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
 
     policy = load_policy(ns.run_dir, greedy=not ns.sampled)
     make_env = partial(sioux_marl.parallel_env, policy.scenario, mode=policy.mode, **policy.env_config)
     results = evaluate(policy, make_env, eval_seeds(ns.episodes), workers=ns.workers, progress=not ns.no_progress)
     summary = summarise(results)
     how = "sampled" if ns.sampled else "greedy"
-    json_path, md_path = write_report(summary, ns.out or Path(ns.run_dir) / "evaluation.json", results,
-                                      title=f"MAA2C ({how}), {policy.mode} control, {policy.scenario}", label=f"maa2c {policy.mode}",
-                                      about=policy_about(policy, ns.run_dir))
+    json_path, md_path = write_report(
+        summary,
+        ns.out or Path(ns.run_dir) / "evaluation.json",
+        results,
+        title=f"MAA2C ({how}), {policy.mode} control, {policy.scenario}",
+        label=f"maa2c {policy.mode}",
+        about=policy_about(policy, ns.run_dir),
+    )
     print(f"{ns.episodes} held-out episodes ({how} actions), mean ± 95% CI:\n")
     print(markdown_table({f"maa2c {policy.mode}": summary}))
     print(f"written: {json_path}, {md_path}")
@@ -135,30 +148,63 @@ def _evaluate(ns: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``train`` and ``evaluate`` subcommands to the ``sioux-marl`` parser."""
-    tr = sub.add_parser("train", help="train MAA2C agents (the paper's §4.2) and write a run directory",
-                        description="Train MAA2C; defaults are the paper's (Table B.3, 500 000 steps).")
+    tr = sub.add_parser(
+        "train",
+        help="train MAA2C agents (the paper's §4.2) and write a run directory",
+        description="Train MAA2C; defaults are the paper's (Table B.3, 500 000 steps).",
+    )
     for name, kw in _TRAIN_OPTIONS.items():
         tr.add_argument("--" + name.replace("_", "-"), default=None, **kw)
     start = tr.add_mutually_exclusive_group()
-    start.add_argument("--resume", metavar="DIR", help="continue the run in DIR from its checkpoint (other options: only those given change)")
-    start.add_argument("--overwrite", action="store_true",
-                       help="replace the run that --out holds (its files are removed first); without it such a directory is refused")
+    start.add_argument(
+        "--resume", metavar="DIR", help="continue the run in DIR from its checkpoint (other options: only those given change)"
+    )
+    start.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace the run that --out holds (its files are removed first); without it such a directory is refused",
+    )
     tb = tr.add_mutually_exclusive_group()
-    tb.add_argument("--tensorboard", dest="tensorboard", action="store_true", default=None, help="log to OUT/tb (needs tensorboard)")
+    tb.add_argument(
+        "--tensorboard", dest="tensorboard", action="store_true", default=None, help="log to OUT/tb (needs tensorboard)"
+    )
     tb.add_argument("--no-tensorboard", dest="tensorboard", action="store_false", help="do not log to TensorBoard")
-    tr.add_argument("--no-pipeline", dest="pipeline", action="store_false", default=None,
-                    help="with --n-envs >= 2, step all envs together instead of acting for one half while the other steps")
-    tr.add_argument("--pooled-update", dest="update_per_env", action="store_false", default=None,
-                    help="with --n-envs >= 2, one update over all envs' batches together instead of one per env's batch")
-    tr.add_argument("--env", metavar="KEY=VALUE", action="append", type=_env_setting,
-                    help="an env setting (a parallel_env keyword; the value read as JSON where it parses), repeatable")
-    tr.add_argument("--pin-cpus", dest="pin_cpus", action="store_true", default=None,
-                    help="pin env worker i to the i-th allowed CPU instead of letting the OS place the workers")
+    tr.add_argument(
+        "--no-pipeline",
+        dest="pipeline",
+        action="store_false",
+        default=None,
+        help="with --n-envs >= 2, step all envs together instead of acting for one half while the other steps",
+    )
+    tr.add_argument(
+        "--pooled-update",
+        dest="update_per_env",
+        action="store_false",
+        default=None,
+        help="with --n-envs >= 2, one update over all envs' batches together instead of one per env's batch",
+    )
+    tr.add_argument(
+        "--env",
+        metavar="KEY=VALUE",
+        action="append",
+        type=_env_setting,
+        help="an env setting (a parallel_env keyword; the value read as JSON where it parses), repeatable",
+    )
+    tr.add_argument(
+        "--pin-cpus",
+        dest="pin_cpus",
+        action="store_true",
+        default=None,
+        help="pin env worker i to the i-th allowed CPU instead of letting the OS place the workers",
+    )
     tr.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     tr.set_defaults(func=_train)
 
-    ev = sub.add_parser("evaluate", help="evaluate a trained run on held-out seeds (Table 2's metrics)",
-                        description="Run full episodes of a trained MAA2C policy on held-out seeds; print and write mean ± 95% CI.")
+    ev = sub.add_parser(
+        "evaluate",
+        help="evaluate a trained run on held-out seeds (Table 2's metrics)",
+        description="Run full episodes of a trained MAA2C policy on held-out seeds; print and write mean ± 95% CI.",
+    )
     ev.add_argument("run_dir", metavar="DIR", help="training run directory (holds checkpoint.pt)")
     ev.add_argument("--episodes", type=_integer(1), default=10, help="episodes, seeds 10000000 + i [10]")
     how = ev.add_mutually_exclusive_group()

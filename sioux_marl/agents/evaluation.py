@@ -21,8 +21,17 @@ from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.errors import ConfigError
 
-_MOVED = {"EVAL_SEED_BASE": "protocol", "eval_seeds": "protocol", "play_episode": "protocol", "evaluate": "protocol",
-          "METRICS": "stats", "t_quantile_975": "stats", "summarise": "stats", "markdown_table": "stats", "write_report": "stats"}
+_MOVED = {
+    "EVAL_SEED_BASE": "protocol",
+    "eval_seeds": "protocol",
+    "play_episode": "protocol",
+    "evaluate": "protocol",
+    "METRICS": "stats",
+    "t_quantile_975": "stats",
+    "summarise": "stats",
+    "markdown_table": "stats",
+    "write_report": "stats",
+}
 
 
 def __getattr__(name: str):
@@ -30,8 +39,9 @@ def __getattr__(name: str):
         import importlib
 
         module = f"sioux_marl.benchmark.{_MOVED[name]}"
-        warnings.warn(f"sioux_marl.agents.evaluation.{name} moved to {module}; the old path goes in 0.3.0", DeprecationWarning,
-                      stacklevel=2)
+        warnings.warn(
+            f"sioux_marl.agents.evaluation.{name} moved to {module}; the old path goes in 0.3.0", DeprecationWarning, stacklevel=2
+        )
         return getattr(importlib.import_module(module), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
@@ -46,8 +56,17 @@ class MAA2CPolicy:
 
     name = "maa2c"
 
-    def __init__(self, model: ActorCritic, agents: Sequence[str], greedy: bool = True, *, mode: str, scenario: str,
-                 env_config: Mapping[str, Any] | None = None, trained_steps: int | None = None):
+    def __init__(
+        self,
+        model: ActorCritic,
+        agents: Sequence[str],
+        greedy: bool = True,
+        *,
+        mode: str,
+        scenario: str,
+        env_config: Mapping[str, Any] | None = None,
+        trained_steps: int | None = None,
+    ):
         self.model, self.agents, self.greedy = model.eval(), list(agents), greedy
         self.mode, self.scenario, self.env_config = mode, scenario, dict(env_config or {})
         self.trained_steps = trained_steps
@@ -69,5 +88,10 @@ class MAA2CPolicy:
 
 def policy_about(policy: MAA2CPolicy, run_dir: str | Path) -> dict[str, Any]:
     """What an evaluation report records about the policy it evaluated (see :func:`write_report`)."""
-    return {"run_dir": str(run_dir), "scenario": policy.scenario, "mode": policy.mode, "greedy": policy.greedy,
-            "trained_steps": policy.trained_steps}
+    return {
+        "run_dir": str(run_dir),
+        "scenario": policy.scenario,
+        "mode": policy.mode,
+        "greedy": policy.greedy,
+        "trained_steps": policy.trained_steps,
+    }

@@ -37,7 +37,8 @@ never seen in training. With ``n_envs=1`` the schedule is the paper's: one env, 
 with more envs ``update_per_env`` keeps the paper's number of updates per control step.
 
 Outputs in ``out``: ``args.json``; ``env.json`` (the env id and scenario hash trained on);
-``progress.csv`` (one row per episode); ``tb/`` (TensorBoard); ``checkpoint.pt`` (model, optimiser, Args, counters, RNG states; written atomically)
+``progress.csv`` (one row per episode); ``tb/`` (TensorBoard); ``checkpoint.pt`` (model, optimiser, Args,
+counters, RNG states; written atomically)
 and ``checkpoint.prev.pt`` (the one before, the fallback should the newest be unreadable). ``resume``
 continues a run bit for bit as if it had never stopped. A fresh run refuses a directory that holds
 a run, unless ``overwrite`` (:func:`~sioux_marl.agents.rundir.claim_run_dir`).
@@ -66,15 +67,25 @@ from tqdm import tqdm
 import sioux_marl
 from sioux_marl.agents import a2c
 from sioux_marl.agents.evaluation import MAA2CPolicy, policy_about
-from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
-from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.inputs import Inputs
+from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RESUMABLE, RUN_SEEDS, Args
 from sioux_marl.agents.networks import ActorCritic
-from sioux_marl.agents.rundir import (CHECKPOINT, PREVIOUS, RunLog, claim_run_dir, load_checkpoint, save_checkpoint, set_aside_unreadable, why,
-                                      write_run_record)
+from sioux_marl.agents.rundir import (
+    CHECKPOINT,
+    PREVIOUS,
+    RunLog,
+    claim_run_dir,
+    load_checkpoint,
+    save_checkpoint,
+    set_aside_unreadable,
+    why,
+    write_run_record,
+)
 from sioux_marl.agents.stop import StopSignals, WorkerLost
 from sioux_marl.agents.vector import VectorEnv
+from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
 from sioux_marl.errors import ConfigError, EnvWorkerError, RecoveryWarning, RunDirError, TrainingStopped
+
 
 def train_seed(seed: int, episode: int) -> int:
     """Env seed of training episode ``episode`` (counted over all envs) of run seed ``seed``.
@@ -98,8 +109,14 @@ def torch_device(args: Args) -> torch.device:
     if device.type == "cuda":
         count = torch.cuda.device_count() if torch.cuda.is_available() else 0
         if (device.index or 0) >= count:
-            why = ("torch sees no CUDA GPU here (torch.cuda.is_available() is False; the CPU build of torch, which the "
-                   "README's set-up installs, has none)") if count == 0 else f"this machine has {count} CUDA device(s)"
+            why = (
+                (
+                    "torch sees no CUDA GPU here (torch.cuda.is_available() is False; the CPU build of torch, which the "
+                    "README's set-up installs, has none)"
+                )
+                if count == 0
+                else f"this machine has {count} CUDA device(s)"
+            )
             raise ConfigError("device", args.device, f"'cpu', or a CUDA device torch can use: {why}")
     return device
 
@@ -108,9 +125,12 @@ def build_optimizer(args: Args, model: ActorCritic) -> torch.optim.Adam:
     """One Adam over the stacked weights: being elementwise, it is exactly one Adam per agent net.
     The fused kernel makes no temporaries: over 14 M parameters the default loop's fresh buffers
     cost more than the arithmetic."""
-    return torch.optim.Adam([{"params": model.policy.parameters(), "lr": args.lr_policy},
-                             {"params": model.value.parameters(), "lr": args.lr_value}], betas=args.adam_betas, eps=args.adam_eps,
-                            fused=True)
+    return torch.optim.Adam(
+        [{"params": model.policy.parameters(), "lr": args.lr_policy}, {"params": model.value.parameters(), "lr": args.lr_value}],
+        betas=args.adam_betas,
+        eps=args.adam_eps,
+        fused=True,
+    )
 
 
 def entropy_coefs(args: Args, agents: list[str], device: torch.device | str = "cpu") -> torch.Tensor:
@@ -141,17 +161,26 @@ def update(model: ActorCritic, optimizer: torch.optim.Optimizer, args: Args, bat
     for tower in (model.policy, model.value):  # each agent's policy net and value net on its own
         a2c.clip_grad_norm_per_net_(tower.agent_params(), model.n_agents, args.max_grad_norm)
     optimizer.step()
-    stats = {"policy_loss": policy_loss.mean().item(), "value_loss": value_loss.mean().item(),
-             "entropy": a2c.entropy(log_probs.detach()).mean().item()}
+    stats = {
+        "policy_loss": policy_loss.mean().item(),
+        "value_loss": value_loss.mean().item(),
+        "entropy": a2c.entropy(log_probs.detach()).mean().item(),
+    }
     return tuple(s.detach() for s in value_state), stats
 
 
 def env_batch(batch: dict, envs: slice) -> dict:
     """The part of ``batch`` that belongs to ``envs`` (inputs, actions and rewards hold envs in dim 2,
     LSTM states in dim 1)."""
-    return {"x": {k: v[:, :, envs] for k, v in batch["x"].items()}, "x_next": {k: v[:, :, envs] for k, v in batch["x_next"].items()},
-            "policy_state": tuple(s[:, envs] for s in batch["policy_state"]), "value_state": tuple(s[:, envs] for s in batch["value_state"]),
-            "actions": batch["actions"][:, :, envs], "rewards": batch["rewards"][:, :, envs], "terminal": batch["terminal"]}
+    return {
+        "x": {k: v[:, :, envs] for k, v in batch["x"].items()},
+        "x_next": {k: v[:, :, envs] for k, v in batch["x_next"].items()},
+        "policy_state": tuple(s[:, envs] for s in batch["policy_state"]),
+        "value_state": tuple(s[:, envs] for s in batch["value_state"]),
+        "actions": batch["actions"][:, :, envs],
+        "rewards": batch["rewards"][:, :, envs],
+        "terminal": batch["terminal"],
+    }
 
 
 def env_groups(n_envs: int, pipeline: bool) -> list[slice]:
@@ -163,8 +192,16 @@ def env_groups(n_envs: int, pipeline: bool) -> list[slice]:
     return [slice(0, half), slice(half, n_envs)]
 
 
-def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, inputs: Inputs, rng: np.random.Generator,
-                beta: torch.Tensor, seeds: list[int]) -> tuple[np.ndarray, list[dict]]:
+def run_episode(
+    vec: VectorEnv,
+    model: ActorCritic,
+    optimizer,
+    args: Args,
+    inputs: Inputs,
+    rng: np.random.Generator,
+    beta: torch.Tensor,
+    seeds: list[int],
+) -> tuple[np.ndarray, list[dict]]:
     """Train through one episode of every env; returns per-env, per-agent summed local rewards and stats.
 
     Each control step, for each env group in turn: collect the group's previous step, act, start its
@@ -215,8 +252,10 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
                     actions[t, :, g] = act
                     parts.append(x)
                 if ended.any() and not ended.all():
-                    raise RuntimeError(f"envs {np.flatnonzero(ended).tolist()} ended before the others: the envs of a "
-                                       "VectorEnv must run episodes of one length")
+                    raise RuntimeError(
+                        f"envs {np.flatnonzero(ended).tolist()} ended before the others: the envs of a "
+                        "VectorEnv must run episodes of one length"
+                    )
                 if not parts:
                     break
                 xs.append(parts)
@@ -237,12 +276,15 @@ def run_episode(vec: VectorEnv, model: ActorCritic, optimizer, args: Args, input
     return local, stats
 
 
-def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimizer, rng: np.random.Generator,
-                 path: Path | str = "checkpoint") -> tuple[int, int, float]:
+def resume_state(
+    state: dict[str, Any], args: Args, model: ActorCritic, optimizer, rng: np.random.Generator, path: Path | str = "checkpoint"
+) -> tuple[int, int, float]:
     """Load a checkpoint (read from ``path``, named in errors) into model, optimiser and RNGs;
     returns its episode, step and wall time."""
     saved = Args.from_dict(state["args"])
-    changed = [f.name for f in dataclasses.fields(Args) if f.name not in RESUMABLE and getattr(saved, f.name) != getattr(args, f.name)]
+    changed = [
+        f.name for f in dataclasses.fields(Args) if f.name not in RESUMABLE and getattr(saved, f.name) != getattr(args, f.name)
+    ]
     if changed:
         raise ConfigError("resume", args.resume, f"the run's own settings; these differ from its checkpoint: {changed}")
     try:
@@ -251,8 +293,11 @@ def resume_state(state: dict[str, Any], args: Args, model: ActorCritic, optimize
         torch.set_rng_state(state["torch_rng"])
         rng.bit_generator.state = state["numpy_rng"]
     except (RuntimeError, ValueError, TypeError, KeyError) as exc:  # what torch and numpy raise for states of another shape
-        raise RunDirError(path, f"holds state that does not fit its own settings' nets, optimiser or RNGs ({why(exc)})",
-                          "restore it, or start the run anew with --overwrite") from None
+        raise RunDirError(
+            path,
+            f"holds state that does not fit its own settings' nets, optimiser or RNGs ({why(exc)})",
+            "restore it, or start the run anew with --overwrite",
+        ) from None
     return state["episode"], state["global_step"], state["wall_s"]
 
 
@@ -288,25 +333,46 @@ def train(args: Args) -> Path:
                     raise TrainingStopped(str(out), episode, step, stop.name, saved=False) from lost.error
                 restarts += 1
                 if restarts > args.worker_retries:
-                    lost.error.add_note(f"the run gave up after {args.worker_retries} restart(s) (worker_retries); its last "
-                                        f"checkpoint stands: resume with 'sioux-marl train --resume {out}'")
+                    lost.error.add_note(
+                        f"the run gave up after {args.worker_retries} restart(s) (worker_retries); its last "
+                        f"checkpoint stands: resume with 'sioux-marl train --resume {out}'"
+                    )
                     raise lost.error from None
                 since = f"its last checkpoint, at episode {episode}" if checkpoint else "the start (no checkpoint yet)"
-                warnings.warn(f"{lost.error}; restart {restarts} of at most {args.worker_retries} (worker_retries): training goes "
-                              f"on from {since}", RecoveryWarning, stacklevel=2)
+                warnings.warn(
+                    f"{lost.error}; restart {restarts} of at most {args.worker_retries} (worker_retries): training goes "
+                    f"on from {since}",
+                    RecoveryWarning,
+                    stacklevel=2,
+                )
                 fresh = False
     if stop.name is not None and args.eval_episodes:  # trained to the end, but asked to stop: no evaluation now
         raise TrainingStopped(str(out), episode, step, stop.name)
     if args.eval_episodes:
         policy = load_policy(out, greedy=args.greedy_eval)
         results = evaluate(policy, make_env, eval_seeds(args.eval_episodes))
-        write_report(summarise(results), out / "evaluation.json", results, title=f"MAA2C, {args.mode} control, {args.scenario}",
-                     label=f"maa2c {args.mode}", about=policy_about(policy, out))
+        write_report(
+            summarise(results),
+            out / "evaluation.json",
+            results,
+            title=f"MAA2C, {args.mode} control, {args.scenario}",
+            label=f"maa2c {args.mode}",
+            about=policy_about(policy, out),
+        )
     return out
 
 
-def _train_run(args: Args, out: Path, make_env, device: torch.device, checkpoint: dict | None, source: Path | None, fresh: bool,
-               overwrite: bool, stop: StopSignals) -> tuple[int, int]:
+def _train_run(
+    args: Args,
+    out: Path,
+    make_env,
+    device: torch.device,
+    checkpoint: dict | None,
+    source: Path | None,
+    fresh: bool,
+    overwrite: bool,
+    stop: StopSignals,
+) -> tuple[int, int]:
     """Build the envs and nets, from ``checkpoint`` where given (else the run's initial state), and
     train to ``args.total_steps``; returns the episode and step reached. ``fresh``: a new run, whose
     directory is claimed (cleared first with ``overwrite``) and recorded first."""
@@ -348,10 +414,16 @@ def _train_run(args: Args, out: Path, make_env, device: torch.device, checkpoint
                     log.episode(episode + i, step, local[i], metrics[i], mean_stats, time.perf_counter() - t0)
                 episode += args.n_envs
                 bar.update(args.n_envs)
-                bar.set_postfix(reward=f"{local.sum(1).mean():.4g}", arrived=f"{np.mean([m['arrived'] for m in metrics]):.0f}",
-                                delay=f"{np.mean([m['average_delay_s'] for m in metrics]):.1f}")
-                if (step >= args.total_steps or stop.name is not None
-                        or episode // args.checkpoint_every > (episode - args.n_envs) // args.checkpoint_every):
+                bar.set_postfix(
+                    reward=f"{local.sum(1).mean():.4g}",
+                    arrived=f"{np.mean([m['arrived'] for m in metrics]):.0f}",
+                    delay=f"{np.mean([m['average_delay_s'] for m in metrics]):.1f}",
+                )
+                if (
+                    step >= args.total_steps
+                    or stop.name is not None
+                    or episode // args.checkpoint_every > (episode - args.n_envs) // args.checkpoint_every
+                ):
                     save_checkpoint(out, args, model, optimizer, rng, episode, step, time.perf_counter() - t0)
                 if stop.name is not None and step < args.total_steps:
                     raise TrainingStopped(str(out), episode, step, stop.name)
@@ -374,7 +446,15 @@ def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
     try:
         model.load_state_dict(state["model"])
     except (RuntimeError, TypeError, KeyError) as exc:  # tensors of other shapes or names
-        raise RunDirError(path, f"holds nets that do not fit its own settings ({why(exc)})",
-                          "restore it from a backup, or train the run anew") from None
-    return MAA2CPolicy(model, env.possible_agents, greedy, mode=args.mode, scenario=args.scenario, env_config=args.env_config(),
-                       trained_steps=int(state["global_step"]))
+        raise RunDirError(
+            path, f"holds nets that do not fit its own settings ({why(exc)})", "restore it from a backup, or train the run anew"
+        ) from None
+    return MAA2CPolicy(
+        model,
+        env.possible_agents,
+        greedy,
+        mode=args.mode,
+        scenario=args.scenario,
+        env_config=args.env_config(),
+        trained_steps=int(state["global_step"]),
+    )

@@ -22,8 +22,21 @@ from sioux_marl.errors import ConfigError, RunDirError
 
 RUN_SEEDS, EPISODE_SEEDS = 1_000, 10_000  # run seeds 0..999; 10 000 distinct episode seeds per run, all < 10**7
 # Fields a resumed run may change; every other one shapes the run and must match the checkpoint.
-RESUMABLE = ("total_steps", "checkpoint_every", "out", "resume", "tensorboard", "progress", "eval_episodes", "greedy_eval", "start_method",
-             "pin_cpus", "overwrite", "step_timeout_s", "worker_retries")
+RESUMABLE = (
+    "total_steps",
+    "checkpoint_every",
+    "out",
+    "resume",
+    "tensorboard",
+    "progress",
+    "eval_episodes",
+    "greedy_eval",
+    "start_method",
+    "pin_cpus",
+    "overwrite",
+    "step_timeout_s",
+    "worker_retries",
+)
 
 
 @dataclass
@@ -143,31 +156,58 @@ class Args:
         def tuple_of(v: Any, n: int, ok) -> bool:
             return isinstance(v, tuple) and len(v) == n and all(ok(x) for x in v)
 
-        checks = [("mode", self.mode in MODES, f"one of {MODES}"),
-                  ("precision", self.precision in PRECISIONS, f"one of {PRECISIONS}"),
-                  ("device", isinstance(self.device, str) and re.fullmatch(r"cpu|cuda(:\d+)?", self.device) is not None,
-                   "'cpu', 'cuda' or 'cuda:N'"),
-                  ("scenario", isinstance(self.scenario, str) and bool(self.scenario), "a scenario name or folder"),
-                  *((n, integer(getattr(self, n), lo), f"an integer >= {lo}") for n, lo in (
-                      ("total_steps", 1), ("n_envs", 1), ("n_steps", 1), ("lstm_size", 1), ("checkpoint_every", 1),
-                      ("eval_episodes", 0), ("torch_threads", 0), ("worker_retries", 0))),
-                  ("seed", integer(self.seed, 0) and self.seed < RUN_SEEDS, f"an integer in [0, {RUN_SEEDS - 1}]"),
-                  ("gamma", real(self.gamma, 0.0, 1.0), "a number in [0, 1]"),
-                  *((n, real(getattr(self, n), 0.0, open_lo=True), "a finite number > 0") for n in (
-                      "lr_policy", "lr_value", "adam_eps", "max_grad_norm")),
-                  *((n, real(getattr(self, n), 0.0), "a finite number >= 0") for n in ("entropy_signal", "entropy_route")),
-                  ("adam_betas", tuple_of(self.adam_betas, 2, lambda b: real(b, 0.0, 1.0) and b < 1), "two numbers in [0, 1)"),
-                  *((n, tuple_of(getattr(self, n), 4, lambda w: integer(w, 1)), "four integers >= 1")
-                    for n in ("signal_hidden", "route_hidden")),
-                  ("horizon_s", self.horizon_s is None or integer(self.horizon_s, 1), "None or an integer >= 1 (s)"),
-                  ("env", isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
-                   "a dict of env settings other than mode and horizon_s (Args fields)"),
-                  ("tensorboard", self.tensorboard in (None, True, False), "None, True or False"),
-                  *((n, isinstance(getattr(self, n), bool), "True or False") for n in ("pipeline", "pin_cpus", "update_per_env",
-                                                                                         "overwrite")),
-                  ("overwrite", not (self.overwrite and self.resume), "False with resume (a resumed run keeps its files)"),
-                  ("step_timeout_s", self.step_timeout_s is None or real(self.step_timeout_s, 0.0, open_lo=True),
-                   "None or a finite number > 0 (s)")]
+        checks = [
+            ("mode", self.mode in MODES, f"one of {MODES}"),
+            ("precision", self.precision in PRECISIONS, f"one of {PRECISIONS}"),
+            (
+                "device",
+                isinstance(self.device, str) and re.fullmatch(r"cpu|cuda(:\d+)?", self.device) is not None,
+                "'cpu', 'cuda' or 'cuda:N'",
+            ),
+            ("scenario", isinstance(self.scenario, str) and bool(self.scenario), "a scenario name or folder"),
+            *(
+                (n, integer(getattr(self, n), lo), f"an integer >= {lo}")
+                for n, lo in (
+                    ("total_steps", 1),
+                    ("n_envs", 1),
+                    ("n_steps", 1),
+                    ("lstm_size", 1),
+                    ("checkpoint_every", 1),
+                    ("eval_episodes", 0),
+                    ("torch_threads", 0),
+                    ("worker_retries", 0),
+                )
+            ),
+            ("seed", integer(self.seed, 0) and self.seed < RUN_SEEDS, f"an integer in [0, {RUN_SEEDS - 1}]"),
+            ("gamma", real(self.gamma, 0.0, 1.0), "a number in [0, 1]"),
+            *(
+                (n, real(getattr(self, n), 0.0, open_lo=True), "a finite number > 0")
+                for n in ("lr_policy", "lr_value", "adam_eps", "max_grad_norm")
+            ),
+            *((n, real(getattr(self, n), 0.0), "a finite number >= 0") for n in ("entropy_signal", "entropy_route")),
+            ("adam_betas", tuple_of(self.adam_betas, 2, lambda b: real(b, 0.0, 1.0) and b < 1), "two numbers in [0, 1)"),
+            *(
+                (n, tuple_of(getattr(self, n), 4, lambda w: integer(w, 1)), "four integers >= 1")
+                for n in ("signal_hidden", "route_hidden")
+            ),
+            ("horizon_s", self.horizon_s is None or integer(self.horizon_s, 1), "None or an integer >= 1 (s)"),
+            (
+                "env",
+                isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),
+                "a dict of env settings other than mode and horizon_s (Args fields)",
+            ),
+            ("tensorboard", self.tensorboard in (None, True, False), "None, True or False"),
+            *(
+                (n, isinstance(getattr(self, n), bool), "True or False")
+                for n in ("pipeline", "pin_cpus", "update_per_env", "overwrite")
+            ),
+            ("overwrite", not (self.overwrite and self.resume), "False with resume (a resumed run keeps its files)"),
+            (
+                "step_timeout_s",
+                self.step_timeout_s is None or real(self.step_timeout_s, 0.0, open_lo=True),
+                "None or a finite number > 0 (s)",
+            ),
+        ]
         for name, ok, allowed in checks:
             if not ok:
                 raise ConfigError(name, getattr(self, name), allowed)

@@ -135,8 +135,14 @@ class StackedLSTM(torch.autograd.Function):
 class Tower(nn.Module):
     """All agents' policy nets, or all their value nets, stacked (agent order of the env)."""
 
-    def __init__(self, layouts: Sequence[KindLayout], hidden: Mapping[str, Sequence[int]], lstm_size: int,
-                 out_sizes: Sequence[int], head_gain: float):
+    def __init__(
+        self,
+        layouts: Sequence[KindLayout],
+        hidden: Mapping[str, Sequence[int]],
+        lstm_size: int,
+        out_sizes: Sequence[int],
+        head_gain: float,
+    ):
         super().__init__()
         self.fc = nn.ModuleDict()
         self.ih = nn.ModuleDict()
@@ -175,8 +181,9 @@ def _stack(parts: Sequence[Tensor]) -> Tensor:
     return parts[0] if len(parts) == 1 else torch.cat(parts)
 
 
-def run_towers(towers: Sequence[Tower], layouts: Sequence[KindLayout], xs: Mapping[str, Tensor],
-               state: State, bfloat16: bool = False) -> tuple[Tensor, State]:
+def run_towers(
+    towers: Sequence[Tower], layouts: Sequence[KindLayout], xs: Mapping[str, Tensor], state: State, bfloat16: bool = False
+) -> tuple[Tensor, State]:
     """LSTM outputs of several towers at once, stacked ``[tower 0 agents, tower 1 agents, ...]``.
 
     ``xs[kind]``: padded inputs (n_kind, T, E, width); ``state``: (h, c) stacked like the output.
@@ -214,8 +221,9 @@ def _input_gates(towers: Sequence[Tower], lay: KindLayout, x: Tensor) -> Tensor:
 class ActorCritic(nn.Module):
     """Policy and value towers of every agent; the agents of ``layouts`` in the env's agent order."""
 
-    def __init__(self, layouts: Sequence[KindLayout], n_actions: Sequence[int], hidden: Mapping[str, Sequence[int]],
-                 lstm_size: int = 128):
+    def __init__(
+        self, layouts: Sequence[KindLayout], n_actions: Sequence[int], hidden: Mapping[str, Sequence[int]], lstm_size: int = 128
+    ):
         super().__init__()
         if [i for lay in layouts for i in lay.index] != list(range(len(n_actions))):
             raise ValueError("agents of a kind must be contiguous in the agent order (SAs, then RAs)")
@@ -250,8 +258,9 @@ class ActorCritic(nn.Module):
         h, state = run_towers([self.value], self.layouts, xs, state)
         return self._values(h), state
 
-    def forward(self, xs: Mapping[str, Tensor], policy_state: State, value_state: State,
-                bfloat16: bool = False) -> tuple[Tensor, Tensor, State, State]:
+    def forward(
+        self, xs: Mapping[str, Tensor], policy_state: State, value_state: State, bfloat16: bool = False
+    ) -> tuple[Tensor, Tensor, State, State]:
         """Both towers in one stack: logits, values and each tower's final state (``bfloat16``: see
         :func:`run_towers`)."""
         state = tuple(torch.cat(pair) for pair in zip(policy_state, value_state))

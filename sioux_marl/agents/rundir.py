@@ -41,8 +41,15 @@ PROGRESS = "progress.csv"
 # Any of these in a directory means a run lives there, which a fresh run must not overwrite by accident.
 RUN_FILES = ("args.json", CHECKPOINT, PREVIOUS, PROGRESS)
 # Everything a run writes (what ``overwrite`` clears): no other file of the directory is touched.
-WRITTEN = (*RUN_FILES, "env.json", UNREADABLE, *(f"{name}.tmp" for name in (*RUN_FILES, "env.json")), "evaluation.json",
-           "evaluation.md", "tb")
+WRITTEN = (
+    *RUN_FILES,
+    "env.json",
+    UNREADABLE,
+    *(f"{name}.tmp" for name in (*RUN_FILES, "env.json")),
+    "evaluation.json",
+    "evaluation.md",
+    "tb",
+)
 # What a checkpoint holds; one lacking any of these was not written by save_checkpoint.
 STATE_KEYS = ("args", "model", "optimizer", "episode", "global_step", "wall_s", "torch_rng", "numpy_rng")
 _FRESH_FIX = "restore the file, or start the run anew with 'sioux-marl train --overwrite' (Args.overwrite=True)"
@@ -53,9 +60,12 @@ def claim_run_dir(out: Path, overwrite: bool) -> None:
     its files are removed first (only the files a run writes, see ``WRITTEN``)."""
     found = [name for name in RUN_FILES if (out / name).exists()]
     if found and not overwrite:
-        raise RunDirError(out, f"already holds a training run ({', '.join(found)})",
-                          f"continue it with 'sioux-marl train --resume {out}' (Args.resume), replace it with --overwrite "
-                          "(Args.overwrite=True), or choose another --out")
+        raise RunDirError(
+            out,
+            f"already holds a training run ({', '.join(found)})",
+            f"continue it with 'sioux-marl train --resume {out}' (Args.resume), replace it with --overwrite "
+            "(Args.overwrite=True), or choose another --out",
+        )
     if overwrite:
         for name in WRITTEN:
             path = out / name
@@ -73,14 +83,30 @@ def write_run_record(out: Path, args: Any) -> None:
         os.replace(tmp, out / name)
 
 
-def save_checkpoint(out: Path, args: Any, model: torch.nn.Module, optimizer: torch.optim.Optimizer, rng: np.random.Generator,
-                    episode: int, step: int, wall_s: float) -> None:
+def save_checkpoint(
+    out: Path,
+    args: Any,
+    model: torch.nn.Module,
+    optimizer: torch.optim.Optimizer,
+    rng: np.random.Generator,
+    episode: int,
+    step: int,
+    wall_s: float,
+) -> None:
     """Everything a resumed run needs, written to a temporary file and renamed (never half-written);
     the checkpoint it replaces becomes ``checkpoint.prev.pt``, the fallback if the new one is ever
     found unreadable (one more checkpoint's worth of disk)."""
-    state = {"args": args.to_dict(), "identity": env_identity(args.scenario), "model": model.state_dict(),
-             "optimizer": optimizer.state_dict(), "episode": episode, "global_step": step, "wall_s": wall_s,
-             "torch_rng": torch.get_rng_state(), "numpy_rng": rng.bit_generator.state}
+    state = {
+        "args": args.to_dict(),
+        "identity": env_identity(args.scenario),
+        "model": model.state_dict(),
+        "optimizer": optimizer.state_dict(),
+        "episode": episode,
+        "global_step": step,
+        "wall_s": wall_s,
+        "torch_rng": torch.get_rng_state(),
+        "numpy_rng": rng.bit_generator.state,
+    }
     tmp = out / f"{CHECKPOINT}.tmp"
     torch.save(state, tmp)
     if (out / CHECKPOINT).is_file():
@@ -126,10 +152,15 @@ def load_checkpoint(run_dir: str | Path) -> tuple[dict[str, Any], Path]:
         try:
             state, path = _read_state(previous), previous
         except RunDirError as also_bad:
-            raise RunDirError(newest, f"{bad.problem}, and so is the previous checkpoint {previous}: {also_bad.problem}",
-                              _FRESH_FIX) from None
-        warnings.warn(f"{bad}; using the previous checkpoint {previous} (episode {state['episode']}) instead: the episodes after "
-                      "it are trained again", RecoveryWarning, stacklevel=2)
+            raise RunDirError(
+                newest, f"{bad.problem}, and so is the previous checkpoint {previous}: {also_bad.problem}", _FRESH_FIX
+            ) from None
+        warnings.warn(
+            f"{bad}; using the previous checkpoint {previous} (episode {state['episode']}) instead: the episodes after "
+            "it are trained again",
+            RecoveryWarning,
+            stacklevel=2,
+        )
     check_identity(state, path)
     return state, path
 
@@ -156,7 +187,9 @@ def _read_state(path: Path) -> dict[str, Any]:
     try:
         state = torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
     except Exception as exc:  # torch, zipfile and pickle raise many types for a truncated or garbled file
-        raise RunDirError(path, f"is not a readable checkpoint (truncated or corrupt; torch.load says {why(exc)})", _FRESH_FIX) from None
+        raise RunDirError(
+            path, f"is not a readable checkpoint (truncated or corrupt; torch.load says {why(exc)})", _FRESH_FIX
+        ) from None
     missing = [k for k in STATE_KEYS if k not in state] if isinstance(state, dict) else list(STATE_KEYS)
     if missing:
         raise RunDirError(path, f"is not a sioux_marl training checkpoint: it lacks {missing}", _FRESH_FIX)
@@ -187,8 +220,17 @@ class RunLog:
     """
 
     def __init__(self, out: Path, agents: list[str], first_episode: int, tensorboard: bool | None, step: int | None = None):
-        self.columns = ["episode", "global_step", "total_reward", *(f"reward/{a}" for a in agents), *METRICS,
-                        "policy_loss", "value_loss", "entropy", "wall_s"]
+        self.columns = [
+            "episode",
+            "global_step",
+            "total_reward",
+            *(f"reward/{a}" for a in agents),
+            *METRICS,
+            "policy_loss",
+            "value_loss",
+            "entropy",
+            "wall_s",
+        ]
         path = out / PROGRESS
         kept = kept_rows(path, self.columns, first_episode, step) if first_episode else []  # before tb/ is touched
         self._tb = None
@@ -197,8 +239,9 @@ class RunLog:
                 from torch.utils.tensorboard import SummaryWriter
             except ImportError:
                 if tensorboard:
-                    raise ConfigError("tensorboard", True, "False or None: tensorboard is not installed; "
-                                      "pip install sioux-marl[tensorboard]") from None
+                    raise ConfigError(
+                        "tensorboard", True, "False or None: tensorboard is not installed; pip install sioux-marl[tensorboard]"
+                    ) from None
             else:
                 self._tb = SummaryWriter(str(out / "tb"), purge_step=first_episode or None)
         tmp = path.with_name(f"{PROGRESS}.tmp")
@@ -212,9 +255,15 @@ class RunLog:
         self._csv = csv.DictWriter(self._file, self.columns)
 
     def episode(self, episode: int, step: int, local: np.ndarray, metrics: dict, stats: dict, wall_s: float) -> None:
-        row = {"episode": episode, "global_step": step, "total_reward": float(local.sum()),  # Eq. 17
-               **{c: float(v) for c, v in zip(self.columns[3:], local)}, **{m: metrics[m] for m in METRICS}, **stats,
-               "wall_s": round(wall_s, 3)}
+        row = {
+            "episode": episode,
+            "global_step": step,
+            "total_reward": float(local.sum()),  # Eq. 17
+            **{c: float(v) for c, v in zip(self.columns[3:], local)},
+            **{m: metrics[m] for m in METRICS},
+            **stats,
+            "wall_s": round(wall_s, 3),
+        }
         self._csv.writerow(row)
         self._file.flush()  # one write of the whole row: a kill loses at most this row, never a part of another
         if self._tb is not None:
@@ -237,8 +286,11 @@ def kept_rows(path: Path, columns: list[str], episodes: int, step: int | None = 
     the checkpoint cannot tell which rows to believe, and a resumed log with a gap or a duplicate
     would no longer be the run's history."""
     if not path.is_file():
-        raise RunDirError(path, f"is missing, but the checkpoint is at episode {episodes}: the log of episodes 0-{episodes - 1} "
-                          "is lost", _FRESH_FIX)
+        raise RunDirError(
+            path,
+            f"is missing, but the checkpoint is at episode {episodes}: the log of episodes 0-{episodes - 1} is lost",
+            _FRESH_FIX,
+        )
     try:
         text = path.read_text()
     except (OSError, UnicodeDecodeError) as exc:
@@ -248,28 +300,48 @@ def kept_rows(path: Path, columns: list[str], episodes: int, step: int | None = 
         raise RunDirError(path, f"is empty, but the checkpoint is at episode {episodes}", _FRESH_FIX)
     header = next(csv.reader(io.StringIO(lines[0])), [])
     if header != columns:
-        raise RunDirError(path, f"has the columns {header[:4]}... ({len(header)}), not this run's {columns[:4]}... ({len(columns)}): "
-                          "it is not this run's log", _FRESH_FIX)
+        raise RunDirError(
+            path,
+            f"has the columns {header[:4]}... ({len(header)}), not this run's {columns[:4]}... ({len(columns)}): "
+            "it is not this run's log",
+            _FRESH_FIX,
+        )
     kept = lines[1 : episodes + 1]
     for i, line in enumerate(kept):
         where = f"line {i + 2}"
         cells = next(csv.reader(io.StringIO(line)), [])
         if not line.endswith("\n") or len(cells) != len(columns):
-            raise RunDirError(path, f"{where} (episode {i} of the checkpoint's {episodes}) is incomplete: {len(cells)} of "
-                              f"{len(columns)} cells", _FRESH_FIX)
+            raise RunDirError(
+                path,
+                f"{where} (episode {i} of the checkpoint's {episodes}) is incomplete: {len(cells)} of {len(columns)} cells",
+                _FRESH_FIX,
+            )
         try:
             values = [float(c) for c in cells]
         except ValueError:
-            raise RunDirError(path, f"{where} (episode {i}) has a cell that is not a number: {line.strip()[:80]!r}", _FRESH_FIX) from None
+            raise RunDirError(
+                path, f"{where} (episode {i}) has a cell that is not a number: {line.strip()[:80]!r}", _FRESH_FIX
+            ) from None
         if values[0] != i:
-            what = (f"repeats episode {values[0]:g} (a duplicate or stray row)" if values[0] < i
-                    else f"is episode {values[0]:g}: episodes {i}-{values[0] - 1:g} are missing")
+            what = (
+                f"repeats episode {values[0]:g} (a duplicate or stray row)"
+                if values[0] < i
+                else f"is episode {values[0]:g}: episodes {i}-{values[0] - 1:g} are missing"
+            )
             raise RunDirError(path, f"{where} should be episode {i} but {what}", _FRESH_FIX)
     if len(kept) < episodes:
-        raise RunDirError(path, f"logs episodes 0-{len(kept) - 1} only, but the checkpoint is at episode {episodes}: "
-                          f"episodes {len(kept)}-{episodes - 1} are missing", _FRESH_FIX)
+        raise RunDirError(
+            path,
+            f"logs episodes 0-{len(kept) - 1} only, but the checkpoint is at episode {episodes}: "
+            f"episodes {len(kept)}-{episodes - 1} are missing",
+            _FRESH_FIX,
+        )
     last = float(next(csv.reader(io.StringIO(kept[-1])))[1])
     if step is not None and last != step:
-        raise RunDirError(path, f"line {episodes + 1} (episode {episodes - 1}) is at global_step {last:g}, but the checkpoint "
-                          f"is at {step}: the log is of another run, or was edited", _FRESH_FIX)
+        raise RunDirError(
+            path,
+            f"line {episodes + 1} (episode {episodes - 1}) is at global_step {last:g}, but the checkpoint "
+            f"is at {step}: the log is of another run, or was edited",
+            _FRESH_FIX,
+        )
     return kept

@@ -47,8 +47,11 @@ class StopSignals:
             raise KeyboardInterrupt(f"a second stop signal ({name}): stopped at once")
         self.name = name
         # os.write, not print: the handler may run inside a print of the main code (tqdm's bar)
-        os.write(2, f"\nsioux-marl: {name}: stopping at the end of the current round of episodes, with a checkpoint "
-                    "(send it again to stop at once, losing the work since the last checkpoint)\n".encode())
+        os.write(
+            2,
+            f"\nsioux-marl: {name}: stopping at the end of the current round of episodes, with a checkpoint "
+            "(send it again to stop at once, losing the work since the last checkpoint)\n".encode(),
+        )
 
 
 class WorkerLost(Exception):

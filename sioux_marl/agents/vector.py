@@ -58,14 +58,24 @@ _START_S = 60.0
 class VectorEnv:
     """``n_envs`` envs from ``make_env``; every call takes and returns one item per env."""
 
-    def __init__(self, make_env: Callable[[], SiouxParallelEnv], n_envs: int, start_method: str = "spawn",
-                 pin_cpus: bool = False, step_timeout_s: float | None = STEP_TIMEOUT_S):
+    def __init__(
+        self,
+        make_env: Callable[[], SiouxParallelEnv],
+        n_envs: int,
+        start_method: str = "spawn",
+        pin_cpus: bool = False,
+        step_timeout_s: float | None = STEP_TIMEOUT_S,
+    ):
         self._closed, self._procs, self._conns = True, [], []
         self._pending: set[int] = set()  # envs whose step was started and not yet collected
         self._sent_at: dict[int, float] = {}  # when each worker's outstanding call was sent: its deadline's start
         self._starting = False
-        if step_timeout_s is not None and (isinstance(step_timeout_s, bool) or not isinstance(step_timeout_s, (int, float))
-                                           or not step_timeout_s > 0 or step_timeout_s == float("inf")):
+        if step_timeout_s is not None and (
+            isinstance(step_timeout_s, bool)
+            or not isinstance(step_timeout_s, (int, float))
+            or not step_timeout_s > 0
+            or step_timeout_s == float("inf")
+        ):
             raise ConfigError("step_timeout_s", step_timeout_s, "None or a finite number > 0 (s)")
         self.step_timeout_s = step_timeout_s
         if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
@@ -122,8 +132,10 @@ class VectorEnv:
         if not hung:
             reason = f"died with exit code {proc.exitcode}"
         elif self._starting:
-            reason = (f"sent nothing for {max(self.step_timeout_s, _START_S):g} s at its start (step_timeout_s, at least "
-                      f"{_START_S:g} s), so it was taken as hung and killed")
+            reason = (
+                f"sent nothing for {max(self.step_timeout_s, _START_S):g} s at its start (step_timeout_s, at least "
+                f"{_START_S:g} s), so it was taken as hung and killed"
+            )
         else:
             reason = f"sent nothing for {self.step_timeout_s:g} s (step_timeout_s), so it was taken as hung and killed"
         return EnvWorkerError(index, proc.pid, reason)
@@ -187,8 +199,9 @@ class VectorEnv:
         if envs is None:
             return list(range(self.n_envs))
         out = list(envs)
-        if any(isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < self.n_envs for i in out) \
-                or len(set(out)) != len(out):
+        if any(isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < self.n_envs for i in out) or len(
+            set(out)
+        ) != len(out):
             raise ConfigError("envs", envs, f"distinct env indices in [0, {self.n_envs - 1}]")
         return [int(i) for i in out]
 
@@ -203,13 +216,18 @@ class VectorEnv:
         replies = self._call([("reset", seed) for seed in seeds])
         return [unpack(o, self._obs_sizes) for o, _ in replies], [infos for _, infos in replies]
 
-    def step(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None
-             ) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
+    def step(
+        self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None
+    ) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
         self.step_async(actions, fingerprints)
         return self.step_wait()
 
-    def step_async(self, actions: Sequence[Mapping[str, int]], fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None,
-                   envs: Sequence[int] | None = None) -> None:
+    def step_async(
+        self,
+        actions: Sequence[Mapping[str, int]],
+        fingerprints: Sequence[Mapping[str, np.ndarray] | None] | None = None,
+        envs: Sequence[int] | None = None,
+    ) -> None:
         """Start stepping ``envs`` (indices; None: all) with one action dict (and fingerprints) each."""
         self._check("", None)
         envs = self._envs(envs)

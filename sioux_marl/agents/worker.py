@@ -54,8 +54,13 @@ def pack(parts: Mapping[str, Any], sizes: Sizes) -> np.ndarray | Mapping[str, An
     """Per-agent arrays (observations, fingerprints) for the pipe. Usual case, every agent in order
     with an array of its own size: one array, which pickles 5-20x faster than one per agent.
     Anything else goes as it is, for the env to judge."""
-    if sizes and len(parts) == len(sizes) and all(
-            agent == name and isinstance(p, np.ndarray) and p.shape == (n,) for (agent, p), (name, n) in zip(parts.items(), sizes)):
+    if (
+        sizes
+        and len(parts) == len(sizes)
+        and all(
+            agent == name and isinstance(p, np.ndarray) and p.shape == (n,) for (agent, p), (name, n) in zip(parts.items(), sizes)
+        )
+    ):
         return np.concatenate(list(parts.values()))
     return parts
 
@@ -72,8 +77,7 @@ def unpack(packed: np.ndarray | Mapping[str, Any], sizes: Sizes) -> Mapping[str,
 def array_sizes(env) -> tuple[Sizes, Sizes]:
     """Per agent: the length of its observation and of its fingerprint (its number of actions)."""
     agents = env.possible_agents
-    return ([(a, int(env.observation_spaces[a].shape[0])) for a in agents],
-            [(a, int(env.action_spaces[a].n)) for a in agents])
+    return ([(a, int(env.observation_spaces[a].shape[0])) for a in agents], [(a, int(env.action_spaces[a].n)) for a in agents])
 
 
 def worker_cpus(n_envs: int) -> list[int] | None:

@@ -10,5 +10,17 @@ from sioux_marl.benchmark.protocol import EVAL_SEED_BASE, eval_seeds, evaluate, 
 from sioux_marl.benchmark.registry import BASELINES
 from sioux_marl.benchmark.stats import METRICS, markdown_table, summarise, t_quantile_975, write_report
 
-__all__ = ["BASELINES", "EVAL_SEED_BASE", "METRICS", "Policy", "RandomPolicy", "eval_seeds", "evaluate", "markdown_table",
-           "play_episode", "summarise", "t_quantile_975", "write_report"]
+__all__ = [
+    "BASELINES",
+    "EVAL_SEED_BASE",
+    "METRICS",
+    "Policy",
+    "RandomPolicy",
+    "eval_seeds",
+    "evaluate",
+    "markdown_table",
+    "play_episode",
+    "summarise",
+    "t_quantile_975",
+    "write_report",
+]

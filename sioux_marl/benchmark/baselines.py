@@ -26,8 +26,19 @@ import numpy as np
 
 from sioux_marl.scenario.model import Signal
 
-__all__ = ["green_matrix", "max_pressure_phase", "longest_queue_phase", "fastest_route", "FixedTimePolicy", "MaxPressurePolicy",
-           "LongestQueuePolicy", "PredefinedRoutePolicy", "RandomSplitPolicy", "TravelTimePolicy", "CombinedPolicy"]
+__all__ = [
+    "green_matrix",
+    "max_pressure_phase",
+    "longest_queue_phase",
+    "fastest_route",
+    "FixedTimePolicy",
+    "MaxPressurePolicy",
+    "LongestQueuePolicy",
+    "PredefinedRoutePolicy",
+    "RandomSplitPolicy",
+    "TravelTimePolicy",
+    "CombinedPolicy",
+]
 
 
 def green_matrix(signal: Signal) -> np.ndarray:
@@ -65,7 +76,9 @@ class FixedTimePolicy:
         cfg = env.config
         # phase k is chosen for ceil((green_k + transition) / step) steps: one shows the transition
         self._cycles = {
-            s.agent_id: np.concatenate([[k] * int(np.ceil((p.green_s + cfg.transition_s) / cfg.control_step_s)) for k, p in enumerate(s.phases)])
+            s.agent_id: np.concatenate(
+                [[k] * int(np.ceil((p.green_s + cfg.transition_s) / cfg.control_step_s)) for k, p in enumerate(s.phases)]
+            )
             for s in _signals_of(env)
         }
         self._t = 0
@@ -83,8 +96,15 @@ class _LanePolicy:
         lanes = sorted({lane for s in signals for lane in (*s.link_lanes, *s.link_out_lanes)})
         index = {lane: i for i, lane in enumerate(lanes)}
         self._lanes = lanes
-        self._plans = [(s.agent_id, green_matrix(s), np.array([index[x] for x in s.link_lanes]), np.array([index[x] for x in s.link_out_lanes]))
-                       for s in signals]
+        self._plans = [
+            (
+                s.agent_id,
+                green_matrix(s),
+                np.array([index[x] for x in s.link_lanes]),
+                np.array([index[x] for x in s.link_out_lanes]),
+            )
+            for s in signals
+        ]
 
 
 class MaxPressurePolicy(_LanePolicy):

@@ -40,12 +40,17 @@ def _episodes(policy, make_env: Callable, seeds: Sequence[int], progress: bool =
     torch.set_num_threads(1)
     env = make_env()
     try:
-        return [play_episode(policy, env, seed) for seed in tqdm(seeds, unit="ep", desc="evaluate", disable=not progress, dynamic_ncols=True)]
+        return [
+            play_episode(policy, env, seed)
+            for seed in tqdm(seeds, unit="ep", desc="evaluate", disable=not progress, dynamic_ncols=True)
+        ]
     finally:
         env.close()
 
 
-def evaluate(policy, make_env: Callable, seeds: Sequence[int], workers: int = 1, progress: bool = False) -> list[dict[str, float]]:
+def evaluate(
+    policy, make_env: Callable, seeds: Sequence[int], workers: int = 1, progress: bool = False
+) -> list[dict[str, float]]:
     """One full episode per seed; per episode its seed, Eq. 17 total reward and the env's metrics.
 
     ``workers > 1`` splits the seeds over that many spawned processes (``policy`` and ``make_env``
@@ -61,5 +66,3 @@ def evaluate(policy, make_env: Callable, seeds: Sequence[int], workers: int = 1,
         parts = list(pool.map(_episodes, [policy] * len(chunks), [make_env] * len(chunks), chunks))
     by_seed = {r["seed"]: r for part in parts for r in part}
     return [by_seed[s] for s in seeds]
-
-

@@ -22,13 +22,50 @@ from sioux_marl.version import ENV_ID
 # Time loss and waiting time average over arrived trips only, so a gridlock that lets few vehicles
 # arrive can look good on them; the delay of all trips (arrived, running and never inserted) and the
 # backlog cannot be gamed that way.
-METRICS = (("arrived", "arrived (veh)"), ("average_delay_s", "time loss (s)"), ("average_waiting_s", "waiting (s)"),
-           ("average_delay_all_s", "delay, all trips (s)"), ("backlog", "backlog (veh)"), ("average_speed_m_s", "speed (m/s)"),
-           ("average_queue_veh", "queue (veh)"), ("completion_rate", "completion"), ("total_reward", "total reward"))
+METRICS = (
+    ("arrived", "arrived (veh)"),
+    ("average_delay_s", "time loss (s)"),
+    ("average_waiting_s", "waiting (s)"),
+    ("average_delay_all_s", "delay, all trips (s)"),
+    ("backlog", "backlog (veh)"),
+    ("average_speed_m_s", "speed (m/s)"),
+    ("average_queue_veh", "queue (veh)"),
+    ("completion_rate", "completion"),
+    ("total_reward", "total reward"),
+)
 # Two-sided 95% Student t quantiles t_{0.975, df}, df = 1..30; beyond, a Cornish-Fisher expansion.
-_T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
-         2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
-
+_T975 = (
+    12.706,
+    4.303,
+    3.182,
+    2.776,
+    2.571,
+    2.447,
+    2.365,
+    2.306,
+    2.262,
+    2.228,
+    2.201,
+    2.179,
+    2.160,
+    2.145,
+    2.131,
+    2.120,
+    2.110,
+    2.101,
+    2.093,
+    2.086,
+    2.080,
+    2.074,
+    2.069,
+    2.064,
+    2.060,
+    2.056,
+    2.052,
+    2.048,
+    2.045,
+    2.042,
+)
 
 
 def t_quantile_975(df: int) -> float:
@@ -38,8 +75,12 @@ def t_quantile_975(df: int) -> float:
     if df <= len(_T975):
         return _T975[df - 1]
     z = 1.959963984540054
-    return (z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
-            + (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / (384 * df**3))
+    return (
+        z
+        + (z**3 + z) / (4 * df)
+        + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
+        + (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / (384 * df**3)
+    )
 
 
 def summarise(results: Sequence[Mapping[str, float]]) -> dict[str, dict[str, float | None]]:
@@ -69,8 +110,15 @@ def markdown_table(summaries: Mapping[str, Mapping[str, Mapping[str, float | Non
     return "\n".join(lines) + "\n"
 
 
-def write_report(summary: Mapping[str, Any], path: str | Path, results: Sequence[Mapping] = (), title: str = "evaluation",
-                 label: str = "maa2c", about: Mapping[str, Any] | None = None, scenario: Any = None) -> tuple[Path, Path]:
+def write_report(
+    summary: Mapping[str, Any],
+    path: str | Path,
+    results: Sequence[Mapping] = (),
+    title: str = "evaluation",
+    label: str = "maa2c",
+    about: Mapping[str, Any] | None = None,
+    scenario: Any = None,
+) -> tuple[Path, Path]:
     """Write ``summary`` (and the per-episode ``results``) as JSON to ``path`` and a Markdown table
     beside it (same name, ``.md``); returns both paths. ``about`` (e.g. the run, its mode and
     whether actions were greedy) goes into the JSON as fields, so that a reader need not parse the title.

@@ -56,7 +56,13 @@ class EnvConfig(Coefficients):
 
         def real(name: str, lo: float, hi: float = math.inf, open_lo: bool = False) -> None:
             v = getattr(self, name)
-            ok = isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v) and (v > lo if open_lo else v >= lo) and v <= hi
+            ok = (
+                isinstance(v, numbers.Real)
+                and not isinstance(v, bool)
+                and math.isfinite(v)
+                and (v > lo if open_lo else v >= lo)
+                and v <= hi
+            )
             need(name, ok, f"a number in {'(' if open_lo else '['}{lo}, {hi}]")
             object.__setattr__(self, name, float(v))
 
@@ -84,10 +90,19 @@ class EnvConfig(Coefficients):
             real(name, 0.0, open_lo=True)
         for name in ("state_clip", "reward_clip"):
             v = getattr(self, name)
-            ok = isinstance(v, tuple) and len(v) == 2 and all(isinstance(x, numbers.Real) and math.isfinite(x) for x in v) and v[0] < v[1]
+            ok = (
+                isinstance(v, tuple)
+                and len(v) == 2
+                and all(isinstance(x, numbers.Real) and math.isfinite(x) for x in v)
+                and v[0] < v[1]
+            )
             need(name, ok, "a pair (low, high) with low < high")
             object.__setattr__(self, name, (float(v[0]), float(v[1])))
-        need("sumo_options", isinstance(self.sumo_options, tuple) and all(isinstance(o, str) for o in self.sumo_options), "a tuple of strings")
+        need(
+            "sumo_options",
+            isinstance(self.sumo_options, tuple) and all(isinstance(o, str) for o in self.sumo_options),
+            "a tuple of strings",
+        )
 
     @classmethod
     def from_kwargs(cls, **kwargs) -> EnvConfig:

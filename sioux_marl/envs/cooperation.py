@@ -126,9 +126,7 @@ class Cooperation:
                 raise ConfigError(field="agents", value=a, allowed=f"distinct ids among {allowed}")
             seen.add(a)
         self.agents: tuple[str, ...] = tuple(active)
-        self.n_actions: dict[str, int] = {
-            a: len(sig[a].phases) if a in sig else len(ras[a].routes) for a in self.agents
-        }
+        self.n_actions: dict[str, int] = {a: len(sig[a].phases) if a in sig else len(ras[a].routes) for a in self.agents}
         # Sources of each pooled state type: the active agents in agent order, so that index
         # arrays stay fixed and each call is a handful of concatenations plus one gather per agent.
         self._sa = tuple(a for a in self.agents if a in sig)
@@ -139,8 +137,7 @@ class Cooperation:
         rr = {a: tuple(j for j in relevance.route_route.get(a, ()) if j in on) for a in self._ra}
         rs = {a: tuple((j, d) for j, d in relevance.route_signal.get(a, ()) if j in on) for a in self._ra}
         self.fingerprint_sources: dict[str, tuple[str, ...]] = {
-            a: ss[a] + tuple(j for j, _ in sr[a]) if a in sig else rr[a] + tuple(j for j, _ in rs[a])
-            for a in self.agents
+            a: ss[a] + tuple(j for j, _ in sr[a]) if a in sig else rr[a] + tuple(j for j, _ in rs[a]) for a in self.agents
         }
         # Only agents someone listens to need a fingerprint, so a trainer need not supply the rest.
         heard = {j for f in self.fingerprint_sources.values() for j in f}
@@ -206,8 +203,17 @@ class Cooperation:
         self._all_index = np.concatenate([self._index[a] for a in self.agents]) if self.agents else np.zeros(0, np.intp)
         ends = np.cumsum([self.obs_size[a] for a in self.agents]).tolist()
         self._obs_slices = [slice(b, e) for b, e in zip([0, *ends[:-1]], ends)]
-        self._norm = np.concatenate([np.full(self._sizes[kind], norm) for kind, norm in
-                                         (("wave", c.wave_norm), ("wait", c.wait_norm), ("arrival", c.arrival_norm), ("down", c.down_norm))])
+        self._norm = np.concatenate(
+            [
+                np.full(self._sizes[kind], norm)
+                for kind, norm in (
+                    ("wave", c.wave_norm),
+                    ("wait", c.wait_norm),
+                    ("arrival", c.arrival_norm),
+                    ("down", c.down_norm),
+                )
+            ]
+        )
         if c.reward_norm_by not in REWARD_NORM_BY:
             raise ConfigError(field="reward_norm_by", value=c.reward_norm_by, allowed=f"one of {REWARD_NORM_BY}")
         norm = np.array([c.signal_reward_norm if a in sig else c.route_reward_norm for a in self.agents])
@@ -246,7 +252,9 @@ class Cooperation:
             _gather(fingerprints, self._fp_ids, self._sizes["fingerprint"], "fingerprint"),
         )
 
-    def observe_pooled(self, wave: np.ndarray, wait: np.ndarray, arrival: np.ndarray, down: np.ndarray, fingerprint: np.ndarray) -> dict[str, np.ndarray]:
+    def observe_pooled(
+        self, wave: np.ndarray, wait: np.ndarray, arrival: np.ndarray, down: np.ndarray, fingerprint: np.ndarray
+    ) -> dict[str, np.ndarray]:
         """:meth:`observe` on inputs already concatenated in pool order (SAs and RAs in agent order,
         fingerprints as :attr:`fingerprint_slices`): the env's per-step path, with no dict building."""
         c = self.coefficients

@@ -53,7 +53,9 @@ def _poisson_times(rates: np.ndarray, period_s: float, rng: np.random.Generator)
     return np.concatenate([np.sort(rng.uniform(p * period_s, (p + 1) * period_s, n)) for p, n in enumerate(counts)])
 
 
-def departures(scenario: Scenario, seed: int, *, demand_scale: float = 1.0, mode: str = "even", compliance: float = 1.0) -> list[Departure]:
+def departures(
+    scenario: Scenario, seed: int, *, demand_scale: float = 1.0, mode: str = "even", compliance: float = 1.0
+) -> list[Departure]:
     """All departures of one episode, sorted by time then vehicle id."""
     if mode not in DEPARTURE_MODES:
         raise ConfigError("departures", mode, f"one of {DEPARTURE_MODES}")
@@ -70,8 +72,12 @@ def departures(scenario: Scenario, seed: int, *, demand_scale: float = 1.0, mode
     # a few standard deviations at most.
     if not base * demand_scale <= MAX_EPISODE_VEHICLES:
         cap = MAX_EPISODE_VEHICLES / base if base > 0 else math.inf
-        raise ConfigError("demand_scale", demand_scale, f"a number in [0, {cap:.6g}]: scenario {scenario.name!r} schedules {base:.6g} "
-                          f"vehicles per episode at scale 1, and an episode may hold at most {MAX_EPISODE_VEHICLES:,}")
+        raise ConfigError(
+            "demand_scale",
+            demand_scale,
+            f"a number in [0, {cap:.6g}]: scenario {scenario.name!r} schedules {base:.6g} "
+            f"vehicles per episode at scale 1, and an episode may hold at most {MAX_EPISODE_VEHICLES:,}",
+        )
     demand_rng, compliance_rng = np.random.default_rng(seed).spawn(2)
     out = []
     for od in scenario.ods:
@@ -93,12 +99,14 @@ def write_routes(scenario: Scenario, deps: list[Departure], path: Path) -> Path:
     v = scenario.vehicle
     lines = [
         "<routes>",
-        f'  <vType id="car" length="{v.length_m:g}" accel="{v.accel_m_s2:g}" decel="{v.decel_m_s2:g}" maxSpeed="{v.max_speed_m_s:g}"/>',
+        f'  <vType id="car" length="{v.length_m:g}" accel="{v.accel_m_s2:g}" decel="{v.decel_m_s2:g}"'
+        f' maxSpeed="{v.max_speed_m_s:g}"/>',
     ]
     for od in scenario.ods:
         lines += [f'  <route id="{route_id(od.index, r.index)}" edges="{" ".join(r.edges)}"/>' for r in od.routes]
     lines += [
-        f'  <vehicle id={quoteattr(d.vehicle)} type="car" route="{route_id(d.od, 0)}" depart="{d.depart:.2f}" departLane="best" departSpeed="max"/>'
+        f'  <vehicle id={quoteattr(d.vehicle)} type="car" route="{route_id(d.od, 0)}" depart="{d.depart:.2f}"'
+        ' departLane="best" departSpeed="max"/>'
         for d in deps
     ]
     lines.append("</routes>")

@@ -35,8 +35,22 @@ from dataclasses import dataclass
 from sioux_marl.sim import Demand
 
 # The keys of the first release keep their places; later ones are appended.
-METRIC_KEYS = ("departed", "arrived", "completion_rate", "average_delay_s", "average_speed_m_s", "average_queue_veh", "teleports", "running",
-               "sim_time_s", "scheduled", "backlog", "arrived_of_departed", "average_waiting_s", "average_delay_all_s")
+METRIC_KEYS = (
+    "departed",
+    "arrived",
+    "completion_rate",
+    "average_delay_s",
+    "average_speed_m_s",
+    "average_queue_veh",
+    "teleports",
+    "running",
+    "sim_time_s",
+    "scheduled",
+    "backlog",
+    "arrived_of_departed",
+    "average_waiting_s",
+    "average_delay_all_s",
+)
 
 
 @dataclass
@@ -50,8 +64,18 @@ class EpisodeMetrics:
     running: int = 0
     sim_time_s: float = 0.0
 
-    def add(self, *, departed: int, arrived: int, vehicle_seconds: int, teleports: int, halting_total: float,
-            lane_seconds: int, running: int, sim_time: float) -> None:
+    def add(
+        self,
+        *,
+        departed: int,
+        arrived: int,
+        vehicle_seconds: int,
+        teleports: int,
+        halting_total: float,
+        lane_seconds: int,
+        running: int,
+        sim_time: float,
+    ) -> None:
         """Counters of one stretch of simulated seconds (the env adds a control step at a time)."""
         self.departed += departed
         self.arrived += arrived
@@ -62,8 +86,9 @@ class EpisodeMetrics:
         self.running = running
         self.sim_time_s = sim_time
 
-    def summary(self, time_loss_mean: float, arrived_distance: float, running_distance: float, *, waiting_time_mean: float,
-                demand: Demand) -> dict[str, float]:
+    def summary(
+        self, time_loss_mean: float, arrived_distance: float, running_distance: float, *, waiting_time_mean: float, demand: Demand
+    ) -> dict[str, float]:
         """Stable numeric keys (METRIC_KEYS); 0.0 where nothing was measured yet.
 
         ``time_loss_mean`` and ``waiting_time_mean`` are SUMO's means over arrived trips; speed is
@@ -77,8 +102,13 @@ class EpisodeMetrics:
         - sum(scheduled departures of all due vehicles) + time loss of arrived and running ones.
         """
         backlog = demand.scheduled - self.departed
-        delay_all = (demand.departure_sum - demand.scheduled_depart_sum + backlog * demand.time
-                     + self.arrived * time_loss_mean + demand.running_time_loss)
+        delay_all = (
+            demand.departure_sum
+            - demand.scheduled_depart_sum
+            + backlog * demand.time
+            + self.arrived * time_loss_mean
+            + demand.running_time_loss
+        )
         return {
             "departed": float(self.departed),
             "arrived": float(self.arrived),
@@ -100,5 +130,10 @@ class EpisodeMetrics:
 def summarise(metrics: EpisodeMetrics, sim) -> dict[str, float]:
     """:meth:`EpisodeMetrics.summary` with the trip averages read from a running simulation."""
     trips = sim.trip_stats()
-    return metrics.summary(trips.time_loss_mean, trips.count * trips.route_length_mean, sim.running_distance(),
-                           waiting_time_mean=trips.waiting_time_mean, demand=sim.demand())
+    return metrics.summary(
+        trips.time_loss_mean,
+        trips.count * trips.route_length_mean,
+        sim.running_distance(),
+        waiting_time_mean=trips.waiting_time_mean,
+        demand=sim.demand(),
+    )

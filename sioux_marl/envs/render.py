@@ -54,13 +54,10 @@ class NetworkRenderer:
             from matplotlib.figure import Figure
         except ImportError as e:  # pragma: no cover - depends on the installed extras
             raise SiouxMarlError(
-                "rendering needs matplotlib, which is not installed; "
-                "install it with: pip install sioux-marl[plot]"
+                "rendering needs matplotlib, which is not installed; install it with: pip install sioux-marl[plot]"
             ) from e
         if int(width_px) < 16 or int(height_px) < 16:
-            raise SiouxMarlError(
-                f"frame size {width_px}x{height_px} px is invalid; allowed: at least 16x16"
-            )
+            raise SiouxMarlError(f"frame size {width_px}x{height_px} px is invalid; allowed: at least 16x16")
         self.width_px, self.height_px = int(width_px), int(height_px)
         # Own green-amber-red map: stock diverging maps fade to near-white mid-range on white.
         self._cmap = LinearSegmentedColormap.from_list("queue", [GREEN, (0.95, 0.6, 0.0, 1.0), RED])
@@ -112,11 +109,17 @@ class NetworkRenderer:
             ax.scatter(pxy[:, 0], pxy[:, 1], s=small, c=[(0.6, 0.6, 0.6)], zorder=2)
         sxy = np.array([scenario.nodes[j] for j in self.signal_junctions], float).reshape(-1, 2)
         self._signals = ax.scatter(
-            sxy[:, 0], sxy[:, 1], s=(marker_px * 72.0 / _DPI) ** 2, c=[UNKNOWN] * len(sxy),
-            edgecolors="black", linewidths=max(0.5, scale), zorder=3,
+            sxy[:, 0],
+            sxy[:, 1],
+            s=(marker_px * 72.0 / _DPI) ** 2,
+            c=[UNKNOWN] * len(sxy),
+            edgecolors="black",
+            linewidths=max(0.5, scale),
+            zorder=3,
         )
-        self._label = ax.text(0.01, 0.99, "", transform=ax.transAxes, ha="left", va="top",
-                              fontsize=max(6.0, 12.0 * scale), family="monospace")
+        self._label = ax.text(
+            0.01, 0.99, "", transform=ax.transAxes, ha="left", va="top", fontsize=max(6.0, 12.0 * scale), family="monospace"
+        )
 
     def queue_colours(self, edge_queue: Mapping[str, float]) -> np.ndarray:
         """(n_edges, 4) RGBA per edge in :attr:`edge_ids` order; missing edges count as 0."""
@@ -131,9 +134,7 @@ class NetworkRenderer:
     ) -> np.ndarray:
         """(H, W, 3) uint8 image; ``signal_state`` is keyed by junction id (or ``signal_<id>``)."""
         self._roads.set_colors(self.queue_colours(edge_queue))
-        states: list[str | None] = [
-            signal_state.get(j, signal_state.get(signal_agent_id(j))) for j in self.signal_junctions
-        ]
+        states: list[str | None] = [signal_state.get(j, signal_state.get(signal_agent_id(j))) for j in self.signal_junctions]
         self._signals.set_facecolors([signal_colour(s) for s in states])
         self._label.set_text("" if sim_time is None else f"t = {sim_time:7.0f} s")
         self._canvas.draw()

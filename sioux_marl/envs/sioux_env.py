@@ -132,7 +132,9 @@ _INTEGER_TYPES = frozenset({int, *(t for t in np.sctypeDict.values() if issubcla
 class SiouxParallelEnv(ParallelEnv):
     metadata = {"name": ENV_ID, "render_modes": list(RENDER_MODES), "render_fps": 5, "is_parallelizable": True}
 
-    def __init__(self, scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config):
+    def __init__(
+        self, scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config
+    ):
         if render_mode is not None and render_mode not in RENDER_MODES:
             raise ConfigError("render_mode", render_mode, f"None or one of {RENDER_MODES}")
         self.config = cfg = EnvConfig.from_kwargs(mode=mode, **config)
@@ -145,14 +147,16 @@ class SiouxParallelEnv(ParallelEnv):
         self.cooperation = Cooperation(sc.relevance, sc.signals, sc.route_agents, self.possible_agents, cfg.coefficients)
         self.observation_layout = self.cooperation.layout
         high = max(cfg.state_clip[1], 1.0)
-        self.observation_spaces = {a: spaces.Box(0.0, high, (self.cooperation.obs_size[a],), np.float32) for a in self.possible_agents}
+        self.observation_spaces = {
+            a: spaces.Box(0.0, high, (self.cooperation.obs_size[a],), np.float32) for a in self.possible_agents
+        }
         self.action_spaces = {a: spaces.Discrete(self.cooperation.n_actions[a]) for a in self.possible_agents}
         # state(): every agent's own blocks, i.e. the head of its wave/arrival block and all of wait/down
         own_lanes = {s.agent_id: len(s.approach_lanes) for s in sc.signals}
         self._state_index = {}
         for a, lay in self.observation_layout.items():
             first, second, n_first = ("wave", "wait", own_lanes[a]) if a in own_lanes else ("arrival", "down", 1)
-            self._state_index[a] = np.r_[lay[first].start:lay[first].start + n_first, lay[second]]
+            self._state_index[a] = np.r_[lay[first].start : lay[first].start + n_first, lay[second]]
         n_state = sum(len(ix) for ix in self._state_index.values())
         self.state_space = spaces.Box(cfg.state_clip[0], cfg.state_clip[1], (n_state,), np.float32)
         self._n_actions = np.array([self.action_spaces[a].n for a in self.possible_agents])
@@ -168,7 +172,9 @@ class SiouxParallelEnv(ParallelEnv):
         self._fp_size = self.cooperation.pool_sizes()["fingerprint"]
         self._fp_base = np.array([fp[a].start for a in fp], dtype=np.int64)
         self._fp_agent = np.array([self.possible_agents.index(a) for a in fp], dtype=np.int64)
-        self._uniform_fp = np.concatenate([np.full(sl.stop - sl.start, 1.0 / (sl.stop - sl.start)) for sl in fp.values()] or [np.zeros(0)])
+        self._uniform_fp = np.concatenate(
+            [np.full(sl.stop - sl.start, 1.0 / (sl.stop - sl.start)) for sl in fp.values()] or [np.zeros(0)]
+        )
         self._n_sa_lanes = len(self._watch.lanes) if cfg.controls_signals else 0
         self._sim = Simulation(cfg.backend)
         self._seeds: np.random.Generator | None = None  # seeds of episodes reset without one
@@ -197,12 +203,18 @@ class SiouxParallelEnv(ParallelEnv):
         else:
             seed = int(cfg.seed if seed is None else seed)  # a given seed, or the config seed first
             self._seeds = np.random.default_rng(seed)
-        deps = [d for d in departures(sc, seed, demand_scale=cfg.demand_scale, mode=cfg.departures, compliance=cfg.compliance) if d.depart < cfg.horizon_s]
+        deps = [
+            d
+            for d in departures(sc, seed, demand_scale=cfg.demand_scale, mode=cfg.departures, compliance=cfg.compliance)
+            if d.depart < cfg.horizon_s
+        ]
         routes = write_routes(sc, deps, Path(self._tmp.name) / "routes.rou.xml")
         gui = self.render_mode == "human" and bool(os.environ.get("DISPLAY"))
         if self.render_mode == "human" and not gui:
             warnings.warn("render_mode='human' but no display (DISPLAY unset): running without sumo-gui", stacklevel=2)
-        self._sim.start(sc.net_file, routes, seed=seed, time_to_teleport=cfg.time_to_teleport_s, gui=gui, options=cfg.sumo_options)
+        self._sim.start(
+            sc.net_file, routes, seed=seed, time_to_teleport=cfg.time_to_teleport_s, gui=gui, options=cfg.sumo_options
+        )
         if cfg.controls_signals:
             for junction, state in self._signals.reset():
                 self._sim.set_signal_state(junction, state)
@@ -225,7 +237,9 @@ class SiouxParallelEnv(ParallelEnv):
             wave = sim.lane_counts(lanes)
         else:
             wave = sim.lane_counts_near_end(lanes, self._lane_lengths[:n], self.config.wave_range_m)
-        return self.cooperation.observe_pooled(wave, wait[:n], self._routes.arrival(sim), self._routes.down(sim, self.config.sigma), fingerprint)
+        return self.cooperation.observe_pooled(
+            wave, wait[:n], self._routes.arrival(sim), self._routes.down(sim, self.config.sigma), fingerprint
+        )
 
     def set_fingerprints(self, probabilities: Mapping[str, np.ndarray]) -> None:
         """Action probabilities of this step's policies, shown as fingerprints in the next observation.
@@ -293,11 +307,23 @@ class SiouxParallelEnv(ParallelEnv):
         run = sim.advance(schedule, lanes)
         wait, halting = run.halting.sum(axis=0), run.halting[-1]
         arrived = run.arrived_ids
-        self._metrics.add(departed=run.departed, arrived=len(arrived), vehicle_seconds=run.vehicle_seconds, teleports=run.teleports,
-                          halting_total=float(wait.sum()), lane_seconds=len(lanes) * len(schedule), running=run.running, sim_time=sim.time)
+        self._metrics.add(
+            departed=run.departed,
+            arrived=len(arrived),
+            vehicle_seconds=run.vehicle_seconds,
+            teleports=run.teleports,
+            halting_total=float(wait.sum()),
+            lane_seconds=len(lanes) * len(schedule),
+            running=run.running,
+            sim_time=sim.time,
+        )
         first_wait = sim.lead_waiting_times(lanes, halting)
-        local = np.concatenate([-self._watch.per_signal(wait + cfg.alpha1 * first_wait)[: len(self._signal_ids)],
-                                cfg.alpha2 * self._routes.arrivals(arrived)])
+        local = np.concatenate(
+            [
+                -self._watch.per_signal(wait + cfg.alpha1 * first_wait)[: len(self._signal_ids)],
+                cfg.alpha2 * self._routes.arrivals(arrived),
+            ]
+        )
         rewards = dict(zip(self.agents, self.cooperation.rewards_pooled(local).tolist()))
         fingerprint = np.zeros(self._fp_size)
         fingerprint[self._fp_base + act[self._fp_agent]] = 1.0  # one-hot of the actions just taken
@@ -360,7 +386,9 @@ def _rebuild(scenario, mode, render_mode, settings) -> SiouxParallelEnv:
     return SiouxParallelEnv(scenario, mode, render_mode, **settings)
 
 
-def parallel_env(scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config) -> SiouxParallelEnv:
+def parallel_env(
+    scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config
+) -> SiouxParallelEnv:
     """The environment in PettingZoo's parallel API (see the module docstring for every argument)."""
     return SiouxParallelEnv(scenario, mode, render_mode, **config)
 

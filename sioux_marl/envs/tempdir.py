@@ -76,7 +76,11 @@ def remove_orphaned_temp_dirs(root: str | None = None) -> list[str]:
         return removed
     for entry in entries:
         try:
-            if not entry.name.startswith(TMP_PREFIX) or not entry.is_dir(follow_symlinks=False) or entry.stat().st_uid != os.getuid():
+            if (
+                not entry.name.startswith(TMP_PREFIX)
+                or not entry.is_dir(follow_symlinks=False)
+                or entry.stat().st_uid != os.getuid()
+            ):
                 continue
             fd = os.open(os.path.join(entry.path, _OWNER_LOCK), os.O_RDONLY)
         except OSError:

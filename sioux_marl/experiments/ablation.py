@@ -29,8 +29,8 @@ from typing import Any
 import numpy as np
 
 import sioux_marl
-from sioux_marl.benchmark.stats import markdown_table
 from sioux_marl.agents.maa2c_args import Args
+from sioux_marl.benchmark.stats import markdown_table
 from sioux_marl.envs.config import MODES, EnvConfig
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
@@ -59,8 +59,16 @@ SERIES = (("arrived", "arrived (veh)"), ("average_delay_s", "average delay (s)")
 
 def run_args(name: str, mode: str, episodes: int, seed: int, runs: Path, scenario: str, horizon_s: int | None = None) -> Args:
     """The Args of variant ``name``: v1's run of ``episodes`` episodes with the variant's change."""
-    base = Args(scenario=scenario, mode=mode, seed=seed, n_envs=4, horizon_s=horizon_s, progress=True, tensorboard=False,
-                out=str(runs / name))
+    base = Args(
+        scenario=scenario,
+        mode=mode,
+        seed=seed,
+        n_envs=4,
+        horizon_s=horizon_s,
+        progress=True,
+        tensorboard=False,
+        out=str(runs / name),
+    )
     args = replace(base, **VARIANTS[name].changes)
     return replace(args, total_steps=episodes * steps_per_episode(args))
 
@@ -89,9 +97,20 @@ def uniform_entropy(scenario: str, mode: str) -> float:
     return float(np.mean([math.log(env.action_space(a).n) for a in env.possible_agents]))
 
 
-def ablation(mode: str, runs: Path, out: Path, *, episodes: int = 100, seed: int = 0, variants: list[str] | None = None,
-             scenario: str = "sioux_falls", horizon_s: int | None = None, train: bool = True, window: int = 10,
-             eval_episodes: int = 0) -> dict:
+def ablation(
+    mode: str,
+    runs: Path,
+    out: Path,
+    *,
+    episodes: int = 100,
+    seed: int = 0,
+    variants: list[str] | None = None,
+    scenario: str = "sioux_falls",
+    horizon_s: int | None = None,
+    train: bool = True,
+    window: int = 10,
+    eval_episodes: int = 0,
+) -> dict:
     from sioux_marl.agents.maa2c import train as train_run
 
     unknown = sorted(set(variants or ()) - set(VARIANTS))
@@ -102,12 +121,16 @@ def ablation(mode: str, runs: Path, out: Path, *, episodes: int = 100, seed: int
         raise ConfigError("variants", variants, f"variants that change anything in {mode} mode")
     series, summary = {}, {}
     for name in names:
-        args = replace(run_args(name, mode, episodes, seed, runs, scenario, horizon_s), scenario=variant_scenario(name, scenario, runs))
+        args = replace(
+            run_args(name, mode, episodes, seed, runs, scenario, horizon_s), scenario=variant_scenario(name, scenario, runs)
+        )
         run = Path(args.out)
         logged = read_progress(run) if (run / "progress.csv").is_file() else []
         if len(logged) < episodes:
             if not train:
-                raise ConfigError("runs_dir", str(run), f"a run of {episodes} episodes (it has {len(logged)}); train it or drop --no-train")
+                raise ConfigError(
+                    "runs_dir", str(run), f"a run of {episodes} episodes (it has {len(logged)}); train it or drop --no-train"
+                )
             resume = (run / "checkpoint.pt").is_file()
             # Nothing checkpointed: what a run killed before its first checkpoint left is started over.
             train_run(replace(args, resume=str(run)) if resume else replace(args, overwrite=True))
@@ -119,7 +142,10 @@ def ablation(mode: str, runs: Path, out: Path, *, episodes: int = 100, seed: int
         recorded = Args.load(run)
         batches = -(-steps_per_episode(recorded) // recorded.n_steps)
         summary[name] = {
-            "label": VARIANTS[name].label, "run": str(run), **env_identity(args.scenario), "episodes": len(rows),
+            "label": VARIANTS[name].label,
+            "run": str(run),
+            **env_identity(args.scenario),
+            "episodes": len(rows),
             "updates": batches * (len(rows) if recorded.update_per_env or recorded.n_envs == 1 else len(rows) // recorded.n_envs),
             **{f"{key}_last{window}": float(np.mean([r[key] for r in last])) for key, _ in SERIES},
             "arrived_sd_last": float(np.std([r["arrived"] for r in last], ddof=1)) if len(last) > 1 else 0.0,
@@ -140,8 +166,8 @@ def held_out(run: Path, path: Path, episodes: int) -> dict:
     from functools import partial
 
     from sioux_marl.agents.evaluation import policy_about
-    from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
     from sioux_marl.agents.maa2c import load_policy
+    from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
     from sioux_marl.experiments.table2 import recorded_identity
 
     if path.is_file():
@@ -150,10 +176,17 @@ def held_out(run: Path, path: Path, episodes: int) -> dict:
         if len(report["episodes"]) >= episodes and report.get("greedy") is False:
             return summarise(report["episodes"][:episodes])
     policy = load_policy(run, greedy=False)
-    results = evaluate(policy, partial(sioux_marl.parallel_env, policy.scenario, mode=policy.mode, **policy.env_config),
-                       eval_seeds(episodes))
-    write_report(summarise(results), path, results, title=f"MAA2C (sampled), {policy.mode} control, {run.name}",
-                 label=run.name, about=policy_about(policy, run))
+    results = evaluate(
+        policy, partial(sioux_marl.parallel_env, policy.scenario, mode=policy.mode, **policy.env_config), eval_seeds(episodes)
+    )
+    write_report(
+        summarise(results),
+        path,
+        results,
+        title=f"MAA2C (sampled), {policy.mode} control, {run.name}",
+        label=run.name,
+        about=policy_about(policy, run),
+    )
     return summarise(results)
 
 
@@ -165,20 +198,30 @@ def write_report(series: dict, summary: dict, out: Path, *, mode: str, episodes:
         w.writerow(["variant", *keys])
         for name, s in summary.items():
             w.writerows([name, *(f"{r[k]:.6g}" for k in keys)] for r in series[s["label"]])
-    (out / "ablation.json").write_text(json.dumps({"mode": mode, "episodes": episodes, "seed": seed, "window": window,
-                                                    "variants": summary}, indent=2))
-    head = (f"| variant | updates | arrived (last {window}) | delay s (last {window}) | entropy / uniform (last {window}) "
-            "| wall (min) | wall / v1 |\n|---|---|---|---|---|---|---|\n")
-    lines = [f"| {s['label']} | {s['updates']} | {s[f'arrived_last{window}']:.0f} ± {s['arrived_sd_last']:.0f} "
-             f"| {s[f'average_delay_s_last{window}']:.1f} | {s[f'entropy_ratio_last{window}']:.3f} | {s['wall_s'] / 60:.1f} "
-             f"| {s.get('wall_ratio_to_v1', float('nan')):.2f} |" for s in summary.values()]
-    note = (f"{mode} control, {episodes} training episodes per variant, run seed {seed}; means of the last {window} training "
-            f"episodes (± their sd), sampled actions as in training.\n\n")
+    (out / "ablation.json").write_text(
+        json.dumps({"mode": mode, "episodes": episodes, "seed": seed, "window": window, "variants": summary}, indent=2)
+    )
+    head = (
+        f"| variant | updates | arrived (last {window}) | delay s (last {window}) | entropy / uniform (last {window}) "
+        "| wall (min) | wall / v1 |\n|---|---|---|---|---|---|---|\n"
+    )
+    lines = [
+        f"| {s['label']} | {s['updates']} | {s[f'arrived_last{window}']:.0f} ± {s['arrived_sd_last']:.0f} "
+        f"| {s[f'average_delay_s_last{window}']:.1f} | {s[f'entropy_ratio_last{window}']:.3f} | {s['wall_s'] / 60:.1f} "
+        f"| {s.get('wall_ratio_to_v1', float('nan')):.2f} |"
+        for s in summary.values()
+    ]
+    note = (
+        f"{mode} control, {episodes} training episodes per variant, run seed {seed}; means of the last {window} training "
+        f"episodes (± their sd), sampled actions as in training.\n\n"
+    )
     text = f"## Ablation, {mode} control\n\n{note}{head}" + "\n".join(lines) + "\n"
     evaluated = {s["label"]: s["held_out"] for s in summary.values() if "held_out" in s}
     if evaluated:
         n = next(iter(evaluated.values()))["arrived"]["n"]
-        text += (f"\nThe same policies on {n} held-out episodes (seeds 10 000 000 + i), sampled actions, mean ± 95 % CI:\n\n"
-                 + markdown_table(evaluated))
+        text += (
+            f"\nThe same policies on {n} held-out episodes (seeds 10 000 000 + i), sampled actions, mean ± 95 % CI:\n\n"
+            + markdown_table(evaluated)
+        )
     (out / "ablation.md").write_text(text)
     plots.curves(series, list(SERIES), out / "ablation.png", f"One change at a time, {mode} control", smooth=10)

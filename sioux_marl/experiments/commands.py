@@ -15,19 +15,42 @@ def _table2(ns: argparse.Namespace) -> int:
     from sioux_marl.experiments.table2 import MODES, default_baselines, table2, table2_from_evaluations
 
     if ns.baselines_from and not ns.from_evaluations:
-        raise ConfigError("baselines_from", ns.baselines_from, "only with --from-evaluations (otherwise the baselines are simulated)")
+        raise ConfigError(
+            "baselines_from", ns.baselines_from, "only with --from-evaluations (otherwise the baselines are simulated)"
+        )
     trainer = {k: getattr(ns, k) for k in ("n_envs", "precision", "device") if getattr(ns, k) is not None}
     if trainer and (ns.from_evaluations or ns.no_train):
         name = next(iter(trainer))
         raise ConfigError(name, trainer[name], "only when table2 trains runs (not with --from-evaluations or --no-train)")
     if ns.from_evaluations:
-        report = table2_from_evaluations(ns.scenario, Path(ns.runs_dir), Path(ns.out), ns.from_evaluations, seeds=ns.seeds,
-                                         total_steps=ns.total_steps, greedy=not ns.sampled, modes=tuple(MODES if ns.modes is None else ns.modes),
-                                         baselines_from=Path(ns.baselines_from) if ns.baselines_from else None, baselines=ns.baselines)
+        report = table2_from_evaluations(
+            ns.scenario,
+            Path(ns.runs_dir),
+            Path(ns.out),
+            ns.from_evaluations,
+            seeds=ns.seeds,
+            total_steps=ns.total_steps,
+            greedy=not ns.sampled,
+            modes=tuple(MODES if ns.modes is None else ns.modes),
+            baselines_from=Path(ns.baselines_from) if ns.baselines_from else None,
+            baselines=ns.baselines,
+        )
     else:
-        report = table2(ns.scenario, Path(ns.runs_dir), Path(ns.out), seeds=ns.seeds, total_steps=ns.total_steps, episodes=ns.episodes,
-                        baselines=default_baselines() if ns.baselines is None else ns.baselines, modes=tuple(MODES if ns.modes is None else ns.modes),
-                        horizon_s=ns.horizon_s, train=not ns.no_train, greedy=not ns.sampled, trainer=trainer, **parallel_kwargs(ns))
+        report = table2(
+            ns.scenario,
+            Path(ns.runs_dir),
+            Path(ns.out),
+            seeds=ns.seeds,
+            total_steps=ns.total_steps,
+            episodes=ns.episodes,
+            baselines=default_baselines() if ns.baselines is None else ns.baselines,
+            modes=tuple(MODES if ns.modes is None else ns.modes),
+            horizon_s=ns.horizon_s,
+            train=not ns.no_train,
+            greedy=not ns.sampled,
+            trainer=trainer,
+            **parallel_kwargs(ns),
+        )
     print((Path(ns.out) / "table2.md").read_text())
     return 0 if report else 1
 
@@ -43,8 +66,16 @@ def _curves(ns: argparse.Namespace) -> int:
 def _sweep(ns: argparse.Namespace) -> int:
     from sioux_marl.experiments.sweeps import sweep
 
-    sweep(ns.command_name, ns.runs, ns.levels, Path(ns.out), scenario=ns.scenario, episodes=ns.episodes, greedy=not ns.sampled,
-          **parallel_kwargs(ns))
+    sweep(
+        ns.command_name,
+        ns.runs,
+        ns.levels,
+        Path(ns.out),
+        scenario=ns.scenario,
+        episodes=ns.episodes,
+        greedy=not ns.sampled,
+        **parallel_kwargs(ns),
+    )
     print(f"written: {Path(ns.out) / ns.command_name}.csv/.json/.png")
     return 0
 
@@ -52,8 +83,19 @@ def _sweep(ns: argparse.Namespace) -> int:
 def _ablation(ns: argparse.Namespace) -> int:
     from sioux_marl.experiments.ablation import ablation
 
-    ablation(ns.mode, Path(ns.runs_dir), Path(ns.out), episodes=ns.episodes, seed=ns.seed, variants=ns.variants, scenario=ns.scenario,
-             horizon_s=ns.horizon_s, train=not ns.no_train, window=ns.window, eval_episodes=ns.eval_episodes)
+    ablation(
+        ns.mode,
+        Path(ns.runs_dir),
+        Path(ns.out),
+        episodes=ns.episodes,
+        seed=ns.seed,
+        variants=ns.variants,
+        scenario=ns.scenario,
+        horizon_s=ns.horizon_s,
+        train=not ns.no_train,
+        window=ns.window,
+        eval_episodes=ns.eval_episodes,
+    )
     print((Path(ns.out) / "ablation.md").read_text())
     return 0
 
@@ -77,18 +119,30 @@ def register(sub: argparse._SubParsersAction) -> None:
     t2.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="training seeds [0 1 2]")
     t2.add_argument("--total-steps", type=_positive, default=500_000, help="control steps per run [500000, the paper's]")
     t2.add_argument("--episodes", type=_positive, default=10, help="held-out evaluation episodes per run/baseline [10]")
-    t2.add_argument("--modes", nargs="*", choices=MODES, default=None,
-                    help="MAA2C modes [all three]; give the flag alone for none (a table of the baselines)")
+    t2.add_argument(
+        "--modes",
+        nargs="*",
+        choices=MODES,
+        default=None,
+        help="MAA2C modes [all three]; give the flag alone for none (a table of the baselines)",
+    )
     t2.add_argument("--baselines", nargs="*", default=None, help="baseline names [all]; give the flag alone for none")
     t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
     t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")
-    t2.add_argument("--n-envs", type=_positive, help="env workers of each new training run [1]; with n > 1 give --workers 1 on 2 cores")
+    t2.add_argument(
+        "--n-envs", type=_positive, help="env workers of each new training run [1]; with n > 1 give --workers 1 on 2 cores"
+    )
     t2.add_argument("--precision", choices=PRECISIONS, help="training arithmetic of each new run [float32]")
     t2.add_argument("--device", help="torch device of each new run's nets: cpu, cuda or cuda:N [cpu]")
     t2.add_argument("--sampled", action="store_true", help="sample MAA2C actions instead of argmax")
-    t2.add_argument("--from-evaluations", metavar="NAME",
-                    help="train and simulate nothing: read each run's evaluation file NAME (what 'sioux-marl evaluate --out' wrote)")
-    t2.add_argument("--baselines-from", metavar="CSV", help="with --from-evaluations: baseline episodes from an earlier table's episodes.csv")
+    t2.add_argument(
+        "--from-evaluations",
+        metavar="NAME",
+        help="train and simulate nothing: read each run's evaluation file NAME (what 'sioux-marl evaluate --out' wrote)",
+    )
+    t2.add_argument(
+        "--baselines-from", metavar="CSV", help="with --from-evaluations: baseline episodes from an earlier table's episodes.csv"
+    )
     add_parallel_args(t2).set_defaults(func=_table2)
 
     cv = cmds.add_parser("curves", help="Figs. 8-10 from the runs' progress.csv")

@@ -44,14 +44,28 @@ def curves(runs_dir: Path, out: Path) -> list[Path]:
     if "joint" in by_mode:
         total = mean_over_seeds(by_mode["joint"], ["total_reward"])
         _write(total, out / "fig8_total_reward.csv")
-        written.append(plots.curves({"joint": total}, [("total_reward", "total reward (Eq. 17)")], out / "fig8_total_reward.png",
-                                    "Training curve, joint control (Fig. 8)"))
-        written.append(plots.per_agent_curves(by_mode["joint"][0], out / "fig9_agent_rewards.png", "Training curves per agent (Fig. 9)"))
+        written.append(
+            plots.curves(
+                {"joint": total},
+                [("total_reward", "total reward (Eq. 17)")],
+                out / "fig8_total_reward.png",
+                "Training curve, joint control (Fig. 8)",
+            )
+        )
+        written.append(
+            plots.per_agent_curves(by_mode["joint"][0], out / "fig9_agent_rewards.png", "Training curves per agent (Fig. 9)")
+        )
     keys = ["arrived", "average_delay_s"]
     series = {mode: mean_over_seeds(runs, keys) for mode, runs in sorted(by_mode.items())}
     for mode, rows in series.items():
         _write(rows, out / f"fig10_{mode}.csv")
     if series:
-        written.append(plots.curves(series, [("arrived", "total arrived (veh)"), ("average_delay_s", "average delay (s)")],
-                                    out / "fig10_modes.png", "Training curves of the three scenarios (Fig. 10)"))
+        written.append(
+            plots.curves(
+                series,
+                [("arrived", "total arrived (veh)"), ("average_delay_s", "average delay (s)")],
+                out / "fig10_modes.png",
+                "Training curves of the three scenarios (Fig. 10)",
+            )
+        )
     return written

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from sioux_marl.benchmark.protocol import EVAL_SEED_BASE, play_episode
 from sioux_marl.benchmark.registry import BASELINES
 
+
 @dataclass(frozen=True)
 class EpisodeTask:
     label: str

@@ -42,8 +42,12 @@ R = TypeVar("R")
 def add_parallel_args(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Add ``--workers`` and ``--ray-address`` (pass them on with ``**parallel_kwargs(args)``)."""
     parser.add_argument("--workers", type=int, default=2, help="worker processes (1 = serial in this process; default 2)")
-    parser.add_argument("--ray-address", default=None, metavar="ADDRESS",
-                        help="run the tasks on Ray: 'local' (start one), 'auto' (join this cluster) or 'ray://host:10001'")
+    parser.add_argument(
+        "--ray-address",
+        default=None,
+        metavar="ADDRESS",
+        help="run the tasks on Ray: 'local' (start one), 'auto' (join this cluster) or 'ray://host:10001'",
+    )
     return parser
 
 
@@ -81,8 +85,15 @@ def _unwrap(index: int, outcome: tuple[bool, Any]) -> Any:
     raise exc
 
 
-def run_tasks(fn: Callable[[T], R], tasks: Sequence[T], *, workers: int = 2, ray_address: str | None = None,
-              progress: bool = True, desc: str = "") -> list[R]:
+def run_tasks(
+    fn: Callable[[T], R],
+    tasks: Sequence[T],
+    *,
+    workers: int = 2,
+    ray_address: str | None = None,
+    progress: bool = True,
+    desc: str = "",
+) -> list[R]:
     """``[fn(t) for t in tasks]``, run serially, in spawned processes or on Ray (module docstring)."""
     tasks = list(tasks)
     with tqdm(total=len(tasks), desc=desc or getattr(fn, "__name__", "tasks"), disable=not progress) as bar:

@@ -10,8 +10,12 @@ import numpy as np
 
 from sioux_marl.errors import SiouxMarlError
 
-METRICS = (("arrived", "Total arrived (veh)"), ("average_delay_s", "Average delay (s)"),
-           ("average_speed_m_s", "Average speed (m/s)"), ("average_queue_veh", "Average queue (veh)"))
+METRICS = (
+    ("arrived", "Total arrived (veh)"),
+    ("average_delay_s", "Average delay (s)"),
+    ("average_speed_m_s", "Average speed (m/s)"),
+    ("average_queue_veh", "Average queue (veh)"),
+)
 
 
 def _figure(ncols: int = 1, nrows: int = 1, size=(6.4, 4.0)):
@@ -51,8 +55,9 @@ def _smooth(y: np.ndarray, window: int) -> np.ndarray:
     return np.convolve(y, np.ones(window) / window, mode="valid")
 
 
-def curves(series: Mapping[str, Sequence[Mapping[str, float]]], keys: Sequence[tuple[str, str]], path: Path, title: str,
-           smooth: int = 5) -> Path:
+def curves(
+    series: Mapping[str, Sequence[Mapping[str, float]]], keys: Sequence[tuple[str, str]], path: Path, title: str, smooth: int = 5
+) -> Path:
     """Training curves: one panel per (column, axis label), one line per run label (x = episode)."""
     fig, axes = _figure(len(keys), 1)
     for ax, (key, name) in zip(axes[0], keys):
@@ -72,7 +77,7 @@ def curves(series: Mapping[str, Sequence[Mapping[str, float]]], keys: Sequence[t
 
 def per_agent_curves(rows: Sequence[Mapping[str, float]], path: Path, title: str, smooth: int = 5) -> Path:
     """Fig. 9: cumulative local reward per episode of every agent, signal agents left, routing right."""
-    agents = [k[len("reward/"):] for k in rows[0] if k.startswith("reward/")] if rows else []
+    agents = [k[len("reward/") :] for k in rows[0] if k.startswith("reward/")] if rows else []
     fig, axes = _figure(2, 1)
     for ax, prefix, name in ((axes[0][0], "signal_", "(a) signal agents"), (axes[0][1], "route_", "(b) routing agents")):
         for i, agent in enumerate(a for a in agents if a.startswith(prefix)):
@@ -98,8 +103,15 @@ def sweep(xs: Sequence[float], summary: Mapping[str, Sequence[tuple[float, float
     return _save(fig, path)
 
 
-def bars_and_line(xs: Sequence[float], bars: Sequence[tuple[float, float]], line: Sequence[float], path: Path, title: str,
-                  bar_label: str = "Total arrived (veh)", line_label: str = "Completion rate") -> Path:
+def bars_and_line(
+    xs: Sequence[float],
+    bars: Sequence[tuple[float, float]],
+    line: Sequence[float],
+    path: Path,
+    title: str,
+    bar_label: str = "Total arrived (veh)",
+    line_label: str = "Completion rate",
+) -> Path:
     """Fig. 12: arrived vehicles as bars, completion rate as a line on a second axis."""
     fig, axes = _figure()
     ax = axes[0][0]

@@ -24,11 +24,33 @@ DEMAND_SCALES = (0.5, 0.75, 1.0, 1.25, 1.5)
 SWEPT = {"compliance": "compliance", "demand": "demand_scale"}
 
 
-def sweep(kind: str, runs: list[str], levels: list[float], out: Path, *, scenario: str = "sioux_falls", episodes: int = 10,
-          greedy: bool = True, workers: int = 2, ray_address: str | None = None) -> dict:
+def sweep(
+    kind: str,
+    runs: list[str],
+    levels: list[float],
+    out: Path,
+    *,
+    scenario: str = "sioux_falls",
+    episodes: int = 10,
+    greedy: bool = True,
+    workers: int = 2,
+    ray_address: str | None = None,
+) -> dict:
     field = SWEPT[kind]
-    tasks = [EpisodeTask(f"{kind}={x:g}", f"maa2c:{run}", scenario, EVAL_SEED_BASE + e, env={field: x}, greedy=greedy,
-                         extra={field: x, "run": run}) for x in levels for run in runs for e in range(episodes)]
+    tasks = [
+        EpisodeTask(
+            f"{kind}={x:g}",
+            f"maa2c:{run}",
+            scenario,
+            EVAL_SEED_BASE + e,
+            env={field: x},
+            greedy=greedy,
+            extra={field: x, "run": run},
+        )
+        for x in levels
+        for run in runs
+        for e in range(episodes)
+    ]
     rows = run_tasks(run_episode, tasks, workers=workers, ray_address=ray_address, desc=f"{kind} sweep")
     out.mkdir(parents=True, exist_ok=True)
     with (out / f"{kind}.csv").open("w", newline="") as fh:
@@ -36,15 +58,29 @@ def sweep(kind: str, runs: list[str], levels: list[float], out: Path, *, scenari
         w.writeheader()
         w.writerows(rows)
     summary = {x: summarise([r for r in rows if r[field] == x]) for x in levels}
-    (out / f"{kind}.json").write_text(json.dumps({"runs": runs, "episodes": episodes, "levels": levels,
-                                                  "summary": {str(x): s for x, s in summary.items()}}, indent=2))
+    (out / f"{kind}.json").write_text(
+        json.dumps(
+            {"runs": runs, "episodes": episodes, "levels": levels, "summary": {str(x): s for x, s in summary.items()}}, indent=2
+        )
+    )
+
     def points(key):
         return [(summary[x][key]["mean"], summary[x][key]["ci95"] or 0.0) for x in levels]
 
     if kind == "compliance":
-        plots.sweep([100 * x for x in levels], {k: points(k) for k, _ in plots.METRICS}, "compliance rate (%)",
-                    out / "compliance.png", "Joint policy under different compliance rates (Fig. 11)")
+        plots.sweep(
+            [100 * x for x in levels],
+            {k: points(k) for k, _ in plots.METRICS},
+            "compliance rate (%)",
+            out / "compliance.png",
+            "Joint policy under different compliance rates (Fig. 11)",
+        )
     else:
-        plots.bars_and_line(levels, points("arrived"), [summary[x]["completion_rate"]["mean"] for x in levels],
-                            out / "demand.png", "Joint policy under different demand (Fig. 12)")
+        plots.bars_and_line(
+            levels,
+            points("arrived"),
+            [summary[x]["completion_rate"]["mean"] for x in levels],
+            out / "demand.png",
+            "Joint policy under different demand (Fig. 12)",
+        )
     return summary

@@ -93,8 +93,17 @@ def train_task(task: TrainTask) -> str:
     if trained_steps(path) > 0:
         args = dataclasses.replace(Args.load(path), resume=str(path), total_steps=task.total_steps, progress=False)
     else:  # nothing checkpointed: what a run killed before its first checkpoint left is started over
-        args = Args(scenario=task.scenario, mode=task.mode, seed=task.seed, total_steps=task.total_steps, out=str(path),
-                    horizon_s=task.horizon_s, progress=False, overwrite=True, **dict(task.trainer))
+        args = Args(
+            scenario=task.scenario,
+            mode=task.mode,
+            seed=task.seed,
+            total_steps=task.total_steps,
+            out=str(path),
+            horizon_s=task.horizon_s,
+            progress=False,
+            overwrite=True,
+            **dict(task.trainer),
+        )
     return str(train(args))
 
 
@@ -106,9 +115,23 @@ def seed_ci(rows: list[dict], key: str, seeds: list[int]) -> float | None:
     return float(t_quantile_975(len(means) - 1) * np.std(means, ddof=1) / np.sqrt(len(means)))
 
 
-def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_steps: int, episodes: int, baselines: list[str],
-           modes: tuple[str, ...] = MODES, horizon_s: int | None = None, train: bool = True, greedy: bool = True,
-           workers: int = 2, ray_address: str | None = None, trainer: dict | None = None) -> dict:
+def table2(
+    scenario: str,
+    runs: Path,
+    out: Path,
+    *,
+    seeds: list[int],
+    total_steps: int,
+    episodes: int,
+    baselines: list[str],
+    modes: tuple[str, ...] = MODES,
+    horizon_s: int | None = None,
+    train: bool = True,
+    greedy: bool = True,
+    workers: int = 2,
+    ray_address: str | None = None,
+    trainer: dict | None = None,
+) -> dict:
     """``trainer``: Args fields for the runs this call starts, e.g. ``{"n_envs": 4, "precision": "bfloat16"}``
     (runs it resumes keep their own); checked, the device included, before any work."""
     unknown = sorted(set(baselines) - set(BASELINES))
@@ -120,14 +143,23 @@ def table2(scenario: str, runs: Path, out: Path, *, seeds: list[int], total_step
             from sioux_marl.agents.maa2c import Args, torch_device
 
             torch_device(Args(**trainer))  # a bad value or an unusable GPU fails here, not in every task
-        jobs = [TrainTask(scenario, m, s, total_steps, str(run_dir(runs, m, s)), horizon_s, tuple(sorted(trainer.items())))
-                for m in modes for s in seeds]
+        jobs = [
+            TrainTask(scenario, m, s, total_steps, str(run_dir(runs, m, s)), horizon_s, tuple(sorted(trainer.items())))
+            for m in modes
+            for s in seeds
+        ]
         run_tasks(train_task, jobs, workers=workers, ray_address=ray_address, desc="training runs")
     env = {} if horizon_s is None else {"horizon_s": horizon_s}
     eval_seeds = [EVAL_SEED_BASE + i for i in range(episodes)]
-    tasks = [EpisodeTask(f"maa2c {m}", f"maa2c:{run_dir(runs, m, s)}", scenario, e, greedy=greedy, extra={"train_seed": s})
-             for m in modes for s in seeds for e in eval_seeds]
-    tasks += [EpisodeTask(b, f"baseline:{b}", scenario, e, env=env, extra={"train_seed": -1}) for b in baselines for e in eval_seeds]
+    tasks = [
+        EpisodeTask(f"maa2c {m}", f"maa2c:{run_dir(runs, m, s)}", scenario, e, greedy=greedy, extra={"train_seed": s})
+        for m in modes
+        for s in seeds
+        for e in eval_seeds
+    ]
+    tasks += [
+        EpisodeTask(b, f"baseline:{b}", scenario, e, env=env, extra={"train_seed": -1}) for b in baselines for e in eval_seeds
+    ]
     rows = run_tasks(run_episode, tasks, workers=workers, ray_address=ray_address, desc="evaluation episodes")
     write_episodes(rows, out)
     return write_report(rows, out, scenario=scenario, seeds=seeds, total_steps=total_steps, greedy=greedy, modes=modes)
@@ -141,8 +173,9 @@ def write_episodes(rows: list[dict], out: Path) -> None:
         w.writerows(rows)
 
 
-def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, ...], seeds: list[int], total_steps: int,
-                    greedy: bool) -> list[dict]:
+def evaluation_rows(
+    runs: Path, name: str, *, scenario: str, modes: tuple[str, ...], seeds: list[int], total_steps: int, greedy: bool
+) -> list[dict]:
     """Table 2's MAA2C episode rows from the ``name`` file that ``sioux-marl evaluate --out`` wrote
     in each ``runs/<mode>_s<seed>``; each run must be of that mode and scenario and trained to
     ``total_steps``, and its evaluation must have used the actions asked for (where it says)."""
@@ -155,10 +188,16 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
             file = path / name
             if not file.is_file():
                 how = "--sampled" if not greedy else "--greedy"
-                raise ConfigError("from_evaluations", str(file), f"an existing file: write it with 'sioux-marl evaluate {path} {how} --out {file}'")
+                raise ConfigError(
+                    "from_evaluations",
+                    str(file),
+                    f"an existing file: write it with 'sioux-marl evaluate {path} {how} --out {file}'",
+                )
             args = Args.load(path)
             if (args.mode, args.scenario) != (m, scenario):
-                raise ConfigError("runs_dir", str(path), f"a {m} run on scenario {scenario!r} (it is a {args.mode} run on {args.scenario!r})")
+                raise ConfigError(
+                    "runs_dir", str(path), f"a {m} run on scenario {scenario!r} (it is a {args.mode} run on {args.scenario!r})"
+                )
             try:
                 report = json.loads(file.read_text())
                 episodes = report["episodes"]
@@ -172,7 +211,9 @@ def evaluation_rows(runs: Path, name: str, *, scenario: str, modes: tuple[str, .
                 raise ConfigError("total_steps", total_steps, f"at most the {steps} control steps that {file} evaluated")
             if report.get("greedy", greedy) != greedy:
                 kinds = ("sampled", "argmax") if greedy else ("argmax", "sampled")
-                raise ConfigError("from_evaluations", str(file), f"an evaluation with {kinds[1]} actions (it used {kinds[0]} actions)")
+                raise ConfigError(
+                    "from_evaluations", str(file), f"an evaluation with {kinds[1]} actions (it used {kinds[0]} actions)"
+                )
             rows += [{"label": f"maa2c {m}", "policy": f"maa2c:{path}", "mode": m, "train_seed": s, **e} for e in episodes]
     return rows
 
@@ -189,7 +230,9 @@ def baseline_rows(path: Path, baselines: list[str] | None, scenario: str) -> lis
         raise ConfigError("baselines_from", str(path), "an episodes.csv that 'sioux-marl experiment table2' wrote")
     report = path.with_name("table2.json")
     if not report.is_file():
-        raise ConfigError("baselines_from", str(path), f"an episodes.csv with the table2.json that recorded its env beside it ({report})")
+        raise ConfigError(
+            "baselines_from", str(path), f"an episodes.csv with the table2.json that recorded its env beside it ({report})"
+        )
     require_same_task(recorded_identity(json.loads(report.read_text())), scenario, report)
     rows = [r for r in read_episodes(path) if not str(r["label"]).startswith("maa2c ")]
     found = sorted({r["label"] for r in rows})
@@ -201,9 +244,19 @@ def baseline_rows(path: Path, baselines: list[str] | None, scenario: str) -> lis
     return [r for r in rows if r["label"] in baselines]
 
 
-def table2_from_evaluations(scenario: str, runs: Path, out: Path, name: str, *, seeds: list[int], total_steps: int, greedy: bool,
-                            modes: tuple[str, ...] = MODES, baselines_from: Path | None = None,
-                            baselines: list[str] | None = None) -> dict:
+def table2_from_evaluations(
+    scenario: str,
+    runs: Path,
+    out: Path,
+    name: str,
+    *,
+    seeds: list[int],
+    total_steps: int,
+    greedy: bool,
+    modes: tuple[str, ...] = MODES,
+    baselines_from: Path | None = None,
+    baselines: list[str] | None = None,
+) -> dict:
     """Table 2 from evaluations already written, without training or simulating: every run's
     ``name`` file plus, from ``baselines_from``, the baseline episodes (all, or those named). Every
     policy must have been evaluated on the same held-out seeds, so that the rows compare."""
@@ -218,14 +271,18 @@ def table2_from_evaluations(scenario: str, runs: Path, out: Path, name: str, *, 
     first, want = next(iter(by_policy.items()))
     for key, got in by_policy.items():
         if sorted(got) != sorted(want):
-            raise ConfigError("evaluation seeds", f"{key[0]} (train seed {int(key[1])}): {sorted(got)}",
-                              f"the held-out seeds of {first[0]} (train seed {int(first[1])}): {sorted(want)}")
+            raise ConfigError(
+                "evaluation seeds",
+                f"{key[0]} (train seed {int(key[1])}): {sorted(got)}",
+                f"the held-out seeds of {first[0]} (train seed {int(first[1])}): {sorted(want)}",
+            )
     write_episodes(rows, out)
     return write_report(rows, out, scenario=scenario, seeds=seeds, total_steps=total_steps, greedy=greedy, modes=modes)
 
 
 def read_episodes(path: Path) -> list[dict]:
     """The rows of an ``episodes.csv``, numbers as floats (to redo a report without rerunning)."""
+
     def value(text: str):
         try:
             return float(text)
@@ -236,8 +293,16 @@ def read_episodes(path: Path) -> list[dict]:
         return [{k: value(v) for k, v in row.items()} for row in csv.DictReader(fh)]
 
 
-def write_report(rows: list[dict], out: Path, *, scenario: str, seeds: list[int], total_steps: int, greedy: bool,
-                 modes: tuple[str, ...] = MODES) -> dict:
+def write_report(
+    rows: list[dict],
+    out: Path,
+    *,
+    scenario: str,
+    seeds: list[int],
+    total_steps: int,
+    greedy: bool,
+    modes: tuple[str, ...] = MODES,
+) -> dict:
     """table2.json, table2.md (ours beside the paper's) and table2.png from the episode rows."""
     labels = list(dict.fromkeys(r["label"] for r in rows))
     summary = {lab: summarise([r for r in rows if r["label"] == lab]) for lab in labels}
@@ -249,20 +314,46 @@ def write_report(rows: list[dict], out: Path, *, scenario: str, seeds: list[int]
     episodes = len(eval_seeds)
     # What this package's env is on the scenario today: a simulated table's runs were evaluated
     # on it (load_policy refuses other checkpoints); one from evaluation files trusts those files.
-    report = {**env_identity(scenario), "scenario": scenario, "train_seeds": seeds, "total_steps": total_steps,
-              "episodes_per_policy": episodes, "eval_seeds": eval_seeds, "greedy": greedy, "summary": summary}
+    report = {
+        **env_identity(scenario),
+        "scenario": scenario,
+        "train_seeds": seeds,
+        "total_steps": total_steps,
+        "episodes_per_policy": episodes,
+        "eval_seeds": eval_seeds,
+        "greedy": greedy,
+        "summary": summary,
+    }
     (out / "table2.json").write_text(json.dumps(report, indent=2))
-    trained = (f"MAA2C trained {total_steps} control steps per run, training seeds {seeds}, evaluated with "
-               f"{'argmax' if greedy else 'sampled'} actions; " if modes else "baselines only; ")
-    note = (f"{scenario} ({report['env']}); {trained}{episodes} held-out evaluation episodes (seeds {eval_seeds[0]}.."
-            f"{eval_seeds[-1]}) per run and per baseline; mean ± 95 % CI over episodes (Student t)."
-            + (" MAA2C rows pool their seeds' episodes." if modes else "") + "\n")
-    across = "\n".join(f"- maa2c {m}: CI across training seeds — " + ", ".join(
-        f"{k} ± {v['ci95_across_seeds']:.3g}" for k, v in summary[f"maa2c {m}"].items() if v.get("ci95_across_seeds") is not None)
-        for m in modes)
-    (out / "table2.md").write_text(f"## Table 2 (ours)\n\n{note}\n{markdown_table(summary)}\n{across}\n\n## Table 2 (paper)\n\n{PAPER_TABLE_2}")
-    plots.bars_with_ci({lab: {k: (v["mean"], v["ci95"] or 0.0) for k, v in s.items()} for lab, s in summary.items()},
-                       out / "table2.png", f"Table 2 on {scenario}: mean ± 95% CI")
+    trained = (
+        f"MAA2C trained {total_steps} control steps per run, training seeds {seeds}, evaluated with "
+        f"{'argmax' if greedy else 'sampled'} actions; "
+        if modes
+        else "baselines only; "
+    )
+    note = (
+        f"{scenario} ({report['env']}); {trained}{episodes} held-out evaluation episodes (seeds {eval_seeds[0]}.."
+        f"{eval_seeds[-1]}) per run and per baseline; mean ± 95 % CI over episodes (Student t)."
+        + (" MAA2C rows pool their seeds' episodes." if modes else "")
+        + "\n"
+    )
+    across = "\n".join(
+        f"- maa2c {m}: CI across training seeds — "
+        + ", ".join(
+            f"{k} ± {v['ci95_across_seeds']:.3g}"
+            for k, v in summary[f"maa2c {m}"].items()
+            if v.get("ci95_across_seeds") is not None
+        )
+        for m in modes
+    )
+    (out / "table2.md").write_text(
+        f"## Table 2 (ours)\n\n{note}\n{markdown_table(summary)}\n{across}\n\n## Table 2 (paper)\n\n{PAPER_TABLE_2}"
+    )
+    plots.bars_with_ci(
+        {lab: {k: (v["mean"], v["ci95"] or 0.0) for k, v in s.items()} for lab, s in summary.items()},
+        out / "table2.png",
+        f"Table 2 on {scenario}: mean ± 95% CI",
+    )
     return report
 
 

@@ -28,8 +28,10 @@ class MissingExtraError(SiouxMarlError, ImportError):
 
     def __init__(self, module: str, extra: str, feature: str):
         self.module, self.extra = module, extra
-        super().__init__(f"{feature} needs the optional package '{module}', which is not installed; "
-                         f"install it with `pip install sioux-marl[{extra}]`")
+        super().__init__(
+            f"{feature} needs the optional package '{module}', which is not installed; "
+            f"install it with `pip install sioux-marl[{extra}]`"
+        )
 
 
 def require(module: str, extra: str, feature: str | None = None) -> ModuleType:

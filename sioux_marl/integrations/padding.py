@@ -143,8 +143,11 @@ class PaddedParallelEnv(ParallelEnv):
 
     def __reduce__(self):
         if self._factory is None:
-            raise TypeError("PaddedParallelEnv built from an env instance cannot be copied to another process; "
-                            "pass a factory instead, e.g. padded_parallel_env(...) or PaddedParallelEnv(functools.partial(sioux_marl.parallel_env, ...))")
+            raise TypeError(
+                "PaddedParallelEnv built from an env instance cannot be copied to another process; "
+                "pass a factory instead, e.g. padded_parallel_env(...) or "
+                "PaddedParallelEnv(functools.partial(sioux_marl.parallel_env, ...))"
+            )
         return (partial(PaddedParallelEnv, groups=self._groups_arg, action_mask=self._mask_mode), (self._factory,))
 
     # --- data ----------------------------------------------------------------------------------
@@ -186,8 +189,9 @@ class PaddedParallelEnv(ParallelEnv):
         self.env.set_fingerprints(folded)
 
 
-def padded_parallel_env(scenario: Any = "sioux_falls", mode: str = "joint", *, groups: Groups = "all",
-                        action_mask: MaskMode = "info", **config: Any) -> PaddedParallelEnv:
+def padded_parallel_env(
+    scenario: Any = "sioux_falls", mode: str = "joint", *, groups: Groups = "all", action_mask: MaskMode = "info", **config: Any
+) -> PaddedParallelEnv:
     """``sioux_marl.parallel_env(scenario, mode, **config)`` with padded spaces (picklable)."""
     from sioux_marl.envs.sioux_env import parallel_env
 

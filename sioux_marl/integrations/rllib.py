@@ -113,8 +113,9 @@ def policies(scenario: Any = "sioux_falls", mode: str = "joint", group_by: Group
     return list(resolve_groups(group_by, agents))
 
 
-def ppo_config(scenario: Any = "sioux_falls", mode: str = "joint", *, group_by: str = "prefix", num_env_runners: int = 2,
-               **env_config: Any) -> Any:
+def ppo_config(
+    scenario: Any = "sioux_falls", mode: str = "joint", *, group_by: str = "prefix", num_env_runners: int = 2, **env_config: Any
+) -> Any:
     """A ``PPOConfig`` (new API stack) over the registered env with one module per group.
 
     Tune further with the usual ``.training(...)``, ``.env_runners(...)``, ``.learners(...)`` calls.
@@ -127,10 +128,12 @@ def ppo_config(scenario: Any = "sioux_falls", mode: str = "joint", *, group_by: 
 
         raise ConfigError("group_by", group_by, f"one of {sorted(MAPPINGS)}")
     config = {"scenario": scenario, "mode": mode, "group_by": group_by, **env_config}
-    return (PPOConfig()
-            .environment(register(), env_config=config)
-            .env_runners(num_env_runners=num_env_runners)
-            .multi_agent(policies=set(policies(scenario, mode, group_by)), policy_mapping_fn=MAPPINGS[group_by]))
+    return (
+        PPOConfig()
+        .environment(register(), env_config=config)
+        .env_runners(num_env_runners=num_env_runners)
+        .multi_agent(policies=set(policies(scenario, mode, group_by)), policy_mapping_fn=MAPPINGS[group_by])
+    )
 
 
 def __getattr__(name: str) -> Any:

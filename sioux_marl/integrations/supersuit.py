@@ -36,15 +36,24 @@ def _supersuit() -> Any:
     return require("supersuit", "supersuit", "sioux_marl.integrations.supersuit")
 
 
-def markov_vec_env(scenario: Any = "sioux_falls", mode: str = "joint", *, action_mask: Literal["info"] | None = "info",
-                   **config: Any) -> Any:
+def markov_vec_env(
+    scenario: Any = "sioux_falls", mode: str = "joint", *, action_mask: Literal["info"] | None = "info", **config: Any
+) -> Any:
     """One env as a gymnasium ``VectorEnv`` of its agents (``supersuit.pettingzoo_env_to_vec_env_v1``)."""
     ss = _supersuit()
     return ss.pettingzoo_env_to_vec_env_v1(padded_parallel_env(scenario, mode, groups="all", action_mask=action_mask, **config))
 
 
-def vec_env(scenario: Any = "sioux_falls", mode: str = "joint", *, num_envs: int = 2, num_cpus: int | None = None,
-            base_class: str = "gymnasium", action_mask: Literal["info"] | None = "info", **config: Any) -> Any:
+def vec_env(
+    scenario: Any = "sioux_falls",
+    mode: str = "joint",
+    *,
+    num_envs: int = 2,
+    num_cpus: int | None = None,
+    base_class: str = "gymnasium",
+    action_mask: Literal["info"] | None = "info",
+    **config: Any,
+) -> Any:
     """``num_envs`` env copies x agents as one vector env (``supersuit.concat_vec_envs_v1``).
 
     ``base_class``: ``"gymnasium"`` or ``"stable_baselines3"`` (SuperSuit's choices). Sub-env

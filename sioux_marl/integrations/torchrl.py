@@ -41,8 +41,16 @@ def group_map(env: Any) -> dict[str, list[str]]:
     return dict(env.group_map) if hasattr(env, "group_map") else dict(env.groups)
 
 
-def torchrl_env(scenario: Any = "sioux_falls", mode: str = "joint", *, group_by: Groups = "prefix", return_state: bool = True,
-                seed: int | None = None, device: Any = "cpu", **config: Any) -> Any:
+def torchrl_env(
+    scenario: Any = "sioux_falls",
+    mode: str = "joint",
+    *,
+    group_by: Groups = "prefix",
+    return_state: bool = True,
+    seed: int | None = None,
+    device: Any = "cpu",
+    **config: Any,
+) -> Any:
     """A ``PettingZooWrapper`` over ``sioux_marl.parallel_env(scenario, mode, **config)``.
 
     Starts the simulation (TorchRL resets the env to build its info specs).
@@ -54,8 +62,9 @@ def torchrl_env(scenario: Any = "sioux_falls", mode: str = "joint", *, group_by:
 
     padded = PaddedParallelEnv(partial(parallel_env, scenario, mode, **config), groups=group_by, action_mask="info")
     # categorical_actions: integer actions (not one-hot), which is what the env takes.
-    return PettingZooWrapper(padded, group_map=padded.groups, return_state=return_state, seed=seed, device=device,
-                             categorical_actions=True)
+    return PettingZooWrapper(
+        padded, group_map=padded.groups, return_state=return_state, seed=seed, device=device, categorical_actions=True
+    )
 
 
 def benchmarl_task(scenario: str = "paper_example", **config: Any) -> Any:

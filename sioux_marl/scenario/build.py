@@ -69,8 +69,12 @@ def lane_connections(src: NetworkSource, design: str = "overlap") -> list[tuple[
             continue
         if node.id not in roles:
             approaches = [e.src for e in src.links if e.dst == node.id]
-            legs = {leg: bearing_of(src, node.id, leg) for e in src.links for leg in (e.src, e.dst)
-                    if node.id in (e.src, e.dst) and leg != node.id}
+            legs = {
+                leg: bearing_of(src, node.id, leg)
+                for e in src.links
+                for leg in (e.src, e.dst)
+                if node.id in (e.src, e.dst) and leg != node.id
+            }
             pairs, alone = pair_approaches({a: legs[a] for a in approaches})
             partner = {a: b for pair in pairs for a, b in (pair, pair[::-1])}
             roles[node.id] = (legs, partner, alone, design == "overlap" and node.control == "signal" and len(approaches) == 3)
@@ -105,11 +109,10 @@ def lane_connections(src: NetworkSource, design: str = "overlap") -> list[tuple[
 
 
 def _write_plain(src: NetworkSource, road: dict, tmp: Path, conns) -> None:
-    nodes = "".join(
-        f'  <node id={quoteattr(n.id)} x="{n.x}" y="{n.y}" type="{NODE_TYPES[n.control]}"/>\n' for n in src.nodes
-    )
+    nodes = "".join(f'  <node id={quoteattr(n.id)} x="{n.x}" y="{n.y}" type="{NODE_TYPES[n.control]}"/>\n' for n in src.nodes)
     edges = "".join(
-        f'  <edge id={quoteattr(e.id)} from={quoteattr(e.src)} to={quoteattr(e.dst)} numLanes="{road["lanes"]}" speed="{road["speed_m_s"]}" length="{src.length(e):.2f}"/>\n'
+        f'  <edge id={quoteattr(e.id)} from={quoteattr(e.src)} to={quoteattr(e.dst)} numLanes="{road["lanes"]}"'
+        f' speed="{road["speed_m_s"]}" length="{src.length(e):.2f}"/>\n'
         for e in src.links
     )
     cons = "".join(
@@ -121,7 +124,15 @@ def _write_plain(src: NetworkSource, road: dict, tmp: Path, conns) -> None:
 
 
 def _netconvert(*args: str) -> None:
-    cmd = [find_binary("netconvert"), *args, "--no-warnings", "--offset.disable-normalization", "true", "--no-turnarounds", "true"]
+    cmd = [
+        find_binary("netconvert"),
+        *args,
+        "--no-warnings",
+        "--offset.disable-normalization",
+        "true",
+        "--no-turnarounds",
+        "true",
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise ScenarioError("netconvert", f"failed ({proc.returncode}): {proc.stderr.strip()[-2000:]}")
@@ -201,18 +212,33 @@ def build(scenario_dir: Path, out_dir: Path | None = None, phase_design: str | N
         (out_dir / "scenario.json").write_text(json.dumps(spec, indent=2) + "\n")
         shutil.copyfile(scenario_dir / spec["files"]["profiles"], out_dir / spec["files"]["profiles"])
     elif phase_design is not None:
-        raise ScenarioError(scenario_dir / "scenario.json", f"phase_design {phase_design!r} differs from the file's; write it elsewhere (out_dir)",
-                            field="source.phase_design")
+        raise ScenarioError(
+            scenario_dir / "scenario.json",
+            f"phase_design {phase_design!r} differs from the file's; write it elsewhere (out_dir)",
+            field="source.phase_design",
+        )
     if design not in DESIGNS:
-        raise ScenarioError(scenario_dir / "scenario.json", f"must be one of {DESIGNS}, got {design!r}", field="source.phase_design")
+        raise ScenarioError(
+            scenario_dir / "scenario.json", f"must be one of {DESIGNS}, got {design!r}", field="source.phase_design"
+        )
     conns = lane_connections(src, design)
     turns = {(f, t): turn for f, t, _, turn in conns}
     plan = spec["fixed_time"]
     with tempfile.TemporaryDirectory() as tmp_name:
         tmp = Path(tmp_name)
         _write_plain(src, source["road"], tmp, conns)
-        _netconvert("-n", str(tmp / "net.nod.xml"), "-e", str(tmp / "net.edg.xml"), "-x", str(tmp / "net.con.xml"),
-                    "--tls.default-type", "static", "-o", str(tmp / "pass1.net.xml"))
+        _netconvert(
+            "-n",
+            str(tmp / "net.nod.xml"),
+            "-e",
+            str(tmp / "net.edg.xml"),
+            "-x",
+            str(tmp / "net.con.xml"),
+            "--tls.default-type",
+            "static",
+            "-o",
+            str(tmp / "pass1.net.xml"),
+        )
         net = sumolib.net.readNet(str(tmp / "pass1.net.xml"))
         foes = foe_matrix(tmp / "pass1.net.xml")
         phases = {tl: protect(design_phases(ms, design), ms, foes[tl]) for tl, ms in junction_movements(net, src, turns).items()}
@@ -229,7 +255,9 @@ def build(scenario_dir: Path, out_dir: Path | None = None, phase_design: str | N
         w = csv.writer(fh, lineterminator="\n")
         w.writerow(["index", "origin", "destination", "peak_flow_veh_h", "profile", "routes"])
         for od in src.ods:
-            w.writerow([od.index, od.origin, od.destination, f"{od.peak_flow:g}", od.profile, "|".join(" ".join(r) for r in od.routes)])
+            w.writerow(
+                [od.index, od.origin, od.destination, f"{od.peak_flow:g}", od.profile, "|".join(" ".join(r) for r in od.routes)]
+            )
     return out_dir
 
 

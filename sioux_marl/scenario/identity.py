@@ -15,8 +15,8 @@ changes the hash.
 
 from __future__ import annotations
 
-from pathlib import Path
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 from sioux_marl.errors import ConfigError, EnvVersionError, ScenarioError
@@ -24,6 +24,7 @@ from sioux_marl.scenario.digest import files_digest
 from sioux_marl.scenario.loader import _spec, resolve
 from sioux_marl.scenario.model import Scenario
 from sioux_marl.version import ENV_ID, UNVERSIONED_ENV
+
 
 def loaded_files(folder: str | Path) -> dict[str, Path]:
     """The files the loader reads from a scenario folder: relative path -> path, sorted."""

@@ -72,8 +72,7 @@ def resolve(scenario: str | Path) -> Path:
     if isinstance(scenario, str) and "/" not in scenario and (assets_root() / scenario / "scenario.json").is_file():
         return assets_root() / scenario
     raise UnknownScenarioError(
-        f"unknown scenario {str(scenario)!r}: not a bundled name {list(available_scenarios())} "
-        "nor a folder holding scenario.json"
+        f"unknown scenario {str(scenario)!r}: not a bundled name {list(available_scenarios())} nor a folder holding scenario.json"
     )
 
 
@@ -103,7 +102,9 @@ def _spec(path: Path) -> dict:
     h = _json_number(file, "horizon_s", spec["horizon_s"], 1, MAX_HORIZON_S, integer=True)
     _json_number(file, "period_s", spec["period_s"], 1, h, integer=True)
     if h % spec["period_s"]:
-        raise ScenarioError(file, f"horizon_s={h!r} must be a positive multiple of period_s={spec['period_s']!r}", field="horizon_s")
+        raise ScenarioError(
+            file, f"horizon_s={h!r} must be a positive multiple of period_s={spec['period_s']!r}", field="horizon_s"
+        )
     for key, lo, hi in (("green_s", 1.0, MAX_GREEN_S), ("yellow_s", 0.0, MAX_YELLOW_S)):
         if key in spec["fixed_time"]:
             _json_number(file, f"fixed_time.{key}", spec["fixed_time"][key], lo, hi)
@@ -138,15 +139,27 @@ def _signals(file: Path, net) -> tuple[Signal, ...]:
     for i, r in enumerate(read_rows(file, ("junction", "phase", "name", "state", "green_s")), start=1):
         j = r["junction"]
         if j not in links:
-            raise ScenarioError(file, f"unknown traffic-light junction {j!r}; the network has {sorted(links, key=natural_key)}", row=i, field="junction")
+            raise ScenarioError(
+                file,
+                f"unknown traffic-light junction {j!r}; the network has {sorted(links, key=natural_key)}",
+                row=i,
+                field="junction",
+            )
         k = read_number(file, i, "phase", r["phase"], int)
         if k in phases.setdefault(j, {}):
             raise ScenarioError(file, f"duplicate phase {k} of junction {j!r}", row=i, field="phase")
         state = r["state"]
         if len(state) != len(links[j]):
-            raise ScenarioError(file, f"state {state!r} has {len(state)} signals but junction {j!r} controls {len(links[j])} links", row=i, field="state")
+            raise ScenarioError(
+                file,
+                f"state {state!r} has {len(state)} signals but junction {j!r} controls {len(links[j])} links",
+                row=i,
+                field="state",
+            )
         if set(state) - STATE_CHARS:
-            raise ScenarioError(file, f"state {state!r} has characters outside {''.join(sorted(STATE_CHARS))}", row=i, field="state")
+            raise ScenarioError(
+                file, f"state {state!r} has characters outside {''.join(sorted(STATE_CHARS))}", row=i, field="state"
+            )
         phases[j][k] = Phase(r["name"], state, read_number(file, i, "green_s", r["green_s"], minimum=1.0, maximum=MAX_GREEN_S))
     missing = sorted(set(links) - set(phases), key=natural_key)
     if missing:
@@ -168,7 +181,9 @@ def _profiles(file: Path, n_periods: int) -> dict[int, tuple[float, ...]]:
             raise ScenarioError(file, f"duplicate profile {k}", row=i, field="profile")
         values = [v for key, v in r.items() if key != "profile" and v not in (None, "")]
         if len(values) != n_periods:
-            raise ScenarioError(file, f"profile {k} has {len(values)} ratios, expected {n_periods} (horizon_s / period_s)", row=i, field="profile")
+            raise ScenarioError(
+                file, f"profile {k} has {len(values)} ratios, expected {n_periods} (horizon_s / period_s)", row=i, field="profile"
+            )
         out[k] = tuple(read_number(file, i, f"p{n + 1}", v, maximum=MAX_PROFILE_RATIO) for n, v in enumerate(values))
     return out
 
@@ -195,11 +210,15 @@ def _ods(file: Path, nodes, edge_between, profiles, period_s: int) -> tuple[OD, 
                 if n not in nodes:
                     raise ScenarioError(file, f"unknown node {n!r} in route {' '.join(seq)!r}", row=i, field="routes")
             if seq[0] != r["origin"] or seq[-1] != r["destination"]:
-                raise ScenarioError(file, f"route {' '.join(seq)!r} must run from {r['origin']!r} to {r['destination']!r}", row=i, field="routes")
+                raise ScenarioError(
+                    file, f"route {' '.join(seq)!r} must run from {r['origin']!r} to {r['destination']!r}", row=i, field="routes"
+                )
             hops = [edge_between.get(pair) for pair in zip(seq, seq[1:])]
             if None in hops:
                 a, b = list(zip(seq, seq[1:]))[hops.index(None)]
-                raise ScenarioError(file, f"route {' '.join(seq)!r} is not a path on the network: no edge {a!r} -> {b!r}", row=i, field="routes")
+                raise ScenarioError(
+                    file, f"route {' '.join(seq)!r} is not a path on the network: no edge {a!r} -> {b!r}", row=i, field="routes"
+                )
             if len(set(seq)) != len(seq):
                 raise ScenarioError(file, f"route {' '.join(seq)!r} visits a node twice", row=i, field="routes")
             routes.append(Route(len(routes), tuple(seq), tuple(hops)))
@@ -222,11 +241,18 @@ def _check_total_demand(file: Path, ods: list[OD], profiles, period_s: int) -> N
     per_od = [expected_vehicles(od, profiles, period_s) for od in ods]
     total = math.fsum(per_od)
     if total <= 0:
-        raise ScenarioError(file, "no demand: every OD's peak_flow_veh_h times its profile's ratios is 0", field="peak_flow_veh_h")
+        raise ScenarioError(
+            file, "no demand: every OD's peak_flow_veh_h times its profile's ratios is 0", field="peak_flow_veh_h"
+        )
     if total > MAX_EPISODE_VEHICLES:
         big = max(range(len(ods)), key=per_od.__getitem__)
-        raise ScenarioError(file, f"the total scheduled demand, {total:.4g} vehicles per episode, is above the cap of "
-                            f"{MAX_EPISODE_VEHICLES:,} (OD {ods[big].index} alone: {per_od[big]:.4g})", row=big + 1, field="peak_flow_veh_h")
+        raise ScenarioError(
+            file,
+            f"the total scheduled demand, {total:.4g} vehicles per episode, is above the cap of "
+            f"{MAX_EPISODE_VEHICLES:,} (OD {ods[big].index} alone: {per_od[big]:.4g})",
+            row=big + 1,
+            field="peak_flow_veh_h",
+        )
 
 
 def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:

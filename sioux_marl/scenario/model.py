@@ -95,7 +95,7 @@ class RouteAgent:
 
     def remaining_edges(self, od: OD) -> tuple[tuple[str, ...], ...]:
         """Per action, its route's edges from the upstream edge on: what a rerouted vehicle is given."""
-        return tuple(od.routes[r].edges[self.fork_position - 1:] for r in self.routes)
+        return tuple(od.routes[r].edges[self.fork_position - 1 :] for r in self.routes)
 
 
 @dataclass(frozen=True)

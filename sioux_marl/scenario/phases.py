@@ -63,7 +63,7 @@ def _matchings(items: tuple[str, ...], size: int):
         return
     for k, first in enumerate(items):
         for j in range(k + 1, len(items)):
-            rest = items[k + 1:j] + items[j + 1:]
+            rest = items[k + 1 : j] + items[j + 1 :]
             for tail in _matchings(rest, size - 1):
                 yield ((first, items[j]), *tail)
         if len(items) - k - 1 < 2 * size - 1:

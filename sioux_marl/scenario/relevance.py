@@ -32,9 +32,7 @@ def relevance_graph(signals: Iterable[Signal], edges: Iterable[Edge], route_agen
     for ra in route_agents:  # route agents are in k order, so each list comes out sorted
         for sa, d in route_signal[ra.agent_id]:
             signal_route[sa].append((ra.agent_id, d))
-    route_route = {
-        ra.agent_id: tuple(o.agent_id for o in route_agents if o.od == ra.od and o.k != ra.k) for ra in route_agents
-    }
+    route_route = {ra.agent_id: tuple(o.agent_id for o in route_agents if o.od == ra.od and o.k != ra.k) for ra in route_agents}
     return Relevance(
         signal_signal={sa: tuple(sorted(n, key=order.__getitem__)) for sa, n in neighbours.items()},
         signal_route={sa: tuple(v) for sa, v in signal_route.items()},

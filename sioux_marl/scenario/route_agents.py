@@ -31,7 +31,11 @@ def derive_route_agents(ods: Iterable[OD], signalized: set[str]) -> tuple[RouteA
         while len({r.edges[p] if p < len(r.edges) else None for r in routes}) == 1:
             p += 1
         if p == 0:
-            raise ScenarioError("demand", f"routes of OD {od.index} diverge on their first edge; an RA needs a shared upstream edge", field="routes")
+            raise ScenarioError(
+                "demand",
+                f"routes of OD {od.index} diverge on their first edge; an RA needs a shared upstream edge",
+                field="routes",
+            )
         agents.append(
             RouteAgent(
                 k=len(agents) + 1,

@@ -85,7 +85,9 @@ def read_rows(path: Path, required: tuple[str, ...]) -> list[dict[str, str]]:
         raise ScenarioError(path, f"not readable as UTF-8 CSV: {exc}") from None
     for i, r in enumerate(rows, start=1):
         if None in r:  # DictReader files surplus cells under the key None
-            raise ScenarioError(path, f"{len(reader.fieldnames) + len(r[None])} cells, the header has {len(reader.fieldnames)}", row=i)
+            raise ScenarioError(
+                path, f"{len(reader.fieldnames) + len(r[None])} cells, the header has {len(reader.fieldnames)}", row=i
+            )
         short = [c for c in required if r[c] is None]
         if short:
             raise ScenarioError(path, f"the row ends before column {short[0]!r}", row=i, field=short[0])
@@ -114,7 +116,13 @@ def _layout(path: Path, rename) -> list[NodeSource]:
     for i, r in enumerate(read_rows(path, ("node", "x_m", "y_m", "control")), start=1):
         if r["control"] not in CONTROLS:
             raise ScenarioError(path, f"control '{r['control']}' not in {CONTROLS}", row=i, field="control")
-        nodes.append(NodeSource(rename(r["node"]), *(read_number(path, i, c, r[c], minimum=-MAX_COORDINATE_M, maximum=MAX_COORDINATE_M) for c in ("x_m", "y_m")), r["control"]))
+        nodes.append(
+            NodeSource(
+                rename(r["node"]),
+                *(read_number(path, i, c, r[c], minimum=-MAX_COORDINATE_M, maximum=MAX_COORDINATE_M) for c in ("x_m", "y_m")),
+                r["control"],
+            )
+        )
     return nodes
 
 

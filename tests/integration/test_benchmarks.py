@@ -15,8 +15,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def run_script(name, *args):
-    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / name), "--scenario", "paper_example", *args],
-                         capture_output=True, text=True, timeout=300)
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / name), "--scenario", "paper_example", *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stderr
     return out.stdout
 
@@ -44,10 +48,41 @@ def test_train_throughput_benchmark_splits_the_wall_time(tmp_path):
 
 def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffic_from_a_run(tmp_path):
     run = tmp_path / "run"
-    subprocess.run([sys.executable, "-m", "sioux_marl.cli", "train", "--scenario", "paper_example", "--horizon-s", "50", "--total-steps", "10",
-                    "--no-progress", "--no-tensorboard", "--out", str(run)], check=True, capture_output=True, timeout=300)
-    run_script("train_throughput.py", "--batches", "1", "--n-envs", "2", "--pipeline", "on", "off", "--from-run", str(run),
-               "--json", str(tmp_path / "t.json"))
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sioux_marl.cli",
+            "train",
+            "--scenario",
+            "paper_example",
+            "--horizon-s",
+            "50",
+            "--total-steps",
+            "10",
+            "--no-progress",
+            "--no-tensorboard",
+            "--out",
+            str(run),
+        ],
+        check=True,
+        capture_output=True,
+        timeout=300,
+    )
+    run_script(
+        "train_throughput.py",
+        "--batches",
+        "1",
+        "--n-envs",
+        "2",
+        "--pipeline",
+        "on",
+        "off",
+        "--from-run",
+        str(run),
+        "--json",
+        str(tmp_path / "t.json"),
+    )
     on, off = json.loads((tmp_path / "t.json").read_text())
     assert (on["pipeline"], off["pipeline"]) == (True, False) and on["from_run"] == str(run)
     assert on["arrived"] == off["arrived"] == on["raw_arrived"] and on["control_steps"] == off["control_steps"] == 288
@@ -57,7 +92,18 @@ def test_train_throughput_benchmark_pipelined_and_lockstep_drive_the_same_traffi
 
 
 def test_train_throughput_benchmark_times_both_update_schedules_on_the_same_traffic(tmp_path):
-    run_script("train_throughput.py", "--batches", "1", "--n-envs", "2", "--updates", "per-env", "pooled", "--json", str(tmp_path / "t.json"))
+    run_script(
+        "train_throughput.py",
+        "--batches",
+        "1",
+        "--n-envs",
+        "2",
+        "--updates",
+        "per-env",
+        "pooled",
+        "--json",
+        str(tmp_path / "t.json"),
+    )
     per_env, pooled = json.loads((tmp_path / "t.json").read_text())
     assert (per_env["update_per_env"], pooled["update_per_env"]) == (True, False)
     assert per_env["arrived"] == pooled["arrived"] == per_env["raw_arrived"]  # one batch: the updates come after it
@@ -74,28 +120,86 @@ def test_train_throughput_benchmark_replays_each_mode_with_the_same_traffic(tmp_
 
 def test_train_throughput_benchmark_takes_the_mode_of_its_run_and_refuses_another(tmp_path):
     run = tmp_path / "run"
-    subprocess.run([sys.executable, "-m", "sioux_marl.cli", "train", "--scenario", "paper_example", "--mode", "signal", "--horizon-s", "50",
-                    "--total-steps", "10", "--no-progress", "--no-tensorboard", "--out", str(run)], check=True, capture_output=True, timeout=300)
-    run_script("train_throughput.py", "--batches", "1", "--n-envs", "1", "--from-run", str(run), "--json", str(tmp_path / "t.json"))
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sioux_marl.cli",
+            "train",
+            "--scenario",
+            "paper_example",
+            "--mode",
+            "signal",
+            "--horizon-s",
+            "50",
+            "--total-steps",
+            "10",
+            "--no-progress",
+            "--no-tensorboard",
+            "--out",
+            str(run),
+        ],
+        check=True,
+        capture_output=True,
+        timeout=300,
+    )
+    run_script(
+        "train_throughput.py", "--batches", "1", "--n-envs", "1", "--from-run", str(run), "--json", str(tmp_path / "t.json")
+    )
     (r,) = json.loads((tmp_path / "t.json").read_text())
     assert r["mode"] == "signal" and r["from_run"] == str(run) and r["arrived"] == r["raw_arrived"]
-    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "train_throughput.py"), "--scenario", "paper_example", "--mode", "joint",
-                          "--from-run", str(run)], capture_output=True, text=True, timeout=300)
-    assert out.returncode != 0 and "--from-run" in out.stderr and "is a signal run" in out.stderr and "--mode signal" in out.stderr
+    out = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "benchmarks" / "train_throughput.py"),
+            "--scenario",
+            "paper_example",
+            "--mode",
+            "joint",
+            "--from-run",
+            str(run),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert (
+        out.returncode != 0 and "--from-run" in out.stderr and "is a signal run" in out.stderr and "--mode signal" in out.stderr
+    )
 
 
 def test_acting_floor_benchmark_relates_the_weight_read_to_sumo(tmp_path):
-    throughput = [{"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None, "act_s": 0.576},
-                  {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": False, "from_run": None, "act_s": 0.432}]
+    throughput = [
+        {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None, "act_s": 0.576},
+        {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": False, "from_run": None, "act_s": 0.432},
+    ]
     (tmp_path / "t.json").write_text(json.dumps(throughput))
-    stdout = run_script("acting_floor.py", "--repeats", "3", "--n-envs", "1", "2", "--evict-mb", "8", "--throughput-json",
-                        str(tmp_path / "t.json"), "--json", str(tmp_path / "f.json"))
+    stdout = run_script(
+        "acting_floor.py",
+        "--repeats",
+        "3",
+        "--n-envs",
+        "1",
+        "2",
+        "--evict-mb",
+        "8",
+        "--throughput-json",
+        str(tmp_path / "t.json"),
+        "--json",
+        str(tmp_path / "f.json"),
+    )
     r = json.loads((tmp_path / "f.json").read_text())
     env = sioux_marl.parallel_env("paper_example")
-    model = maa2c.build_model(maa2c.Args(scenario="paper_example"), env.possible_agents, env.observation_layout, env.action_spaces)
+    model = maa2c.build_model(
+        maa2c.Args(scenario="paper_example"), env.possible_agents, env.observation_layout, env.action_spaces
+    )
     assert r["policy_bytes"] == 4 * sum(p.numel() for p in model.policy.parameters())
     assert r["evict_mb"] == 8 and r["read_ms"] > 0 and r["cold_read_ms"] > 0
-    assert set(r["act_ms"]) == set(r["cold_act_ms"]) == {"1", "2"} and min(r["act_ms"].values()) > 0 and min(r["cold_act_ms"].values()) > 0
+    assert (
+        set(r["act_ms"]) == set(r["cold_act_ms"]) == {"1", "2"}
+        and min(r["act_ms"].values()) > 0
+        and min(r["cold_act_ms"].values()) > 0
+    )
     assert r["cold_read_gb_s"] == r["policy_bytes"] / r["cold_read_ms"] / 1e6
     pipelined, lockstep = r["against_sumo"]
     sumo_ms = pipelined["sumo_ms_per_step"]
@@ -109,8 +213,12 @@ def test_acting_floor_benchmark_relates_the_weight_read_to_sumo(tmp_path):
 
 
 def test_acting_floor_benchmark_rejects_an_empty_eviction_buffer():
-    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "acting_floor.py"), "--evict-mb", "0"],
-                         capture_output=True, text=True, timeout=120)
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "acting_floor.py"), "--evict-mb", "0"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert out.returncode == 2 and "--evict-mb must be at least 1 (MB), got 0" in out.stderr
 
 
@@ -125,17 +233,37 @@ def test_parallel_sumo_benchmark_relates_concurrent_runs_to_one_alone(tmp_path):
 
 
 def test_parallel_sumo_benchmark_rejects_zero_processes():
-    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "parallel_sumo.py"), "--procs", "0", "1"],
-                         capture_output=True, text=True, timeout=60)
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "parallel_sumo.py"), "--procs", "0", "1"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert out.returncode == 2 and "--procs" in out.stderr and "[0, 1]" in out.stderr
 
 
 def test_nets_speed_benchmark_times_acting_and_updates_and_relates_them_to_sumo(tmp_path):
-    throughput = [{"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None},
-                  {"n_envs": 4, "control_steps": 576, "raw_sumo_s": 2.0, "pipeline": True, "from_run": "run"}]
+    throughput = [
+        {"n_envs": 2, "control_steps": 288, "raw_sumo_s": 1.44, "pipeline": True, "from_run": None},
+        {"n_envs": 4, "control_steps": 576, "raw_sumo_s": 2.0, "pipeline": True, "from_run": "run"},
+    ]
     (tmp_path / "t.json").write_text(json.dumps(throughput))
-    stdout = run_script("nets_speed.py", "--n-envs", "1", "2", "--n-steps", "4", "--batches", "2", "--precision", "float32",
-                        "--throughput-json", str(tmp_path / "t.json"), "--json", str(tmp_path / "n.json"))
+    stdout = run_script(
+        "nets_speed.py",
+        "--n-envs",
+        "1",
+        "2",
+        "--n-steps",
+        "4",
+        "--batches",
+        "2",
+        "--precision",
+        "float32",
+        "--throughput-json",
+        str(tmp_path / "t.json"),
+        "--json",
+        str(tmp_path / "n.json"),
+    )
     one, two = json.loads((tmp_path / "n.json").read_text())
     assert (one["n_envs"], one["pipeline"], two["n_envs"], two["pipeline"]) == (1, False, 2, True)
     for r in (one, two):
@@ -145,14 +273,21 @@ def test_nets_speed_benchmark_times_acting_and_updates_and_relates_them_to_sumo(
     for r in (one, two):  # raw SUMO per env step: 1.44 s over 288 env steps, 2.0 s over 576
         assert [row["sumo_ms_per_env_step"] for row in r["against_sumo"]] == pytest.approx([5.0, 2.0 / 576 * 1e3])
         assert [row["nets_over_sumo"] for row in r["against_sumo"]] == pytest.approx(
-            [r["nets_ms_per_step"] / r["n_envs"] / 5.0, r["nets_ms_per_step"] / r["n_envs"] / (2.0 / 576 * 1e3)])
+            [r["nets_ms_per_step"] / r["n_envs"] / 5.0, r["nets_ms_per_step"] / r["n_envs"] / (2.0 / 576 * 1e3)]
+        )
     assert "nets / SUMO" in stdout and "target <= 0.15" in stdout
 
 
 @pytest.mark.skipif(torch.cuda.is_available(), reason="checks the message of a machine without a CUDA GPU")
 def test_nets_speed_benchmark_without_a_gpu_says_why():
-    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "nets_speed.py"), "--scenario", "paper_example", "--device", "cuda"],
-                         capture_output=True, text=True, timeout=120)
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "nets_speed.py"), "--scenario", "paper_example", "--device", "cuda"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert out.returncode == 1 and "torch sees no CUDA GPU here" in out.stderr
-    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "nets_speed.py"), "--batches", "0"], capture_output=True, text=True, timeout=60)
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "nets_speed.py"), "--batches", "0"], capture_output=True, text=True, timeout=60
+    )
     assert out.returncode == 2 and "must be at least 1" in out.stderr

@@ -4,8 +4,12 @@ import sys
 
 
 def test_simulate_prints_metrics_for_paper_example():
-    out = subprocess.run([sys.executable, "-m", "sioux_marl.cli", "simulate", "--scenario", "paper_example", "--json", "--no-progress"],
-                         check=True, capture_output=True, text=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "sioux_marl.cli", "simulate", "--scenario", "paper_example", "--json", "--no-progress"],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
     m = json.loads(out.stdout)
     assert m["sim_time_s"] == 3600
     assert 0 < m["arrived"] <= m["departed"]
@@ -14,5 +18,7 @@ def test_simulate_prints_metrics_for_paper_example():
 
 
 def test_simulate_text_output_and_bad_scenario():
-    out = subprocess.run([sys.executable, "-m", "sioux_marl.cli", "simulate", "--scenario", "nowhere"], capture_output=True, text=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "sioux_marl.cli", "simulate", "--scenario", "nowhere"], capture_output=True, text=True
+    )
     assert out.returncode == 2 and "unknown scenario 'nowhere'" in out.stderr

@@ -60,7 +60,7 @@ def snippets(page: Path) -> list[Snippet]:
             i += 1
         if fence["lang"] == "python":
             marker = NO_TEST.match(lines[start - 1]) if start else None
-            code = textwrap.dedent("\n".join(lines[start + 1:i]))
+            code = textwrap.dedent("\n".join(lines[start + 1 : i]))
             found.append(Snippet(page, start + 1, code + "\n", marker["why"] if marker else None))
         i += 1
     return found
@@ -99,12 +99,14 @@ def test_snippet_runs(snippet: Snippet, tmp_path: Path):
     script.write_text(snippet.code)
     env = {**os.environ, "MPLBACKEND": "Agg"}
     try:
-        out = subprocess.run([sys.executable, script.name], cwd=tmp_path, env=env, capture_output=True, text=True,
-                             timeout=SNIPPET_TIMEOUT_S)
+        out = subprocess.run(
+            [sys.executable, script.name], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=SNIPPET_TIMEOUT_S
+        )
     except subprocess.TimeoutExpired:
         pytest.fail(f"{snippet.id} ran past {SNIPPET_TIMEOUT_S} s; snippets must be small (paper_example, short horizon_s)")
-    assert out.returncode == 0, (f"{snippet.id} failed (exit {out.returncode}):\n{snippet.code}\n"
-                                 f"--- stdout\n{out.stdout}\n--- stderr\n{out.stderr}")
+    assert out.returncode == 0, (
+        f"{snippet.id} failed (exit {out.returncode}):\n{snippet.code}\n--- stdout\n{out.stdout}\n--- stderr\n{out.stderr}"
+    )
 
 
 def test_site_builds_with_warnings_as_errors(tmp_path: Path):
@@ -113,10 +115,36 @@ def test_site_builds_with_warnings_as_errors(tmp_path: Path):
         pytest.skip(f"the docs tools are not installed ({', '.join(missing)}): pip install -e '.[docs]'")
     # NO_MKDOCS_2_WARNING: Material's notice about MkDocs 2.0 is a banner, not a build warning; silence it.
     env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
-    out = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--config-file", str(ROOT / "mkdocs.yml"),
-                          "--site-dir", str(tmp_path / "site")], cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "mkdocs",
+            "build",
+            "--strict",
+            "--config-file",
+            str(ROOT / "mkdocs.yml"),
+            "--site-dir",
+            str(tmp_path / "site"),
+        ],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, f"mkdocs build --strict failed:\n{out.stdout}\n{out.stderr}"
-    for page in ("index", "environment", "training", "benchmark", "paper", "scenarios", "integrations", "performance", "changelog"):
+    for page in (
+        "index",
+        "environment",
+        "training",
+        "benchmark",
+        "paper",
+        "scenarios",
+        "integrations",
+        "performance",
+        "changelog",
+    ):
         path = tmp_path / "site" / (f"{page}/index.html" if page != "index" else "index.html")
         assert path.is_file(), f"{path} not built"
     # The API reference really came from the docstrings: Args' field docs and the env's settings.

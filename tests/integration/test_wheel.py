@@ -9,22 +9,34 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
-    subprocess.run([sys.executable, "-m", "build", "--wheel", "--no-isolation", "--outdir", str(tmp_path / "dist"), str(ROOT)],
-                   check=True, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "build", "--wheel", "--no-isolation", "--outdir", str(tmp_path / "dist"), str(ROOT)],
+        check=True,
+        capture_output=True,
+    )
     (wheel,) = (tmp_path / "dist").glob("sioux_marl-*.whl")
     names = zipfile.ZipFile(wheel).namelist()
     for scenario in ("sioux_falls", "paper_example"):
         for f in ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv"):
             assert f"sioux_marl/assets/{scenario}/{f}" in names
     target = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "--target", str(target), str(wheel)],
-                   check=True, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "--target", str(target), str(wheel)],
+        check=True,
+        capture_output=True,
+    )
     code = (
         "import sioux_marl, sys; s = sioux_marl.load_scenario('sioux_falls');"
         "assert sioux_marl.__file__.startswith(sys.argv[1]), sioux_marl.__file__;"
         "assert str(s.root).startswith(sys.argv[1]), s.root;"
         "print(len(s.signals), len(s.route_agents))"
     )
-    out = subprocess.run([sys.executable, "-c", code, str(target)], check=True, capture_output=True, text=True,
-                         cwd=tmp_path, env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"})
+    out = subprocess.run(
+        [sys.executable, "-c", code, str(target)],
+        check=True,
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"},
+    )
     assert out.stdout.split() == ["17", "12"]

@@ -17,5 +17,10 @@ def test_env_version_error_names_the_checkpoint_the_field_and_the_allowed_value(
     recorded = {"env": "sioux_marl_v1", "scenario": "s", "scenario_hash": "a" * 64}
     current = {"env": "sioux_marl_v1", "scenario": "s", "scenario_hash": "b" * 64}
     e = pickle.loads(pickle.dumps(EnvVersionError("run/checkpoint.pt", recorded, current)))
-    assert isinstance(e, ConfigError) and (e.path, e.field, e.value, e.allowed) == ("run/checkpoint.pt", "scenario_hash", "a" * 64, "b" * 64)
+    assert isinstance(e, ConfigError) and (e.path, e.field, e.value, e.allowed) == (
+        "run/checkpoint.pt",
+        "scenario_hash",
+        "a" * 64,
+        "b" * 64,
+    )
     assert str(e).startswith("run/checkpoint.pt was trained on env sioux_marl_v1") and f"allowed: '{'b' * 64}'" in str(e)

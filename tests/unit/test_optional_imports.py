@@ -15,19 +15,22 @@ def run_python(code: str) -> str:
 
 
 def test_importing_the_package_and_integrations_imports_no_optional_library():
-    loaded = json.loads(run_python(f"""
+    loaded = json.loads(
+        run_python(f"""
         import json, sys
         import sioux_marl, sioux_marl.integrations
         import sioux_marl.integrations.padding, sioux_marl.integrations.torchrl, sioux_marl.integrations.rllib
         import sioux_marl.integrations.supersuit, sioux_marl.experiments.parallel
         print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))
-    """))
+    """)
+    )
     assert loaded == []
 
 
 def test_missing_libraries_raise_a_clear_error_naming_the_extra():
     # In a fresh interpreter, block every optional library as if it were not installed.
-    results = json.loads(run_python(f"""
+    results = json.loads(
+        run_python(f"""
         import json, sys
         for name in {HEAVY!r}:
             sys.modules[name] = None  # `import name` now raises ImportError
@@ -55,10 +58,19 @@ def test_missing_libraries_raise_a_clear_error_naming_the_extra():
             except SiouxMarlError as exc:
                 out[name] = [type(exc).__name__, isinstance(exc, ImportError), str(exc)]
         print(json.dumps(out))
-    """))
-    extras = {"torchrl_env": "torchrl", "benchmarl_task": "torchrl", "SiouxMarlTask": "torchrl", "ppo_config": "rllib",
-              "rllib_make_env": "rllib", "rllib_register": "rllib", "vec_env": "supersuit", "supersuit_padded": "supersuit",
-              "run_tasks_ray": "rllib"}
+    """)
+    )
+    extras = {
+        "torchrl_env": "torchrl",
+        "benchmarl_task": "torchrl",
+        "SiouxMarlTask": "torchrl",
+        "ppo_config": "rllib",
+        "rllib_make_env": "rllib",
+        "rllib_register": "rllib",
+        "vec_env": "supersuit",
+        "supersuit_padded": "supersuit",
+        "run_tasks_ray": "rllib",
+    }
     for name, extra in extras.items():
         kind, is_import_error, message = results[name]
         assert kind == "MissingExtraError" and is_import_error, name

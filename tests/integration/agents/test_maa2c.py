@@ -11,18 +11,31 @@ import pytest
 import torch
 
 import sioux_marl
-from sioux_marl.benchmark import eval_seeds, evaluate, summarise
 from sioux_marl.agents.maa2c import Args, load_policy, train, train_seed
-from sioux_marl.benchmark.policy import RandomPolicy
 from sioux_marl.agents.rundir import read_checkpoint
+from sioux_marl.benchmark import eval_seeds, evaluate, summarise
+from sioux_marl.benchmark.policy import RandomPolicy
 from sioux_marl.cli import main
 from sioux_marl.errors import ConfigError
 
 # Signal control of the 6-signal grid over 10 minutes: random phases waste every other step on a
 # transition, so the learned policy's gain is large; lr 3e-3 (not 2.5e-4) makes it show in 10 episodes.
-LEARN = Args(scenario="paper_example", mode="signal", horizon_s=600, total_steps=10 * 120, n_steps=20, lr_policy=3e-3,
-             lr_value=3e-3, seed=0, checkpoint_every=5, progress=False, tensorboard=False)
-SHORT = Args(scenario="paper_example", mode="joint", horizon_s=100, n_steps=8, checkpoint_every=2, progress=False, tensorboard=False)
+LEARN = Args(
+    scenario="paper_example",
+    mode="signal",
+    horizon_s=600,
+    total_steps=10 * 120,
+    n_steps=20,
+    lr_policy=3e-3,
+    lr_value=3e-3,
+    seed=0,
+    checkpoint_every=5,
+    progress=False,
+    tensorboard=False,
+)
+SHORT = Args(
+    scenario="paper_example", mode="joint", horizon_s=100, n_steps=8, checkpoint_every=2, progress=False, tensorboard=False
+)
 
 
 def rows(run_dir):
@@ -52,8 +65,17 @@ def test_training_beats_random_on_held_out_seeds(learned):
 def test_run_directory_contents(learned):
     assert json.loads((learned / "args.json").read_text())["mode"] == "signal"
     header = rows(learned)[0].keys()
-    assert {"episode", "global_step", "total_reward", "reward/signal_1", "arrived", "average_delay_s", "average_speed_m_s",
-            "average_queue_veh", "wall_s"} <= set(header)
+    assert {
+        "episode",
+        "global_step",
+        "total_reward",
+        "reward/signal_1",
+        "arrived",
+        "average_delay_s",
+        "average_speed_m_s",
+        "average_queue_veh",
+        "wall_s",
+    } <= set(header)
     r = rows(learned)[0]
     assert float(r["total_reward"]) == pytest.approx(sum(float(r[f"reward/signal_{j}"]) for j in range(1, 7)), abs=1e-6)
     state = read_checkpoint(learned)
@@ -105,8 +127,10 @@ def test_two_envs_in_workers_run_distinct_training_seeds(tmp_path):
 def test_pipelined_rollout_drives_the_traffic_of_the_lockstep_one(tmp_path, n_envs):
     """Acting for one half of the envs while the other half steps changes no draw: the same actions,
     so the same traffic; the nets' numbers differ only by the rounding of smaller batched forwards."""
-    runs = {p: rows(train(replace(SHORT, n_envs=n_envs, total_steps=2 * n_envs * 20, pipeline=p, out=str(tmp_path / str(p)))))
-            for p in (True, False)}
+    runs = {
+        p: rows(train(replace(SHORT, n_envs=n_envs, total_steps=2 * n_envs * 20, pipeline=p, out=str(tmp_path / str(p)))))
+        for p in (True, False)
+    }
     traffic = ("episode", "global_step", "total_reward", "arrived", "departed", "average_delay_s", "teleports")
     assert len(runs[True]) == 2 * n_envs
     for piped, lockstep in zip(runs[True], runs[False]):
@@ -117,9 +141,33 @@ def test_pipelined_rollout_drives_the_traffic_of_the_lockstep_one(tmp_path, n_en
 
 def test_cli_schedule_flags_are_recorded_in_the_run(tmp_path):
     out = tmp_path / "lockstep"
-    assert main(["train", "--scenario", "paper_example", "--horizon-s", "50", "--total-steps", "20", "--n-envs", "2", "--no-pipeline",
-                 "--pin-cpus", "--pooled-update", "--env", "reward_norm_by=source", "--env", "compliance=0.5", "--no-progress",
-                 "--no-tensorboard", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "train",
+                "--scenario",
+                "paper_example",
+                "--horizon-s",
+                "50",
+                "--total-steps",
+                "20",
+                "--n-envs",
+                "2",
+                "--no-pipeline",
+                "--pin-cpus",
+                "--pooled-update",
+                "--env",
+                "reward_norm_by=source",
+                "--env",
+                "compliance=0.5",
+                "--no-progress",
+                "--no-tensorboard",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     args = Args.load(out)
     assert args.pipeline is False and args.pin_cpus is True and args.update_per_env is False and len(rows(out)) == 2
     assert args.env == {"reward_norm_by": "source", "compliance": 0.5}
@@ -134,8 +182,18 @@ def test_updates_per_env_batch_keep_the_papers_count_at_any_n_envs(tmp_path, mon
     calls = []
     real = maa2c.update
     monkeypatch.setattr(maa2c, "update", lambda *a, **k: calls.append(a[3]["actions"].shape[2]) or real(*a, **k))
-    train(replace(SHORT, mode="routing", horizon_s=300, n_steps=20, n_envs=3, total_steps=3 * 60, update_per_env=per_env,
-                  out=str(tmp_path / "run")))
+    train(
+        replace(
+            SHORT,
+            mode="routing",
+            horizon_s=300,
+            n_steps=20,
+            n_envs=3,
+            total_steps=3 * 60,
+            update_per_env=per_env,
+            out=str(tmp_path / "run"),
+        )
+    )
     assert calls == ([1] * 9 if per_env else [3] * 3)
 
 
@@ -152,16 +210,19 @@ def test_tensorboard_asked_for_but_missing_is_a_clear_error(tmp_path, monkeypatc
     train(replace(SHORT, total_steps=20, tensorboard=None, out=str(tmp_path / "auto")))  # auto: goes on without it
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["train", "--mode", "bogus"], "invalid choice: 'bogus'"),
-    (["train", "--total-steps", "-5"], "-5 is invalid; allowed: an integer >= 1"),
-    (["train", "--n-envs", "zero"], "'zero' is not an integer"),
-    (["evaluate", "{tmp}/missing"], "a training run directory holding checkpoint.pt"),
-    (["train", "--resume", "{tmp}/missing"], "a training run directory holding args.json"),
-    (["train", "--precision", "float16"], "invalid choice: 'float16'"),
-    (["train", "--torch-threads", "-1"], "-1 is invalid; allowed: an integer >= 0"),
-    (["train", "--device", "tpu"], "'device' = 'tpu' is invalid; allowed: 'cpu', 'cuda' or 'cuda:N'"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["train", "--mode", "bogus"], "invalid choice: 'bogus'"),
+        (["train", "--total-steps", "-5"], "-5 is invalid; allowed: an integer >= 1"),
+        (["train", "--n-envs", "zero"], "'zero' is not an integer"),
+        (["evaluate", "{tmp}/missing"], "a training run directory holding checkpoint.pt"),
+        (["train", "--resume", "{tmp}/missing"], "a training run directory holding args.json"),
+        (["train", "--precision", "float16"], "invalid choice: 'float16'"),
+        (["train", "--torch-threads", "-1"], "-1 is invalid; allowed: an integer >= 0"),
+        (["train", "--device", "tpu"], "'device' = 'tpu' is invalid; allowed: 'cpu', 'cuda' or 'cuda:N'"),
+    ],
+)
 def test_cli_bad_input_is_a_clear_error_with_status_2(argv, message, tmp_path, capsys):
     argv = [a.format(tmp=tmp_path) for a in argv]
     try:
@@ -207,7 +268,9 @@ def test_cli_train_on_a_gpu_torch_cannot_see_is_a_clear_error_before_anything_st
 def test_nets_on_a_gpu_train_the_run_of_the_cpu_and_evaluate_on_the_cpu(tmp_path):
     """The same initial weights and draws on either device: the same actions, so the same traffic;
     the nets' numbers differ by the GPU's rounding only. The GPU run's checkpoint acts on the CPU."""
-    runs = {d: rows(train(replace(SHORT, n_envs=2, total_steps=2 * 2 * 20, device=d, out=str(tmp_path / d)))) for d in ("cpu", "cuda")}
+    runs = {
+        d: rows(train(replace(SHORT, n_envs=2, total_steps=2 * 2 * 20, device=d, out=str(tmp_path / d)))) for d in ("cpu", "cuda")
+    }
     traffic = ("episode", "global_step", "total_reward", "arrived", "departed", "average_delay_s", "teleports")
     for cpu, gpu in zip(runs["cpu"], runs["cuda"], strict=True):
         assert {k: cpu[k] for k in traffic} == {k: gpu[k] for k in traffic}

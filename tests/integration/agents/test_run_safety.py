@@ -28,14 +28,38 @@ from sioux_marl.errors import ConfigError, EnvWorkerError, RecoveryWarning, RunD
 TINY_NETS = dict(signal_hidden=(8, 8, 8, 8), route_hidden=(8, 8, 8, 8), lstm_size=8)
 # 10 episodes of 10 control steps, checkpoints at episodes 2, 4, ... 10; one thread, as a resume is
 # bit-exact only with the thread count it started with.
-TINY = Args(scenario="paper_example", mode="joint", horizon_s=50, n_steps=5, checkpoint_every=2, total_steps=100, torch_threads=1,
-            progress=False, tensorboard=False, **TINY_NETS)
+TINY = Args(
+    scenario="paper_example",
+    mode="joint",
+    horizon_s=50,
+    n_steps=5,
+    checkpoint_every=2,
+    total_steps=100,
+    torch_threads=1,
+    progress=False,
+    tensorboard=False,
+    **TINY_NETS,
+)
 # Two envs in workers, 3 rounds of 2 episodes, checkpoints at episodes 4 and 6.
 TWO = replace(TINY, n_envs=2, total_steps=120, checkpoint_every=4)
-CLI = ["--scenario", "paper_example", "--horizon-s", "50", "--n-steps", "5", "--checkpoint-every", "2", "--total-steps", "100",
-       "--torch-threads", "1", "--no-tensorboard", "--no-progress"]
+CLI = [
+    "--scenario",
+    "paper_example",
+    "--horizon-s",
+    "50",
+    "--n-steps",
+    "5",
+    "--checkpoint-every",
+    "2",
+    "--total-steps",
+    "100",
+    "--torch-threads",
+    "1",
+    "--no-tensorboard",
+    "--no-progress",
+]
 # `sioux-marl train` in a process of its own, with TINY's nets as the defaults of a fresh run.
-DRIVER = textwrap.dedent('''
+DRIVER = textwrap.dedent("""
     import dataclasses, sys
     from sioux_marl.agents import maa2c
     from sioux_marl.cli import main
@@ -49,7 +73,7 @@ DRIVER = textwrap.dedent('''
     if __name__ == "__main__":
         maa2c.Args = TinyArgs
         sys.exit(main(sys.argv[1:]))
-''')
+""")
 
 
 def rows(run_dir):
@@ -83,8 +107,13 @@ def driver(tmp_path):
     path.write_text(DRIVER)
 
     def start(*argv, group=False):
-        return subprocess.Popen([sys.executable, str(path), "train", *argv], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                start_new_session=group)
+        return subprocess.Popen(
+            [sys.executable, str(path), "train", *argv],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            start_new_session=group,
+        )
 
     return start
 
@@ -127,7 +156,10 @@ def test_sigkill_at_many_moments_then_resume_equals_an_uninterrupted_run(whole, 
         (("--resume", str(run)), lambda e: data_rows(run) > e),  # mid-episode, a row past the checkpoint
         (("--resume", str(run)), lambda e: data_rows(run) > e + 1),  # a row just written, its checkpoint not yet (or just)
         (("--resume", str(run)), "checkpoint"),  # just after a new checkpoint replaced the last one
-        (("--resume", str(run)), lambda e: (run / "checkpoint.pt.tmp").exists() or data_rows(run) > e + 2),  # mid-write, if caught
+        (
+            ("--resume", str(run)),
+            lambda e: (run / "checkpoint.pt.tmp").exists() or data_rows(run) > e + 2,
+        ),  # mid-write, if caught
     ]
     landed = []
     for argv, when in moments:
@@ -174,12 +206,17 @@ def test_train_onto_an_existing_run_is_refused_unless_resume_or_overwrite(whole,
     assert Args.load(run).overwrite is False  # what a resume or a copy of the run's Args gets
 
 
-@pytest.mark.parametrize("sig, two", [
-    (signal.SIGTERM, False),  # what a cluster's preemption sends the trainer
-    (signal.SIGINT, False),  # Ctrl-C, with SUMO in the trainer's own process
-    (signal.SIGINT, True),  # Ctrl-C in a terminal: the whole process group, the env workers too (they ignore it)
-])
-def test_a_stop_signal_checkpoints_at_the_rounds_end_and_the_resume_equals_the_whole_run(whole, whole_two, driver, tmp_path, sig, two):
+@pytest.mark.parametrize(
+    "sig, two",
+    [
+        (signal.SIGTERM, False),  # what a cluster's preemption sends the trainer
+        (signal.SIGINT, False),  # Ctrl-C, with SUMO in the trainer's own process
+        (signal.SIGINT, True),  # Ctrl-C in a terminal: the whole process group, the env workers too (they ignore it)
+    ],
+)
+def test_a_stop_signal_checkpoints_at_the_rounds_end_and_the_resume_equals_the_whole_run(
+    whole, whole_two, driver, tmp_path, sig, two
+):
     run = tmp_path / "run"
     argv = [*CLI, "--out", str(run)] + (["--n-envs", "2", "--total-steps", "120", "--checkpoint-every", "4"] if two else [])
     proc = driver(*argv, group=two)
@@ -191,8 +228,10 @@ def test_a_stop_signal_checkpoints_at_the_rounds_end_and_the_resume_equals_the_w
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 0, err
     state, name = read_checkpoint(run), signal.Signals(sig).name
-    assert out.strip() == (f"sioux-marl: stopped by {name} at the end of its round of episodes, checkpoint written at episode "
-                           f"{state['episode']} ({state['global_step']} control steps); resume with: sioux-marl train --resume {run}")
+    assert out.strip() == (
+        f"sioux-marl: stopped by {name} at the end of its round of episodes, checkpoint written at episode "
+        f"{state['episode']} ({state['global_step']} control steps); resume with: sioux-marl train --resume {run}"
+    )
     assert "Traceback" not in err and f"{name}: stopping at the end of the current round" in err
     assert state["episode"] == len(rows(run)) < (6 if two else 10) and state["episode"] % (2 if two else 1) == 0
     proc = driver("--resume", str(run))
@@ -210,7 +249,10 @@ def test_a_second_stop_signal_stops_at_once_without_a_traceback(driver, tmp_path
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "Traceback" not in err
-    assert f"stopped at once; the work since the last checkpoint is lost: resume from it with: sioux-marl train --resume {run}" in err
+    assert (
+        f"stopped at once; the work since the last checkpoint is lost: resume from it with: sioux-marl train --resume {run}"
+        in err
+    )
 
 
 @pytest.fixture
@@ -229,12 +271,15 @@ def test_an_unreadable_newest_checkpoint_falls_back_to_the_previous_and_the_resu
     assert_same_run(copy, whole)
 
 
-@pytest.mark.parametrize("damage, file, message", [
-    (lambda run: (run / "checkpoint.pt").write_bytes(b"\x00" * 64), "checkpoint.pt", "is not a readable checkpoint"),
-    (lambda run: (run / "checkpoint.pt").write_bytes(b""), "checkpoint.pt", r"is empty \(0 bytes\)"),
-    (lambda run: (run / "args.json").write_text('{"mode": "joint",'), "args.json", "is not valid JSON"),
-    (lambda run: (run / "progress.csv").write_text("garbage\n1,2,3\n"), "progress.csv", "has the columns"),
-])
+@pytest.mark.parametrize(
+    "damage, file, message",
+    [
+        (lambda run: (run / "checkpoint.pt").write_bytes(b"\x00" * 64), "checkpoint.pt", "is not a readable checkpoint"),
+        (lambda run: (run / "checkpoint.pt").write_bytes(b""), "checkpoint.pt", r"is empty \(0 bytes\)"),
+        (lambda run: (run / "args.json").write_text('{"mode": "joint",'), "args.json", "is not valid JSON"),
+        (lambda run: (run / "progress.csv").write_text("garbage\n1,2,3\n"), "progress.csv", "has the columns"),
+    ],
+)
 def test_corrupt_run_files_are_named_with_what_is_wrong_in_resume_and_evaluate(copy, capsys, damage, file, message):
     (copy / "checkpoint.prev.pt").unlink()  # no fallback
     damage(copy)
@@ -272,17 +317,25 @@ def faulty(monkeypatch):
     return plan
 
 
-@pytest.mark.parametrize("sig, at, since", [
-    (signal.SIGKILL, 45, "its last checkpoint, at episode 4"),  # round 3 (2 step calls per control step, 20 per round)
-    (signal.SIGSTOP, 25, "the start (no checkpoint yet)"),  # round 2: before the first checkpoint
-])
-def test_a_dead_or_hung_worker_restarts_from_the_checkpoint_and_the_run_equals_the_whole_one(whole_two, tmp_path, faulty, sig, at,
-                                                                                             since):
+@pytest.mark.parametrize(
+    "sig, at, since",
+    [
+        (signal.SIGKILL, 45, "its last checkpoint, at episode 4"),  # round 3 (2 step calls per control step, 20 per round)
+        (signal.SIGSTOP, 25, "the start (no checkpoint yet)"),  # round 2: before the first checkpoint
+    ],
+)
+def test_a_dead_or_hung_worker_restarts_from_the_checkpoint_and_the_run_equals_the_whole_one(
+    whole_two, tmp_path, faulty, sig, at, since
+):
     faulty(at, sig)
     with pytest.warns(RecoveryWarning) as caught:
         run = train(replace(TWO, out=str(tmp_path / "run"), step_timeout_s=5.0))
     messages = [str(w.message) for w in caught if issubclass(w.category, RecoveryWarning)]
-    what = "died with exit code -9" if sig == signal.SIGKILL else "sent nothing for 5 s (step_timeout_s), so it was taken as hung and killed"
+    what = (
+        "died with exit code -9"
+        if sig == signal.SIGKILL
+        else "sent nothing for 5 s (step_timeout_s), so it was taken as hung and killed"
+    )
     assert what in messages[0] and f"restart 1 of at most 3 (worker_retries): training goes on from {since}" in messages[0]
     assert_same_run(run, whole_two)
     victim = Faulty.victims[0]
@@ -308,7 +361,9 @@ def test_a_stopped_worker_is_taken_as_hung_after_the_step_timeout_and_killed():
         victim = v.worker_pids[0]
         os.kill(victim, signal.SIGSTOP)  # as a wedged SUMO: alive, silent
         start = time.monotonic()
-        with pytest.raises(EnvWorkerError, match=r"worker 0 sent nothing for 2 s \(step_timeout_s\), so it was taken as hung") as caught:
+        with pytest.raises(
+            EnvWorkerError, match=r"worker 0 sent nothing for 2 s \(step_timeout_s\), so it was taken as hung"
+        ) as caught:
             v.step([{a: 0 for a in v.possible_agents}] * 2)
         assert 2.0 <= time.monotonic() - start < 10 and caught.value.pid == victim and isinstance(caught.value, RuntimeError)
         with pytest.raises(RuntimeError, match="closed"):
@@ -323,8 +378,10 @@ def test_a_stopped_worker_is_taken_as_hung_after_the_step_timeout_and_killed():
             VectorEnv(partial(sioux_marl.parallel_env, "paper_example"), n_envs=2, step_timeout_s=bad)
 
 
-@pytest.mark.parametrize("argv, timeout, retries", [([], 300.0, 3), (["--step-timeout-s", "none"], None, 3),
-                                                    (["--step-timeout-s", "2.5", "--worker-retries", "0"], 2.5, 0)])
+@pytest.mark.parametrize(
+    "argv, timeout, retries",
+    [([], 300.0, 3), (["--step-timeout-s", "none"], None, 3), (["--step-timeout-s", "2.5", "--worker-retries", "0"], 2.5, 0)],
+)
 def test_cli_step_timeout_and_retries_reach_the_args(monkeypatch, argv, timeout, retries):
     seen = []
     monkeypatch.setattr(maa2c, "train", lambda args: seen.append(args) or args.out)
@@ -332,8 +389,9 @@ def test_cli_step_timeout_and_retries_reach_the_args(monkeypatch, argv, timeout,
     assert (seen[0].step_timeout_s, seen[0].worker_retries, seen[0].overwrite) == (timeout, retries, False)
 
 
-@pytest.mark.parametrize("value, message", [("0", "0.0 is invalid; allowed: a finite number > 0 (s), or none"),
-                                            ("soon", "'soon' is not a number")])
+@pytest.mark.parametrize(
+    "value, message", [("0", "0.0 is invalid; allowed: a finite number > 0 (s), or none"), ("soon", "'soon' is not a number")]
+)
 def test_cli_bad_step_timeout_is_a_clear_error(capsys, value, message):
     with pytest.raises(SystemExit) as caught:
         main(["train", "--step-timeout-s", value])

@@ -55,17 +55,24 @@ def test_evaluation_report_records_the_env_and_scenario_hash(run, tmp_path):
     assert report["env"] == ENV_ID and report["scenario_hash"] == read_checkpoint(run)["identity"]["scenario_hash"]
 
 
-@pytest.mark.parametrize("change, field, recorded", [
-    (lambda s: s["identity"].update(env="sioux_marl_v0"), "env", "sioux_marl_v0"),
-    (lambda s: s.pop("identity"), "env", "sioux_marl_v0"),  # runs from before ids were recorded
-    (lambda s: s["identity"].update(scenario_hash="0" * 64), "scenario_hash", "0" * 64),
-])
+@pytest.mark.parametrize(
+    "change, field, recorded",
+    [
+        (lambda s: s["identity"].update(env="sioux_marl_v0"), "env", "sioux_marl_v0"),
+        (lambda s: s.pop("identity"), "env", "sioux_marl_v0"),  # runs from before ids were recorded
+        (lambda s: s["identity"].update(scenario_hash="0" * 64), "scenario_hash", "0" * 64),
+    ],
+)
 def test_a_checkpoint_of_another_identity_is_refused_by_evaluation_and_resume(run, capsys, change, field, recorded):
     tamper(run, change)
     with pytest.raises(EnvVersionError) as caught:
         load_policy(run)
     e = caught.value
-    assert isinstance(e, ConfigError) and (e.field, e.value, e.allowed) == (field, recorded, env_identity(Args.load(run).scenario)[field])
+    assert isinstance(e, ConfigError) and (e.field, e.value, e.allowed) == (
+        field,
+        recorded,
+        env_identity(Args.load(run).scenario)[field],
+    )
     message = str(e)
     assert str(run / "checkpoint.pt") in message and recorded[:12] in message and ENV_ID in message
     assert f"field '{field}'" in message and "allowed:" in message
@@ -94,8 +101,16 @@ def test_table2_json_records_the_env_and_scenario_hash(tmp_path):
     from sioux_marl.benchmark.stats import METRICS
     from sioux_marl.experiments.table2 import write_report
 
-    rows = [{"label": "fixed_time", "policy": "baseline:fixed_time", "seed": 10_000_000 + i, "train_seed": -1,
-             **{key: 10.0 + i for key, _ in METRICS}} for i in range(2)]
+    rows = [
+        {
+            "label": "fixed_time",
+            "policy": "baseline:fixed_time",
+            "seed": 10_000_000 + i,
+            "train_seed": -1,
+            **{key: 10.0 + i for key, _ in METRICS},
+        }
+        for i in range(2)
+    ]
     write_report(rows, tmp_path, scenario="paper_example", seeds=[0], total_steps=1, greedy=True, modes=())
     report = json.loads((tmp_path / "table2.json").read_text())
     assert {k: report[k] for k in ("env", "scenario", "scenario_hash")} == env_identity("paper_example")

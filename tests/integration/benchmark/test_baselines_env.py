@@ -42,7 +42,7 @@ def test_travel_time_routing_picks_the_fastest_remaining_route():
     actions = policy.act(obs, env)
     ra = env.scenario.route_agents[0]
     od = env.scenario.od(ra.od)
-    times = [env.sim.edge_travel_times(od.routes[r].edges[ra.fork_position:]).sum() for r in ra.routes]
+    times = [env.sim.edge_travel_times(od.routes[r].edges[ra.fork_position :]).sum() for r in ra.routes]
     assert actions["route_1"] == int(np.argmin(times))
     env.close()
 

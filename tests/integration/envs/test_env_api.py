@@ -36,7 +36,9 @@ def test_metadata_agents_and_spaces():
     assert env.metadata["name"] == "sioux_marl_v1" == sioux_marl.envs.sioux_env.ENV_ID
     assert set(env.metadata["render_modes"]) == {"human", "rgb_array"}
     assert len(env.possible_agents) == 29
-    assert env.possible_agents[:17] == list(env.scenario.signal_ids) and env.possible_agents[17:] == [f"route_{k}" for k in range(1, 13)]
+    assert env.possible_agents[:17] == list(env.scenario.signal_ids) and env.possible_agents[17:] == [
+        f"route_{k}" for k in range(1, 13)
+    ]
     assert env.action_space("signal_10").n == 5 and env.action_space("signal_8").n == 4 and env.action_space("signal_4").n == 2
     assert env.action_space("route_3").n == 3 and env.action_space("route_1").n == 2
     assert env.observation_space("signal_4") is env.observation_space("signal_4")

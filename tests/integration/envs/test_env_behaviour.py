@@ -20,7 +20,9 @@ def test_phase_change_shows_transition_then_green():
     env.step(hold)
     assert tl_state(env, "1") == phases[0]
     env.step(hold | {"signal_1": 1})
-    assert tl_state(env, "1") == "".join("y" if o in "Gg" and n not in "Gg" else ("r" if o not in "Gg" else o) for o, n in zip(phases[0], phases[1]))
+    assert tl_state(env, "1") == "".join(
+        "y" if o in "Gg" and n not in "Gg" else ("r" if o not in "Gg" else o) for o, n in zip(phases[0], phases[1])
+    )
     env.step(hold | {"signal_1": 1})
     assert tl_state(env, "1") == phases[1]
     env.close()
@@ -42,8 +44,10 @@ def drive_and_record(compliance, route_1_action):
     t = 0
     while env.agents:
         # signals cycle through their phases every 30 s so that every approach gets green
-        env.step({a: (t // 6) % env.action_space(a).n for a in env.agents if a.startswith("signal_")}
-                 | {"route_1": route_1_action, "route_2": 0, "route_3": 0})
+        env.step(
+            {a: (t // 6) % env.action_space(a).n for a in env.agents if a.startswith("signal_")}
+            | {"route_1": route_1_action, "route_2": 0, "route_3": 0}
+        )
         t += 1
         for v in api.vehicle.getIDList():
             road = api.vehicle.getRoadID(v)
@@ -78,7 +82,9 @@ def test_metrics_match_sumo_tripinfo(tmp_path):
     info = infos["signal_1"]
     assert info["arrived"] == len(trips) > 30
     assert info["average_delay_s"] == pytest.approx(np.mean([float(t.get("timeLoss")) for t in trips]), abs=0.01)
-    assert info["departed"] >= info["arrived"] and info["arrived_of_departed"] == pytest.approx(info["arrived"] / info["departed"])
+    assert info["departed"] >= info["arrived"] and info["arrived_of_departed"] == pytest.approx(
+        info["arrived"] / info["departed"]
+    )
     assert info["completion_rate"] == pytest.approx(info["arrived"] / info["scheduled"])
     assert 0 < info["average_speed_m_s"] < 20 and info["average_queue_veh"] > 0 and info["sim_time_s"] == 900
 

@@ -36,7 +36,9 @@ def private_tmp(tmp_path, monkeypatch):
 
 
 def _owner(tmp: Path) -> tuple[subprocess.Popen, Path]:
-    proc = subprocess.Popen([sys.executable, "-c", _OWNER], stdout=subprocess.PIPE, text=True, env=os.environ | {"TMPDIR": str(tmp)})
+    proc = subprocess.Popen(
+        [sys.executable, "-c", _OWNER], stdout=subprocess.PIPE, text=True, env=os.environ | {"TMPDIR": str(tmp)}
+    )
     folder = Path(proc.stdout.readline().strip())
     assert folder.parent == tmp and (folder / "routes.rou.xml").is_file(), folder
     return proc, folder

@@ -186,7 +186,9 @@ def test_bad_action_dicts_raise_invalid_action_and_leave_env_usable(live_env):
     with pytest.raises(InvalidActionError, match=rf"'signal_2' is -1, outside \[0, {n1 - 1}\]"):
         env.step(good | {"signal_2": -1})
     for bad in (1.0, "1", None, True, np.float32(1), np.array([1])):
-        with pytest.raises(InvalidActionError, match=rf"action of 'route_1' must be an integer in \[0, {env.action_space('route_1').n - 1}\]"):
+        with pytest.raises(
+            InvalidActionError, match=rf"action of 'route_1' must be an integer in \[0, {env.action_space('route_1').n - 1}\]"
+        ):
             env.step(good | {"route_1": bad})
     for bad in ([0] * len(env.agents), None, 3, tuple(good.items())):
         with pytest.raises(InvalidActionError, match="actions must be a dict"):

@@ -23,7 +23,9 @@ def random_episode(tmp_path, scenario, horizon_s, demand_scale, seed):
     """The last infos of a random-action episode and the tripinfo elements SUMO wrote at close;
     checks on the way that ``scheduled`` counts the departures due by each step's end."""
     out = tmp_path / "trips.xml"
-    env = sioux_marl.parallel_env(scenario, horizon_s=horizon_s, demand_scale=demand_scale, sumo_options=("--tripinfo-output", str(out), *ALL_TRIPS))
+    env = sioux_marl.parallel_env(
+        scenario, horizon_s=horizon_s, demand_scale=demand_scale, sumo_options=("--tripinfo-output", str(out), *ALL_TRIPS)
+    )
     env.reset(seed=seed)
     due = sorted(d.depart for d in departures(env.scenario, seed, demand_scale=demand_scale) if d.depart < horizon_s)
     rng = np.random.default_rng(seed)
@@ -40,7 +42,9 @@ def check_against_tripinfo(info, trips):
     def attr(name):
         return np.array([float(t.get(name)) for t in trips])
 
-    depart, arrival, time_loss, depart_delay, waiting = (attr(a) for a in ("depart", "arrival", "timeLoss", "departDelay", "waitingTime"))
+    depart, arrival, time_loss, depart_delay, waiting = (
+        attr(a) for a in ("depart", "arrival", "timeLoss", "departDelay", "waitingTime")
+    )
     arrived, waiting_to_enter = arrival >= 0, depart < 0
     assert info["scheduled"] == len(trips)
     assert info["backlog"] == waiting_to_enter.sum()

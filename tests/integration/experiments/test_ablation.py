@@ -21,8 +21,28 @@ def test_variants_change_one_thing_each(tmp_path):
 
 def test_ablation_trains_the_variants_and_reports(tmp_path, capsys):
     runs, out = tmp_path / "runs", tmp_path / "out"
-    argv = ["experiment", "ablation", "--scenario", "paper_example", "--mode", "signal", "--episodes", "4", "--horizon-s", "50",
-            "--window", "2", "--variants", "v1", "pooled", "exclusive", "--runs-dir", str(runs), "--out", str(out)]
+    argv = [
+        "experiment",
+        "ablation",
+        "--scenario",
+        "paper_example",
+        "--mode",
+        "signal",
+        "--episodes",
+        "4",
+        "--horizon-s",
+        "50",
+        "--window",
+        "2",
+        "--variants",
+        "v1",
+        "pooled",
+        "exclusive",
+        "--runs-dir",
+        str(runs),
+        "--out",
+        str(out),
+    ]
     assert main(argv) == 0
     report = json.loads((out / "ablation.json").read_text())["variants"]
     assert list(report) == ["v1", "pooled", "exclusive"]
@@ -41,10 +61,27 @@ def test_ablation_trains_the_variants_and_reports(tmp_path, capsys):
     assert "held-out episodes" in (out / "ablation.md").read_text()
 
 
-@pytest.mark.parametrize(("extra", "expected"), [(["--variants", "source"], "change anything"), (["--variants", "nope"], "nope"),
-                                                 (["--no-train"], "train it")])
+@pytest.mark.parametrize(
+    ("extra", "expected"),
+    [(["--variants", "source"], "change anything"), (["--variants", "nope"], "nope"), (["--no-train"], "train it")],
+)
 def test_ablation_bad_input_is_a_clear_error(tmp_path, capsys, extra, expected):
-    argv = ["experiment", "ablation", "--scenario", "paper_example", "--mode", "signal", "--episodes", "2", "--horizon-s", "50",
-            "--runs-dir", str(tmp_path / "runs"), "--out", str(tmp_path / "out"), *extra]
+    argv = [
+        "experiment",
+        "ablation",
+        "--scenario",
+        "paper_example",
+        "--mode",
+        "signal",
+        "--episodes",
+        "2",
+        "--horizon-s",
+        "50",
+        "--runs-dir",
+        str(tmp_path / "runs"),
+        "--out",
+        str(tmp_path / "out"),
+        *extra,
+    ]
     assert main(argv) == 2
     assert expected in capsys.readouterr().err

@@ -11,9 +11,32 @@ from sioux_marl.cli import main
 @pytest.fixture(scope="module")
 def table(tmp_path_factory):
     root = tmp_path_factory.mktemp("exp")
-    code = main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(root / "runs"), "--out", str(root / "t2"),
-                 "--seeds", "0", "1", "--total-steps", "40", "--episodes", "2", "--horizon-s", "100",
-                 "--baselines", "fixed_time", "max_pressure", "--workers", "2"])
+    code = main(
+        [
+            "experiment",
+            "table2",
+            "--scenario",
+            "paper_example",
+            "--runs-dir",
+            str(root / "runs"),
+            "--out",
+            str(root / "t2"),
+            "--seeds",
+            "0",
+            "1",
+            "--total-steps",
+            "40",
+            "--episodes",
+            "2",
+            "--horizon-s",
+            "100",
+            "--baselines",
+            "fixed_time",
+            "max_pressure",
+            "--workers",
+            "2",
+        ]
+    )
     assert code == 0
     return root
 
@@ -36,9 +59,35 @@ def test_table2_trains_evaluates_and_writes_table_and_plot(table):
 
 def test_table2_reuses_complete_runs(table):
     before = (table / "runs" / "joint_s0" / "checkpoint.pt").stat().st_mtime
-    assert main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(table / "runs"), "--out", str(table / "t2b"),
-                 "--seeds", "0", "--modes", "joint", "--total-steps", "40", "--episodes", "1", "--horizon-s", "100",
-                 "--baselines", "actuated", "--workers", "1"]) == 0
+    assert (
+        main(
+            [
+                "experiment",
+                "table2",
+                "--scenario",
+                "paper_example",
+                "--runs-dir",
+                str(table / "runs"),
+                "--out",
+                str(table / "t2b"),
+                "--seeds",
+                "0",
+                "--modes",
+                "joint",
+                "--total-steps",
+                "40",
+                "--episodes",
+                "1",
+                "--horizon-s",
+                "100",
+                "--baselines",
+                "actuated",
+                "--workers",
+                "1",
+            ]
+        )
+        == 0
+    )
     assert (table / "runs" / "joint_s0" / "checkpoint.pt").stat().st_mtime == before
 
 
@@ -52,8 +101,28 @@ def evaluated(table):
 
 
 def from_evaluations(root, out, *extra, name="ev.json"):
-    return main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(root / "runs"), "--out", str(root / out),
-                 "--seeds", "0", "1", "--modes", "joint", "--total-steps", "40", "--from-evaluations", name, *extra])
+    return main(
+        [
+            "experiment",
+            "table2",
+            "--scenario",
+            "paper_example",
+            "--runs-dir",
+            str(root / "runs"),
+            "--out",
+            str(root / out),
+            "--seeds",
+            "0",
+            "1",
+            "--modes",
+            "joint",
+            "--total-steps",
+            "40",
+            "--from-evaluations",
+            name,
+            *extra,
+        ]
+    )
 
 
 def test_table2_from_evaluations_equals_the_simulated_table(evaluated):
@@ -67,19 +136,28 @@ def test_table2_from_evaluations_equals_the_simulated_table(evaluated):
             assert stats["mean"] == pytest.approx(simulated[label][key]["mean"]), (label, key)
             assert stats["n"] == simulated[label][key]["n"]
     assert reused["summary"]["maa2c joint"]["arrived"]["ci95_across_seeds"] == pytest.approx(
-        simulated["maa2c joint"]["arrived"]["ci95_across_seeds"])
-    assert from_evaluations(evaluated, "t2d", "--baselines", "max_pressure", "--baselines-from", str(evaluated / "t2" / "episodes.csv")) == 0
+        simulated["maa2c joint"]["arrived"]["ci95_across_seeds"]
+    )
+    assert (
+        from_evaluations(
+            evaluated, "t2d", "--baselines", "max_pressure", "--baselines-from", str(evaluated / "t2" / "episodes.csv")
+        )
+        == 0
+    )
     assert set(json.loads((evaluated / "t2d" / "table2.json").read_text())["summary"]) == {"maa2c joint", "max_pressure"}
 
 
-@pytest.mark.parametrize(("extra", "expected"), [
-    (["--sampled"], "argmax"),                                  # the files hold greedy evaluations
-    (["--total-steps", "1000"], "total_steps"),                 # the runs trained 40 steps
-    (["--modes", "signal"], "sioux-marl evaluate"),             # no ev.json in the signal runs
-    (["--baselines", "actuated"], "--baselines-from"),
-    (["--baselines", "actuated", "--baselines-from", "t2/episodes.csv"], "fixed_time"),  # names what the file holds
-    (["--baselines-from", "nowhere.csv"], "baselines_from"),
-])
+@pytest.mark.parametrize(
+    ("extra", "expected"),
+    [
+        (["--sampled"], "argmax"),  # the files hold greedy evaluations
+        (["--total-steps", "1000"], "total_steps"),  # the runs trained 40 steps
+        (["--modes", "signal"], "sioux-marl evaluate"),  # no ev.json in the signal runs
+        (["--baselines", "actuated"], "--baselines-from"),
+        (["--baselines", "actuated", "--baselines-from", "t2/episodes.csv"], "fixed_time"),  # names what the file holds
+        (["--baselines-from", "nowhere.csv"], "baselines_from"),
+    ],
+)
 def test_table2_from_evaluations_bad_input_is_a_clear_error(evaluated, capsys, monkeypatch, extra, expected):
     monkeypatch.chdir(evaluated)
     assert from_evaluations(evaluated, "bad", *extra) == 2
@@ -100,7 +178,9 @@ def test_table2_from_evaluations_needs_no_checkpoint(evaluated, tmp_path):
         (copy / "ev.json").write_text(json.dumps(report))
     assert from_evaluations(tmp_path, "t2") == 0
     reused = json.loads((tmp_path / "t2" / "table2.json").read_text())["summary"]["maa2c joint"]["arrived"]["mean"]
-    assert reused == pytest.approx(json.loads((evaluated / "t2" / "table2.json").read_text())["summary"]["maa2c joint"]["arrived"]["mean"])
+    assert reused == pytest.approx(
+        json.loads((evaluated / "t2" / "table2.json").read_text())["summary"]["maa2c joint"]["arrived"]["mean"]
+    )
     assert from_evaluations(tmp_path, "t3", "--total-steps", "41") == 2
 
 
@@ -140,8 +220,21 @@ def test_table2_from_evaluations_needs_the_same_held_out_seeds(evaluated, capsys
 
 
 def test_baselines_from_needs_from_evaluations(table, capsys):
-    assert main(["experiment", "table2", "--runs-dir", str(table / "runs"), "--out", str(table / "bad3"),
-                 "--baselines-from", str(table / "t2" / "episodes.csv")]) == 2
+    assert (
+        main(
+            [
+                "experiment",
+                "table2",
+                "--runs-dir",
+                str(table / "runs"),
+                "--out",
+                str(table / "bad3"),
+                "--baselines-from",
+                str(table / "t2" / "episodes.csv"),
+            ]
+        )
+        == 2
+    )
     assert "--from-evaluations" in capsys.readouterr().err and not (table / "bad3").exists()
 
 
@@ -150,12 +243,52 @@ def test_curves_and_sweeps(table):
     for name in ("fig8_total_reward.png", "fig9_agent_rewards.png", "fig10_modes.png", "fig10_joint.csv"):
         assert (table / "fig" / name).is_file(), name
     run = str(table / "runs" / "joint_s0")
-    assert main(["experiment", "compliance", "--runs", run, "--levels", "0", "1", "--scenario", "paper_example", "--episodes", "1",
-                 "--out", str(table / "f11"), "--workers", "1"]) == 0
+    assert (
+        main(
+            [
+                "experiment",
+                "compliance",
+                "--runs",
+                run,
+                "--levels",
+                "0",
+                "1",
+                "--scenario",
+                "paper_example",
+                "--episodes",
+                "1",
+                "--out",
+                str(table / "f11"),
+                "--workers",
+                "1",
+            ]
+        )
+        == 0
+    )
     summary = json.loads((table / "f11" / "compliance.json").read_text())["summary"]
     assert set(summary) == {"0.0", "1.0"}
-    assert main(["experiment", "demand", "--runs", run, "--levels", "0.5", "1.5", "--scenario", "paper_example", "--episodes", "1",
-                 "--out", str(table / "f12"), "--workers", "2"]) == 0
+    assert (
+        main(
+            [
+                "experiment",
+                "demand",
+                "--runs",
+                run,
+                "--levels",
+                "0.5",
+                "1.5",
+                "--scenario",
+                "paper_example",
+                "--episodes",
+                "1",
+                "--out",
+                str(table / "f12"),
+                "--workers",
+                "2",
+            ]
+        )
+        == 0
+    )
     demand = json.loads((table / "f12" / "demand.json").read_text())["summary"]
     rows = list(csv.DictReader((table / "f12" / "demand.csv").open()))
     departed = {float(r["demand_scale"]): float(r["departed"]) for r in rows}
@@ -170,19 +303,51 @@ def test_unknown_baseline_is_a_clear_error_before_any_work(tmp_path, capsys):
 
 def test_table2_trains_new_runs_with_the_trainer_options_given(tmp_path):
     runs = tmp_path / "runs"
-    assert main(["experiment", "table2", "--scenario", "paper_example", "--runs-dir", str(runs), "--out", str(tmp_path / "t2"),
-                 "--seeds", "0", "--modes", "routing", "--total-steps", "40", "--episodes", "1", "--horizon-s", "50",
-                 "--baselines", "--n-envs", "2", "--precision", "bfloat16", "--workers", "1"]) == 0
+    assert (
+        main(
+            [
+                "experiment",
+                "table2",
+                "--scenario",
+                "paper_example",
+                "--runs-dir",
+                str(runs),
+                "--out",
+                str(tmp_path / "t2"),
+                "--seeds",
+                "0",
+                "--modes",
+                "routing",
+                "--total-steps",
+                "40",
+                "--episodes",
+                "1",
+                "--horizon-s",
+                "50",
+                "--baselines",
+                "--n-envs",
+                "2",
+                "--precision",
+                "bfloat16",
+                "--workers",
+                "1",
+            ]
+        )
+        == 0
+    )
     args = json.loads((runs / "routing_s0" / "args.json").read_text())
     assert (args["n_envs"], args["precision"], args["device"]) == (2, "bfloat16", "cpu")
 
 
-@pytest.mark.parametrize("option, message", [
-    (["--device", "tpu"], "'cpu', 'cuda' or 'cuda:N'"),
-    (["--n-envs", "0"], "0 is invalid; allowed: an integer >= 1"),
-    (["--n-envs", "2", "--no-train"], "only when table2 trains runs"),
-    (["--precision", "bfloat16", "--from-evaluations", "ev.json"], "only when table2 trains runs"),
-])
+@pytest.mark.parametrize(
+    "option, message",
+    [
+        (["--device", "tpu"], "'cpu', 'cuda' or 'cuda:N'"),
+        (["--n-envs", "0"], "0 is invalid; allowed: an integer >= 1"),
+        (["--n-envs", "2", "--no-train"], "only when table2 trains runs"),
+        (["--precision", "bfloat16", "--from-evaluations", "ev.json"], "only when table2 trains runs"),
+    ],
+)
 def test_table2_bad_trainer_options_are_clear_errors_before_any_work(tmp_path, capsys, option, message):
     try:
         code = main(["experiment", "table2", "--runs-dir", str(tmp_path), "--out", str(tmp_path / "o"), "--baselines", *option])

@@ -37,8 +37,14 @@ def test_task_enum_and_class():
 @pytest.mark.parametrize("algorithm", [MappoConfig, IppoConfig], ids=["mappo", "ippo"])
 def test_experiment_runs_an_iteration(tmp_path, algorithm):
     task = benchmarl_task("paper_example", horizon_s=100)
-    exp = Experiment(task=task, algorithm_config=algorithm.get_from_yaml(), model_config=MlpConfig.get_from_yaml(),
-                     critic_model_config=MlpConfig.get_from_yaml(), seed=0, config=tiny_config(tmp_path))
+    exp = Experiment(
+        task=task,
+        algorithm_config=algorithm.get_from_yaml(),
+        model_config=MlpConfig.get_from_yaml(),
+        critic_model_config=MlpConfig.get_from_yaml(),
+        seed=0,
+        config=tiny_config(tmp_path),
+    )
     try:
         assert exp.group_map == {"signal": [f"signal_{i}" for i in range(1, 7)], "route": ["route_1", "route_2", "route_3"]}
         assert exp.max_steps == 20 and exp.action_mask_spec is not None and exp.state_spec is not None

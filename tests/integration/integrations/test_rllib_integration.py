@@ -51,9 +51,11 @@ def test_env_follows_the_multi_agent_api_with_heterogeneous_spaces():
 
 
 def test_ppo_trains_one_iteration_on_env_runners(local_ray):
-    config = (ppo_config("paper_example", num_env_runners=1, **TINY)
-              .env_runners(rollout_fragment_length=20)
-              .training(train_batch_size_per_learner=40, minibatch_size=20, num_epochs=1))
+    config = (
+        ppo_config("paper_example", num_env_runners=1, **TINY)
+        .env_runners(rollout_fragment_length=20)
+        .training(train_batch_size_per_learner=40, minibatch_size=20, num_epochs=1)
+    )
     algo = config.build_algo()
     try:
         result = algo.train()
@@ -62,6 +64,7 @@ def test_ppo_trains_one_iteration_on_env_runners(local_ray):
         assert {"signal", "route"} <= set(result["learners"])
         module = algo.get_module("signal")
         assert module is not None and algo.get_module("route") is not None
+
         # the remote env runner really stepped sioux_marl (its own process, its own libsumo)
         def runner_backends(runner) -> list[str]:  # nested: pickled by value, Ray workers cannot import tests
             try:
@@ -79,8 +82,9 @@ def test_rllib_example_with_two_env_runners(local_ray):
     spec = importlib.util.spec_from_file_location("rllib_ppo_example", ROOT / "examples" / "rllib_ppo.py")
     example = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(example)
-    results = example.main(["--num-cpus", "2", "--num-env-runners", "2", "--iterations", "1", "--horizon-s", "100",
-                            "--train-batch-size", "40"])
+    results = example.main(
+        ["--num-cpus", "2", "--num-env-runners", "2", "--iterations", "1", "--horizon-s", "100", "--train-batch-size", "40"]
+    )
     assert len(results) == 1 and results[0]["env_runners"]["num_env_steps_sampled"] >= 40
     assert ray.is_initialized()  # the example leaves a Ray it did not start running
     assert np.isfinite(results[0]["env_runners"]["episode_return_mean"])

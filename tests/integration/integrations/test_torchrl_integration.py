@@ -52,8 +52,21 @@ def test_one_group_per_agent_has_heterogeneous_unpadded_shapes():
     env = torchrl_env("paper_example", "signal", group_by="agent", horizon_s=100)
     try:
         td = env.rollout(3)
-        assert sorted(td.keys()) == sorted(["signal_1", "signal_2", "signal_3", "signal_4", "signal_5", "signal_6", "state", "done",
-                                             "terminated", "truncated", "next"])
+        assert sorted(td.keys()) == sorted(
+            [
+                "signal_1",
+                "signal_2",
+                "signal_3",
+                "signal_4",
+                "signal_5",
+                "signal_6",
+                "state",
+                "done",
+                "terminated",
+                "truncated",
+                "next",
+            ]
+        )
         raw = env._env.unwrapped  # the sioux_marl env: each group keeps its agent's own size
         for agent in raw.possible_agents:
             assert td[agent, "observation"].shape == (3, 1, raw.observation_space(agent).shape[0])

@@ -87,7 +87,10 @@ def test_no_u_turns(net):
 def green_movements(scenario, junction: str) -> list[set[tuple[str, str]]]:
     """Per phase of ``junction``, the (from node, to node) movements with any green."""
     net = sumolib.net.readNet(str(scenario.net_file))
-    conns = {i: (a.getEdge().getFromNode().getID(), b.getEdge().getToNode().getID()) for a, b, i in net.getTLS(junction).getConnections()}
+    conns = {
+        i: (a.getEdge().getFromNode().getID(), b.getEdge().getToNode().getID())
+        for a, b, i in net.getTLS(junction).getConnections()
+    }
     sig = next(s for s in scenario.signals if s.junction == junction)
     return [{conns[i] for i, c in enumerate(p.state) if c in "Gg"} for p in sig.phases]
 

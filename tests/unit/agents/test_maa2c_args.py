@@ -7,20 +7,38 @@ from sioux_marl.agents.maa2c import Args, env_groups, torch_device
 from sioux_marl.errors import ConfigError
 
 
-@pytest.mark.parametrize("n_envs, pipeline, groups", [
-    (1, True, [(0, 1)]),
-    (2, True, [(0, 1), (1, 2)]),
-    (3, True, [(0, 2), (2, 3)]),
-    (4, True, [(0, 2), (2, 4)]),
-    (4, False, [(0, 4)]),
-])
+@pytest.mark.parametrize(
+    "n_envs, pipeline, groups",
+    [
+        (1, True, [(0, 1)]),
+        (2, True, [(0, 1), (1, 2)]),
+        (3, True, [(0, 2), (2, 3)]),
+        (4, True, [(0, 2), (2, 4)]),
+        (4, False, [(0, 4)]),
+    ],
+)
 def test_env_groups_are_two_contiguous_halves_when_pipelining(n_envs, pipeline, groups):
     assert [(g.start, g.stop) for g in env_groups(n_envs, pipeline)] == groups
 
 
-@pytest.mark.parametrize("field, value", [("pipeline", 1), ("pipeline", "yes"), ("pin_cpus", 0), ("n_envs", 0), ("precision", "float16"),
-                                          ("torch_threads", -1), ("seed", 1000), ("gamma", 1.5), ("adam_betas", (0.9, 1.0)),
-                                          ("device", "gpu"), ("device", "cuda:x"), ("device", "cuda:"), ("device", 0)])
+@pytest.mark.parametrize(
+    "field, value",
+    [
+        ("pipeline", 1),
+        ("pipeline", "yes"),
+        ("pin_cpus", 0),
+        ("n_envs", 0),
+        ("precision", "float16"),
+        ("torch_threads", -1),
+        ("seed", 1000),
+        ("gamma", 1.5),
+        ("adam_betas", (0.9, 1.0)),
+        ("device", "gpu"),
+        ("device", "cuda:x"),
+        ("device", "cuda:"),
+        ("device", 0),
+    ],
+)
 def test_args_reject_bad_values_naming_the_field(field, value):
     with pytest.raises(ConfigError, match=field):
         Args(**{field: value})
@@ -40,6 +58,8 @@ def test_a_cuda_device_torch_cannot_use_is_refused_naming_why(monkeypatch):
         torch_device(Args(device="cuda"))
     monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
     monkeypatch.setattr(torch.cuda, "device_count", lambda: 2)
-    assert torch_device(Args(device="cuda")) == torch.device("cuda") and torch_device(Args(device="cuda:1")) == torch.device("cuda:1")
+    assert torch_device(Args(device="cuda")) == torch.device("cuda") and torch_device(Args(device="cuda:1")) == torch.device(
+        "cuda:1"
+    )
     with pytest.raises(ConfigError, match="this machine has 2 CUDA device"):
         torch_device(Args(device="cuda:2"))

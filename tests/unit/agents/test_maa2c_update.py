@@ -17,10 +17,15 @@ def test_one_batch_of_losses_and_gradients_stays_on_the_nets_device(layout, spac
     inputs = Inputs(agents, layout, spaces)
     obs = [{a: np.ones(max(s.stop for s in blocks.values()), np.float32) for a, blocks in layout.items()}] * n_envs
     xs = [inputs.pack(obs, device) for _ in range(steps)]
-    batch = {"x": {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]}, "x_next": inputs.pack(obs, device),
-             "policy_state": model.zero_state(n_envs), "value_state": model.zero_state(n_envs), "terminal": False,
-             "actions": torch.zeros(steps, len(agents), n_envs, dtype=torch.long, device=device),
-             "rewards": torch.zeros(steps, len(agents), n_envs, device=device)}
+    batch = {
+        "x": {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]},
+        "x_next": inputs.pack(obs, device),
+        "policy_state": model.zero_state(n_envs),
+        "value_state": model.zero_state(n_envs),
+        "terminal": False,
+        "actions": torch.zeros(steps, len(agents), n_envs, dtype=torch.long, device=device),
+        "rewards": torch.zeros(steps, len(agents), n_envs, device=device),
+    }
     beta = maa2c.entropy_coefs(ARGS, agents, device)
     policy_loss, value_loss, log_probs, (h, c) = maa2c.batch_losses(model, ARGS, batch, beta)
     assert policy_loss.shape == value_loss.shape == (len(agents),) and log_probs.shape == (steps, len(agents), n_envs, 4)
@@ -35,13 +40,20 @@ def cpu_batch(model, inputs, layout, agents, steps, n_envs, seed=0):
     g = torch.Generator().manual_seed(seed)
     xs = []
     for _ in range(steps):
-        obs = [{a: torch.rand(max(s.stop for s in blocks.values()), generator=g).numpy() for a, blocks in layout.items()}
-               for _ in range(n_envs)]
+        obs = [
+            {a: torch.rand(max(s.stop for s in blocks.values()), generator=g).numpy() for a, blocks in layout.items()}
+            for _ in range(n_envs)
+        ]
         xs.append(inputs.pack(obs))
-    return {"x": {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]}, "x_next": xs[-1],
-            "policy_state": model.zero_state(n_envs), "value_state": model.zero_state(n_envs), "terminal": False,
-            "actions": torch.randint(0, 2, (steps, len(agents), n_envs), generator=g),
-            "rewards": torch.rand(steps, len(agents), n_envs, generator=g)}
+    return {
+        "x": {k: torch.cat([x[k] for x in xs], dim=1) for k in xs[0]},
+        "x_next": xs[-1],
+        "policy_state": model.zero_state(n_envs),
+        "value_state": model.zero_state(n_envs),
+        "terminal": False,
+        "actions": torch.randint(0, 2, (steps, len(agents), n_envs), generator=g),
+        "rewards": torch.rand(steps, len(agents), n_envs, generator=g),
+    }
 
 
 def test_env_batch_cuts_every_tensor_along_its_env_dim(layout, spaces):

@@ -57,7 +57,9 @@ def make_model(seed: int = 0) -> tuple[ActorCritic, Inputs]:
 
 
 def random_obs(rng, steps: int, n_envs: int) -> list[list[dict[str, np.ndarray]]]:
-    return [[{a: rng.uniform(0, 2, sum(s)).astype(np.float32) for a, s in SIZES.items()} for _ in range(n_envs)] for _ in range(steps)]
+    return [
+        [{a: rng.uniform(0, 2, sum(s)).astype(np.float32) for a, s in SIZES.items()} for _ in range(n_envs)] for _ in range(steps)
+    ]
 
 
 class AgentNet(nn.Module):
@@ -209,17 +211,21 @@ def test_policy_reset_restarts_memory_and_sets_fingerprints():
         runs.append([policy.act(o, env) for o in obs])
     assert runs[0] == runs[1]
     fp = env.fingerprints[-1]
-    assert set(fp) == set(AGENTS) and all(len(fp[a]) == N_ACTIONS[a] and math.isclose(fp[a].sum(), 1, rel_tol=1e-5) for a in AGENTS)
+    assert set(fp) == set(AGENTS) and all(
+        len(fp[a]) == N_ACTIONS[a] and math.isclose(fp[a].sum(), 1, rel_tol=1e-5) for a in AGENTS
+    )
     assert all(0 <= runs[0][0][a] < N_ACTIONS[a] for a in AGENTS)
 
 
 def test_stacked_lstm_gradcheck():
     torch.manual_seed(0)
     n, steps, n_envs, size = 3, 4, 2, 3
-    args = [torch.randn(n, steps, n_envs, 4 * size, dtype=torch.float64, requires_grad=True),
-            (0.5 * torch.randn(n, size, 4 * size, dtype=torch.float64)).requires_grad_(),
-            torch.randn(n, n_envs, size, dtype=torch.float64, requires_grad=True),
-            torch.randn(n, n_envs, size, dtype=torch.float64, requires_grad=True)]
+    args = [
+        torch.randn(n, steps, n_envs, 4 * size, dtype=torch.float64, requires_grad=True),
+        (0.5 * torch.randn(n, size, 4 * size, dtype=torch.float64)).requires_grad_(),
+        torch.randn(n, n_envs, size, dtype=torch.float64, requires_grad=True),
+        torch.randn(n, n_envs, size, dtype=torch.float64, requires_grad=True),
+    ]
     assert torch.autograd.gradcheck(StackedLSTM.apply, args)
 
 

@@ -8,8 +8,13 @@ import pytest
 import sioux_marl.benchmark as bench
 
 
-@pytest.mark.parametrize(("old", "new"), [("sioux_marl.agents.policies", "sioux_marl.benchmark.policy"),
-                                          ("sioux_marl.agents.baselines", "sioux_marl.benchmark.baselines")])
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        ("sioux_marl.agents.policies", "sioux_marl.benchmark.policy"),
+        ("sioux_marl.agents.baselines", "sioux_marl.benchmark.baselines"),
+    ],
+)
 def test_old_module_paths_warn_and_give_the_same_objects(old, new):
     sys.modules.pop(old, None)
     with pytest.warns(DeprecationWarning, match=new):
@@ -18,8 +23,20 @@ def test_old_module_paths_warn_and_give_the_same_objects(old, new):
     assert module.__all__ and all(getattr(module, name) is getattr(moved, name) for name in moved.__all__)
 
 
-@pytest.mark.parametrize("name", ["EVAL_SEED_BASE", "eval_seeds", "evaluate", "play_episode", "METRICS", "summarise",
-                                  "markdown_table", "t_quantile_975", "write_report"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "EVAL_SEED_BASE",
+        "eval_seeds",
+        "evaluate",
+        "play_episode",
+        "METRICS",
+        "summarise",
+        "markdown_table",
+        "t_quantile_975",
+        "write_report",
+    ],
+)
 def test_old_evaluation_names_warn_and_give_the_benchmarks(name):
     import sioux_marl.agents.evaluation as old
 

@@ -33,8 +33,8 @@ def scenario():
     return sioux_marl.load_scenario("paper_example")
 
 
-def make(scenario, active=SAS + RAS, coefficients=Coefficients()) -> Cooperation:
-    return Cooperation(scenario.relevance, scenario.signals, scenario.route_agents, active, coefficients)
+def make(scenario, active=SAS + RAS, coefficients=None) -> Cooperation:
+    return Cooperation(scenario.relevance, scenario.signals, scenario.route_agents, active, coefficients or Coefficients())
 
 
 def inputs(value: float = 1.0, agents=SAS + RAS):

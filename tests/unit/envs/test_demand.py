@@ -50,7 +50,10 @@ def test_sorted_unique_ids_and_route_file(sf, tmp_path):
     assert text.count("<route ") == 38 and text.count("<vehicle ") == 3 and 'length="5"' in text
 
 
-@pytest.mark.parametrize(("kw", "field"), [({"mode": "burst"}, "departures"), ({"demand_scale": -1}, "demand_scale"), ({"compliance": 2}, "compliance")])
+@pytest.mark.parametrize(
+    ("kw", "field"),
+    [({"mode": "burst"}, "departures"), ({"demand_scale": -1}, "demand_scale"), ({"compliance": 2}, "compliance")],
+)
 def test_bad_arguments(sf, kw, field):
     with pytest.raises(ConfigError, match=field):
         departures(sf, 0, **kw)

@@ -44,8 +44,15 @@ def test_demand_scale_within_the_config_bound_but_over_the_episode_cap(sf):
     assert time.perf_counter() - start < 1.0
 
 
-@pytest.mark.parametrize(("kw", "field"), [({"compliance": math.nan}, "compliance"), ({"compliance": "1"}, "compliance"),
-                                           ({"seed": -1}, "seed"), ({"seed": 1.5}, "seed")])
+@pytest.mark.parametrize(
+    ("kw", "field"),
+    [
+        ({"compliance": math.nan}, "compliance"),
+        ({"compliance": "1"}, "compliance"),
+        ({"seed": -1}, "seed"),
+        ({"seed": 1.5}, "seed"),
+    ],
+)
 def test_other_bad_arguments(pe, kw, field):
     kw = {"seed": 0} | kw
     seed = kw.pop("seed")

@@ -9,7 +9,9 @@ from sioux_marl.sim import Demand
 #   B: 2.5, departed 3.0, running, time loss 4.0       -> 0.5 + 4.0 = 4.5
 #   C: 3.0, departed 5.0, running, time loss 1.0       -> 2.0 + 1.0 = 3.0
 #   D: 6.0, not inserted yet                           -> 20.0 - 6.0 = 14.0
-FOUR = Demand(scheduled=4, scheduled_depart_sum=0.0 + 2.5 + 3.0 + 6.0, departure_sum=1.0 + 3.0 + 5.0, running_time_loss=4.0 + 1.0, time=20.0)
+FOUR = Demand(
+    scheduled=4, scheduled_depart_sum=0.0 + 2.5 + 3.0 + 6.0, departure_sum=1.0 + 3.0 + 5.0, running_time_loss=4.0 + 1.0, time=20.0
+)
 NOTHING = Demand(0, 0.0, 0.0, 0.0, 0.0)
 
 
@@ -21,7 +23,9 @@ def four_vehicles() -> EpisodeMetrics:
 
 
 def test_summary_from_hand_counted_seconds():
-    s = four_vehicles().summary(time_loss_mean=12.5, arrived_distance=100.0, running_distance=60.0, waiting_time_mean=7.0, demand=FOUR)
+    s = four_vehicles().summary(
+        time_loss_mean=12.5, arrived_distance=100.0, running_distance=60.0, waiting_time_mean=7.0, demand=FOUR
+    )
     assert list(s) == list(METRIC_KEYS)
     assert all(type(v) is float for v in s.values())
     assert s["departed"] == 3 and s["arrived"] == 1 and s["scheduled"] == 4 and s["backlog"] == 1
@@ -62,8 +66,16 @@ def test_delay_all_equals_the_per_vehicle_definition():
     per_vehicle = np.where(state == "waiting", now - scheduled, departure - scheduled + time_loss)
     arrived, running, departed = (state == "arrived"), (state == "running"), (state != "waiting")
     m = EpisodeMetrics()
-    m.add(departed=int(departed.sum()), arrived=int(arrived.sum()), vehicle_seconds=1, teleports=0, halting_total=0.0,
-          lane_seconds=1, running=int(running.sum()), sim_time=now)
+    m.add(
+        departed=int(departed.sum()),
+        arrived=int(arrived.sum()),
+        vehicle_seconds=1,
+        teleports=0,
+        halting_total=0.0,
+        lane_seconds=1,
+        running=int(running.sum()),
+        sim_time=now,
+    )
     demand = Demand(200, float(scheduled.sum()), float(departure[departed].sum()), float(time_loss[running].sum()), now)
     s = m.summary(float(time_loss[arrived].mean()), 0.0, 0.0, waiting_time_mean=0.0, demand=demand)
     assert s["average_delay_all_s"] == pytest.approx(per_vehicle.mean(), rel=1e-12)

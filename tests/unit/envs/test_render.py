@@ -137,8 +137,7 @@ def test_queue_colours_are_monotone_green_to_red(renderer: NetworkRenderer) -> N
 
 @pytest.mark.parametrize(
     ("state", "colour"),
-    [("GgrrGGG", GREEN), ("rrgrrrr", GREEN), ("yyrryyy", YELLOW), ("rrYrr", YELLOW),
-     ("rrrr", RED), ("", RED), (None, UNKNOWN)],
+    [("GgrrGGG", GREEN), ("rrgrrrr", GREEN), ("yyrryyy", YELLOW), ("rrYrr", YELLOW), ("rrrr", RED), ("", RED), (None, UNKNOWN)],
 )
 def test_signal_colour_rule(state: str | None, colour: tuple[float, ...]) -> None:
     assert signal_colour(state) == colour

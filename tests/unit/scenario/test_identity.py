@@ -73,7 +73,9 @@ def test_identity_of_a_name_a_folder_and_a_loaded_scenario_agree(scenario_copy):
     expected = {"env": ENV_ID, "scenario": "paper_example", "scenario_hash": scenario_hash(folder)}
     scenario = load_scenario(folder)
     assert scenario.content_hash == expected["scenario_hash"]
-    assert env_identity("paper_example") == env_identity(folder) == env_identity(str(folder)) == env_identity(scenario) == expected
+    assert (
+        env_identity("paper_example") == env_identity(folder) == env_identity(str(folder)) == env_identity(scenario) == expected
+    )
     assert ENV_ID == "sioux_marl_v1"
     with pytest.raises(ConfigError, match="source"):
         env_identity(42)

@@ -39,8 +39,13 @@ _CSV_CELLS = (
     + [("profiles.csv", r, "profile") for r in range(1, 5)]
     + [("signals.csv", r, f) for r in range(1, 15) for f in ("green_s", "phase")]
 )
-_JSON_FIELDS = ["horizon_s", "period_s", "fixed_time.green_s", "fixed_time.yellow_s",
-                *(f"vehicle.{k}" for k in loader.VEHICLE_BOUNDS)]
+_JSON_FIELDS = [
+    "horizon_s",
+    "period_s",
+    "fixed_time.green_s",
+    "fixed_time.yellow_s",
+    *(f"vehicle.{k}" for k in loader.VEHICLE_BOUNDS),
+]
 _IDS = {"index", "profile", "phase"}
 
 
@@ -107,8 +112,9 @@ def test_one_broken_number_is_a_typed_error(capsys):
     tried: Counter = Counter()
     files: Counter = Counter()
 
-    @settings(max_examples=MUTATIONS, derandomize=True, database=None, deadline=None,
-              suppress_health_check=[HealthCheck.too_slow])
+    @settings(
+        max_examples=MUTATIONS, derandomize=True, database=None, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+    )
     @given(mutations())
     def one(m):
         kind, file, row, field, value = m
@@ -126,8 +132,10 @@ def test_one_broken_number_is_a_typed_error(capsys):
 
     one()
     with capsys.disabled():
-        print(f"\nmutated scenario folders tried: {sum(tried.values())}; by kind {dict(sorted(tried.items()))}; "
-              f"by file {dict(sorted(files.items()))}")
+        print(
+            f"\nmutated scenario folders tried: {sum(tried.values())}; by kind {dict(sorted(tried.items()))}; "
+            f"by file {dict(sorted(files.items()))}"
+        )
     assert sum(tried.values()) >= MUTATIONS
     assert all(tried[k] >= MIN_PER_KIND for k in ("nan", "inf", "-inf", "negative", "huge", "text")), tried
     assert all(files[f] >= MIN_PER_FILE for f in ("scenario.json", "od.csv", "profiles.csv", "signals.csv")), files
@@ -168,8 +176,14 @@ def test_total_demand_above_the_cap_is_an_error_before_any_departure(scenario_co
     """Each number within its own bound, the product over MAX_EPISODE_VEHICLES."""
     root = scenario_copy()
     _edit(root, "od.csv", lambda rows: [r.update(peak_flow_veh_h=f"{MAX_PEAK_FLOW_VEH_H:g}") for r in rows] and None)
-    _edit(root, "profiles.csv", lambda rows: [r.update({f"p{k}": f"{MAX_PROFILE_RATIO:g}" for k in range(1, 11)}) for r in rows] and None)
-    with pytest.raises(ScenarioError, match=rf"total scheduled demand, 2e\+06 vehicles per episode, is above the cap of {MAX_EPISODE_VEHICLES:,}") as err:
+    _edit(
+        root,
+        "profiles.csv",
+        lambda rows: [r.update({f"p{k}": f"{MAX_PROFILE_RATIO:g}" for k in range(1, 11)}) for r in rows] and None,
+    )
+    with pytest.raises(
+        ScenarioError, match=rf"total scheduled demand, 2e\+06 vehicles per episode, is above the cap of {MAX_EPISODE_VEHICLES:,}"
+    ) as err:
         load_scenario(root)
     assert (err.value.row, err.value.field) == (1, "peak_flow_veh_h")
 
@@ -177,11 +191,15 @@ def test_total_demand_above_the_cap_is_an_error_before_any_departure(scenario_co
 def test_1e12_flow_names_row_and_field(scenario_copy):
     root = scenario_copy()
     _edit(root, "od.csv", lambda rows: rows[1].update(peak_flow_veh_h="1e12"))
-    with pytest.raises(ScenarioError, match=r"od.csv, row 2, field 'peak_flow_veh_h': 1000000000000.0 is above the maximum 100000"):
+    with pytest.raises(
+        ScenarioError, match=r"od.csv, row 2, field 'peak_flow_veh_h': 1000000000000.0 is above the maximum 100000"
+    ):
         load_scenario(root)
 
 
-@pytest.mark.parametrize(("value", "message"), [(-1, "outside the allowed range"), (1e9, "outside"), ("5", "not a number"), (True, "not a number")])
+@pytest.mark.parametrize(
+    ("value", "message"), [(-1, "outside the allowed range"), (1e9, "outside"), ("5", "not a number"), (True, "not a number")]
+)
 def test_bad_yellow_is_an_error_not_zero(scenario_copy, value, message):
     root = scenario_copy()
     _set_json(root / "scenario.json", "fixed_time.yellow_s", value)
@@ -225,8 +243,16 @@ def test_bad_spec_values(scenario_copy, edit, field, message):
         ("scenario.json", "[1, 2]", "must hold a JSON object"),
         ("scenario.json", "[" * 100_000, "scenario.json"),  # deeper than the JSON parser recurses
         ("od.csv", b"\xff\xfe index", "not readable as UTF-8 CSV"),
-        ("signals.csv", "junction,phase,name,state,green_s\n1,0,main\n", r"row 1, field 'state': the row ends before column 'state'"),
-        ("od.csv", "index,origin,destination,peak_flow_veh_h,profile,routes\n1,O1,D1,720,1,O1 1 2 3 6 D1,extra\n", r"row 1: 7 cells, the header has 6"),
+        (
+            "signals.csv",
+            "junction,phase,name,state,green_s\n1,0,main\n",
+            r"row 1, field 'state': the row ends before column 'state'",
+        ),
+        (
+            "od.csv",
+            "index,origin,destination,peak_flow_veh_h,profile,routes\n1,O1,D1,720,1,O1 1 2 3 6 D1,extra\n",
+            r"row 1: 7 cells, the header has 6",
+        ),
     ],
 )
 def test_unreadable_files_are_scenario_errors(scenario_copy, file, text, match):

@@ -12,8 +12,12 @@ from sioux_marl.scenario.phases import (
 
 # Bearings grow counter-clockwise: E 0, N 90, W 180, S 270. From an approach, the next leg
 # counter-clockwise lies to the driver's right.
-EXITS = {"E": {"r": 90.0, "s": 180.0, "l": 270.0}, "N": {"r": 180.0, "s": 270.0, "l": 0.0},
-         "W": {"r": 270.0, "s": 0.0, "l": 90.0}, "S": {"r": 0.0, "s": 90.0, "l": 180.0}}
+EXITS = {
+    "E": {"r": 90.0, "s": 180.0, "l": 270.0},
+    "N": {"r": 180.0, "s": 270.0, "l": 0.0},
+    "W": {"r": 270.0, "s": 0.0, "l": 90.0},
+    "S": {"r": 0.0, "s": 90.0, "l": 180.0},
+}
 BEARING = {"E": 0.0, "N": 90.0, "W": 180.0, "S": 270.0}
 
 
@@ -34,8 +38,14 @@ def test_four_leg_exclusive_is_sioux_marl_v0():
 
 def three_leg():
     # main road E-W, side road S: W turns right into S, E turns left into it
-    return [Movement("E", 0, "s", 180), Movement("E", 0, "l", 270), Movement("W", 180, "s", 0), Movement("W", 180, "r", 270),
-            Movement("S", 270, "l", 180), Movement("S", 270, "r", 0)]
+    return [
+        Movement("E", 0, "s", 180),
+        Movement("E", 0, "l", 270),
+        Movement("W", 180, "s", 0),
+        Movement("W", 180, "r", 270),
+        Movement("S", 270, "l", 180),
+        Movement("S", 270, "r", 0),
+    ]
 
 
 def test_three_leg_main_left_permissive_and_its_right_turn_green_in_the_side_phase():
@@ -48,8 +58,12 @@ def test_five_legs_pair_the_opposite_approaches_and_give_the_fifth_its_own_phase
     bearings = {"16": 0.0, "9": 90.0, "11": 180.0, "15": 270.0, "17": 329.0}
     assert pair_approaches(bearings) == ((("16", "11"), ("9", "15")), ("17",))
     legs = bearings
-    ms = [Movement(a, bearings[a], paired_turn(legs, a, p, x), bearings[x])
-          for a, p in (("16", "11"), ("11", "16"), ("9", "15"), ("15", "9")) for x in bearings if x != a]
+    ms = [
+        Movement(a, bearings[a], paired_turn(legs, a, p, x), bearings[x])
+        for a, p in (("16", "11"), ("11", "16"), ("9", "15"), ("15", "9"))
+        for x in bearings
+        if x != a
+    ]
     ms += [Movement("17", 329.0, t, bearings[x]) for x, t in (("16", "r"), ("9", "r"), ("11", "s"), ("15", "l"))]
     phases = dict(design_phases(ms))
     green = {name: {(ms[i].approach, ms[i].exit_bearing) for i, c in enumerate(s) if c == "G"} for name, s in phases.items()}
