@@ -15,6 +15,7 @@ from sioux_marl.scenario.loader import MAX_HORIZON_S
 from sioux_marl.sim import BACKENDS
 
 MODES = ("joint", "signal", "routing")
+INFO_METRICS = ("end", "step")
 # Beyond these a value is a slip, not an experiment: the scale that Fig. 12 sweeps is 0.5-2, and a
 # scenario's own demand cap (MAX_EPISODE_VEHICLES) is checked again at reset, where it is known.
 MAX_DEMAND_SCALE = 1000.0
@@ -23,25 +24,55 @@ MAX_SEED = 2**32 - 1  # SUMO parses --seed as a 32-bit integer
 
 @dataclass(frozen=True)
 class EnvConfig(Coefficients):
-    """Every field is documented in :mod:`sioux_marl.envs.sioux_env` (the env's user doc).
-
-    The Table B.3 coefficients, normalisation factors and clips are inherited from
+    """The env's settings: every keyword of ``sioux_marl.parallel_env`` but ``scenario`` and
+    ``render_mode``. Each field is documented here, once. The Table B.3 coefficients,
+    normalisation factors and clips are inherited from
     :class:`~sioux_marl.envs.cooperation.Coefficients`, so they are plain keyword fields here too.
+    A bad value is a :class:`~sioux_marl.errors.ConfigError` naming the field and what it allows.
     """
 
     mode: str = "joint"
+    """``"joint"`` (SAs and RAs), ``"signal"`` (SAs; vehicles keep their pre-defined routes) or
+    ``"routing"`` (RAs; the signals run ``signal_program``)."""
     control_step_s: int = 5
+    """Simulated seconds per env step (Table B.3)."""
     transition_s: int = 5
+    """Seconds of yellow (losing green) / red (gaining green) shown when an SA changes phase;
+    at most ``control_step_s``."""
     horizon_s: int = 3600
+    """Episode length (s), a multiple of ``control_step_s``: 720 control steps by default."""
     demand_scale: float = 1.0
+    """Multiplies every OD flow (Fig. 12); at most 1000, and at most 10**6 expected vehicles per
+    episode (checked at reset, where the scenario's demand is known)."""
     compliance: float = 1.0
+    """Share of vehicles that follow the RAs, drawn per vehicle (Fig. 11); the others keep their
+    pre-defined route."""
     departures: str = "even"
+    """``"even"`` (each OD's vehicles evenly spaced within each demand interval) or ``"poisson"``."""
     seed: int = 0
+    """The first ``reset()`` without a seed uses it, later ones continue a seed stream started from
+    it (as Gymnasium does); ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance
+    draws. 0 to 2**32 - 1."""
     time_to_teleport_s: float = 600.0
+    """SUMO's jam teleport: a vehicle stuck this long is moved on (the authors' value for this
+    network); teleports are counted in the metrics."""
     wave_range_m: float | None = None
+    """``None``: the wave counts the whole approach lane (the paper's "approaching vehicles"); a
+    number counts only the vehicles within that many metres of the stop line."""
     signal_program: str = "fixed"
+    """What runs the signals when SAs are not agents (routing mode): the scenario's ``"fixed"``-time
+    plan or SUMO's ``"actuated"`` control."""
     backend: str = "auto"
+    """libsumo runs one simulation per process: ``"auto"`` falls back to TraCI (a ``sumo``
+    subprocess) for a second live env in the process, ``"libsumo"`` raises
+    :class:`~sioux_marl.errors.SimulationInUseError` instead, ``"traci"`` always uses TraCI."""
     sumo_options: tuple[str, ...] = ()
+    """Extra SUMO command-line arguments, e.g. ``("--collision.action", "warn")``."""
+    info_metrics: str = "end"
+    """When ``infos`` carry the episode-so-far metrics besides ``local_reward``: ``"end"`` at the
+    last step only (reading them costs a call per running vehicle), ``"step"`` at reset and every
+    step (for tools that need the same info keys at every step). ``env.episode_metrics()`` gives
+    them at any time."""
 
     def __post_init__(self) -> None:
         def need(name: str, ok: bool, allowed: str) -> None:
@@ -70,6 +101,7 @@ class EnvConfig(Coefficients):
         need("departures", self.departures in DEPARTURE_MODES, f"one of {DEPARTURE_MODES}")
         need("backend", self.backend in BACKENDS, f"one of {BACKENDS}")
         need("signal_program", self.signal_program in SIGNAL_PROGRAMS, f"one of {SIGNAL_PROGRAMS}")
+        need("info_metrics", self.info_metrics in INFO_METRICS, f"one of {INFO_METRICS}")
         need("reward_norm_by", self.reward_norm_by in REWARD_NORM_BY, f"one of {REWARD_NORM_BY}")
         integer("control_step_s", 1)
         integer("transition_s", 0)

@@ -47,24 +47,41 @@ ROUTE_BLOCKS = ("arrival", "down", "wave", "fingerprint")
 
 @dataclass(frozen=True)
 class Coefficients:
-    """Table B.3 coefficients, normalisation factors and clips."""
+    """Table B.3 coefficients, normalisation factors and clips (the paper's values)."""
 
-    alpha1: float = 1.0  # Eq. 3 first-vehicle wait weight
-    alpha2: float = 1000.0  # Eq. 6 arrivals weight
+    alpha1: float = 1.0
+    """Weight of the first vehicle's waiting time in an SA's local reward (Eq. 3)."""
+    alpha2: float = 1000.0
+    """Reward per vehicle of its OD arrived, an RA's local reward (Eq. 6)."""
     beta_ss: float = 0.3
+    """Weight of a relevant SA's state and reward for an SA (Eqs. 7, 9)."""
     beta_sr: float = 0.3
+    """Weight of a relevant RA's state and reward for an SA, and of an SA's for an RA (Eqs. 7-10)."""
     beta_rs: float = 0.1
-    delta: float = 0.5  # agent-distance discount, alpha_ij = delta**d (Eqs. 11-12)
-    sigma: float = 0.5  # downstream-edge discount, alpha_ie = sigma**d (Eq. 4)
+    """Weight of a relevant RA's state and reward for an RA (Eqs. 8, 10)."""
+    delta: float = 0.5
+    """Agent-distance discount: a relevant agent d hops away weighs delta**d (Eqs. 11-12)."""
+    sigma: float = 0.5
+    """Downstream-edge discount: an edge d hops downstream of an RA weighs sigma**d (Eq. 4)."""
     wave_norm: float = 2.0
+    """Divides the wave block of the observations."""
     wait_norm: float = 8.0
+    """Divides the wait block."""
     arrival_norm: float = 16.0
+    """Divides the arrival block."""
     down_norm: float = 7.0
+    """Divides the downstream block."""
     state_clip: tuple[float, float] = (0.0, 2.0)
+    """Clip of every normalised observation block."""
     signal_reward_norm: float = 400.0
+    """Divides an SA's reward (its own plus the shared terms, Eq. 9)."""
     route_reward_norm: float = 100.0
+    """Divides an RA's reward (Eq. 10)."""
     reward_clip: tuple[float, float] = (-6.0, 6.0)
-    reward_norm_by: str = "receiver"  # whose factor divides a shared term: REWARD_NORM_BY
+    """Clip of every normalised reward."""
+    reward_norm_by: str = "receiver"
+    """``"receiver"``: the shared sum is divided by the receiving agent's factor (Eqs. 9-10);
+    ``"source"``: each local reward by its own factor before sharing (sioux_marl_v0's order)."""
 
 
 def signal_local_reward(wait: np.ndarray, first_wait: np.ndarray, alpha1: float) -> float:

@@ -47,7 +47,8 @@ Episode end
     Jams are resolved by SUMO's teleports (``time_to_teleport_s``), counted in the metrics.
 
 Infos
-    Per agent: ``local_reward`` plus the episode-so-far metrics (all floats; keys
+    Per agent: ``local_reward``; at the last step (and with ``info_metrics="step"`` at every step
+    and at reset) also the episode-so-far metrics (all floats; keys
     :data:`~sioux_marl.envs.metrics.METRIC_KEYS`, defined in :mod:`sioux_marl.envs.metrics`):
     ``scheduled`` (vehicles due: scheduled departure <= now), ``departed``, ``arrived``,
     ``backlog`` (due, not yet inserted by SUMO), ``running``; ``completion_rate`` = arrived /
@@ -56,29 +57,16 @@ Infos
     so far, averaged over every due vehicle, those still driving or waiting to enter included,
     so a gridlock that holds vehicles out of the network does not lower it);
     ``average_speed_m_s``, ``average_queue_veh``, ``teleports``, ``sim_time_s``.
-    ``env.episode_metrics()`` gives them too.
+    ``env.episode_metrics()`` gives them at any time.
 
 Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None, **config)``)
     scenario: bundled name, folder or :class:`~sioux_marl.scenario.Scenario`.
-    mode: ``joint`` | ``signal`` | ``routing``.
     render_mode: ``None`` | ``"human"`` (sumo-gui if a display exists) | ``"rgb_array"``.
-    control_step_s=5, transition_s=5, horizon_s=3600: timing (s); 720 control steps.
-    demand_scale=1.0: multiplies every OD flow (Fig. 12); at most 1000, and at most 10**6 expected
-    vehicles per episode (ConfigError at reset). compliance=1.0: share of vehicles that
-    follow RAs, drawn per vehicle (Fig. 11). departures="even" | "poisson". seed=0: the first
-    ``reset()`` without a seed uses it, later ones continue a seed stream started from it (as
-    Gymnasium does); ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance draws.
-    time_to_teleport_s=600: SUMO's jam teleport (the authors' value for this network).
-    wave_range_m=None: count wave over the whole approach lane (the paper's "approaching
-    vehicles"); a number counts only the last metres.
-    alpha1=1, alpha2=1000, beta_ss=0.3, beta_sr=0.3, beta_rs=0.1, delta=0.5, sigma=0.5: Table B.3
-    coefficients. wave_norm=2, wait_norm=8, arrival_norm=16, down_norm=7, state_clip=(0, 2),
-    signal_reward_norm=400, route_reward_norm=100, reward_clip=(-6, 6): normalisation and clips.
-    reward_norm_by="receiver" | "source": "source" divides each local reward by its own factor
-    before sharing (the order of sioux_marl_v0), instead of the shared sum by the receiver's.
-    signal_program="fixed" | "actuated": what runs the signals when SAs are not agents (routing mode).
-    backend="auto" | "libsumo" | "traci": libsumo runs one simulation per process; "auto" falls back
-    to TraCI for a second live env, "libsumo" raises instead. sumo_options=(): extra SUMO arguments.
+    mode and every other keyword: a field of :class:`~sioux_marl.envs.config.EnvConfig`, where
+    each is documented: timing (``control_step_s``, ``transition_s``, ``horizon_s``), demand
+    (``demand_scale``, ``compliance``, ``departures``, ``seed``), SUMO (``time_to_teleport_s``,
+    ``signal_program``, ``backend``, ``sumo_options``), observations (``wave_range_m``), infos
+    (``info_metrics``), and the Table B.3 coefficients, normalisation factors and clips.
 
 Version history
     The env id (``metadata["name"]``, :data:`ENV_ID`) changes whenever the task does; a checkpoint
@@ -228,7 +216,7 @@ class SiouxParallelEnv(ParallelEnv):
         self._fingerprints = None
         obs = self._observe(np.zeros(len(self._watch.lanes)), self._uniform_fp)
         self._last_obs = obs
-        summary = summarise(self._metrics, self._sim)
+        summary = summarise(self._metrics, self._sim) if self.config.info_metrics == "step" else {}
         return obs, {a: {"local_reward": 0.0, **summary} for a in self.agents}
 
     def _observe(self, wait: np.ndarray, fingerprint: np.ndarray) -> dict[str, np.ndarray]:
@@ -335,7 +323,9 @@ class SiouxParallelEnv(ParallelEnv):
         self._last_obs = obs
         self._t += 1
         done = self._t >= cfg.num_steps
-        summary = summarise(self._metrics, sim)
+        # The metrics read every running vehicle's distance and time loss: at every step that
+        # costs as much as the rest of the env's own work, so by default only the last step pays.
+        summary = summarise(self._metrics, sim) if done or cfg.info_metrics == "step" else {}
         agents = self.agents
         infos = {a: {"local_reward": r, **summary} for a, r in zip(agents, local.tolist())}
         if done:

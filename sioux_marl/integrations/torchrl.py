@@ -53,13 +53,16 @@ def torchrl_env(
 ) -> Any:
     """A ``PettingZooWrapper`` over ``sioux_marl.parallel_env(scenario, mode, **config)``.
 
-    Starts the simulation (TorchRL resets the env to build its info specs).
+    Starts the simulation (TorchRL resets the env to build its info specs). TorchRL needs the
+    same info keys at every step, so the metrics come with every step unless ``info_metrics`` says
+    otherwise.
     """
     require("torchrl", "torchrl", "torchrl_env()")
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
 
     from sioux_marl.envs.sioux_env import parallel_env
 
+    config.setdefault("info_metrics", "step")
     padded = PaddedParallelEnv(partial(parallel_env, scenario, mode, **config), groups=group_by, action_mask="info")
     # categorical_actions: integer actions (not one-hot), which is what the env takes.
     return PettingZooWrapper(

@@ -21,8 +21,9 @@ HORIZON = 200  # 40 control steps, so 30 steps stay inside one episode
 
 def episode(mode: str, reset_seed: int | None, steps: int = STEPS, **config) -> list:
     """Initial observations, then (observations, rewards, terminations, truncations, infos) of
-    `steps` steps with actions from np.random.default_rng(0)."""
-    env = sioux_marl.parallel_env(SCENARIO, mode, horizon_s=HORIZON, **config)
+    `steps` steps with actions from np.random.default_rng(0); the infos carry the metrics at every
+    step, so they are compared too."""
+    env = sioux_marl.parallel_env(SCENARIO, mode, horizon_s=HORIZON, **{"info_metrics": "step", **config})
     try:
         obs, infos = env.reset(seed=reset_seed)
         out = [(obs, infos)]
@@ -139,7 +140,7 @@ def test_unseeded_resets_continue_a_reproducible_seed_stream():
             _, _, _, _, infos = env.step({a: 0 for a in env.agents})
             for _ in range(11):
                 _, _, _, _, infos = env.step({a: 0 for a in env.agents})
-            out.append(infos["signal_1"]["departed"])
+            out.append(env.episode_metrics()["departed"])
         return out
 
     a = sioux_marl.parallel_env(SCENARIO, horizon_s=HORIZON, departures="poisson", seed=7)

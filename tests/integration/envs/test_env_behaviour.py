@@ -164,3 +164,18 @@ def test_rerouting_by_registered_id_once_per_choice_equals_sending_every_edge_li
 
     monkeypatch.setattr(RouteBank, "apply", send_every_edge_list)
     assert _episode_digest(900, seed=3) == fast
+
+
+@pytest.mark.parametrize("info_metrics", ["end", "step"])
+def test_infos_carry_the_metrics_at_the_last_step_or_at_every_step(info_metrics):
+    env = sioux_marl.parallel_env("paper_example", horizon_s=50, info_metrics=info_metrics)
+    _, infos = env.reset(seed=0)
+    keys = []
+    while env.agents:
+        _, _, _, _, infos = env.step({a: 0 for a in env.agents})
+        keys.append(set(infos["signal_1"]))
+    metrics = env.episode_metrics()
+    env.close()
+    full = {"local_reward", *metrics}
+    assert keys[-1] == full and {k: infos["signal_1"][k] for k in metrics} == metrics
+    assert keys[:-1] == [full if info_metrics == "step" else {"local_reward"}] * 9

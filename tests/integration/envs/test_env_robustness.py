@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import sioux_marl
+from sioux_marl.envs.metrics import METRIC_KEYS
 from sioux_marl.errors import (
     ConfigError,
     EpisodeEndedError,
@@ -78,7 +79,7 @@ def live_env():
 
 
 def test_second_live_env_falls_back_to_traci_and_runs_independently():
-    first, second = make(), make()
+    first, second = make(info_metrics="step"), make(info_metrics="step")
     try:
         obs1, _ = first.reset(seed=3)
         obs2, _ = second.reset(seed=3)
@@ -125,8 +126,8 @@ def test_libsumo_backend_refuses_a_second_simulation_and_recovers_after_close():
         obs, _ = second.reset(seed=0)
         assert second._sim.backend == "libsumo"
         assert set(obs) == set(second.possible_agents)
-        _, _, _, _, infos = second.step({a: 0 for a in second.agents})
-        assert infos["signal_1"]["sim_time_s"] == 5.0
+        second.step({a: 0 for a in second.agents})
+        assert second.episode_metrics()["sim_time_s"] == 5.0
     finally:
         first.close()
         second.close()
@@ -164,8 +165,8 @@ def test_failed_sumo_start_releases_libsumo():
     env = make(backend="libsumo")
     try:
         env.reset(seed=0)
-        _, _, _, _, infos = env.step({a: 0 for a in env.agents})
-        assert env._sim.backend == "libsumo" and infos["signal_1"]["sim_time_s"] == 5.0
+        env.step({a: 0 for a in env.agents})
+        assert env._sim.backend == "libsumo" and env.episode_metrics()["sim_time_s"] == 5.0
     finally:
         env.close()
 
@@ -197,7 +198,7 @@ def test_bad_action_dicts_raise_invalid_action_and_leave_env_usable(live_env):
     assert env.episode_metrics()["sim_time_s"] == 0.0
     _, rewards, _, _, infos = env.step(good | {"signal_2": np.int64(n1 - 1), "route_1": np.array(1)})
     assert set(rewards) == set(env.possible_agents)
-    assert infos["signal_1"]["sim_time_s"] == 5.0
+    assert env.episode_metrics()["sim_time_s"] == 5.0
 
 
 def test_actions_of_agents_outside_the_mode_are_unknown():
@@ -361,11 +362,19 @@ step_kind = st.one_of(
     compliance=st.floats(0.0, 1.0),
     departures=st.sampled_from(["even", "poisson"]),
     mode=st.sampled_from(["joint", "signal", "routing"]),
+    info_metrics=st.sampled_from(["end", "step"]),
     seed=st.integers(0, 1000),
     steps=st.lists(step_kind, min_size=1, max_size=30),
 )
-def test_random_valid_and_invalid_inputs(demand_scale, compliance, departures, mode, seed, steps):
-    env = make(mode=mode, horizon_s=60, demand_scale=demand_scale, compliance=compliance, departures=departures)
+def test_random_valid_and_invalid_inputs(demand_scale, compliance, departures, mode, info_metrics, seed, steps):
+    env = make(
+        mode=mode,
+        horizon_s=60,
+        demand_scale=demand_scale,
+        compliance=compliance,
+        departures=departures,
+        info_metrics=info_metrics,
+    )
     try:
         obs, infos = env.reset(seed=seed)
         n_valid = 0
@@ -389,9 +398,13 @@ def test_random_valid_and_invalid_inputs(demand_scale, compliance, departures, m
                     assert truncs[agent] == (n_valid == env.config.num_steps)
                     for key, v in infos[agent].items():
                         assert isinstance(v, float) and not isinstance(v, bool) and math.isfinite(v), (agent, key, v)
-                assert infos[live[0]]["sim_time_s"] == 5.0 * n_valid
-                assert 0.0 <= infos[live[0]]["completion_rate"] <= 1.0
-                assert infos[live[0]]["arrived"] <= infos[live[0]]["departed"]
+                with_metrics = info_metrics == "step" or n_valid == env.config.num_steps
+                assert set(infos[live[0]]) == {"local_reward", *(METRIC_KEYS if with_metrics else ())}
+                metrics = env.episode_metrics()
+                assert not with_metrics or {k: infos[live[0]][k] for k in METRIC_KEYS} == metrics
+                assert metrics["sim_time_s"] == 5.0 * n_valid
+                assert 0.0 <= metrics["completion_rate"] <= 1.0
+                assert metrics["arrived"] <= metrics["departed"]
             else:
                 before = env.episode_metrics()
                 with pytest.raises(SiouxMarlError) as info:

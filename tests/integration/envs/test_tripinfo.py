@@ -24,7 +24,11 @@ def random_episode(tmp_path, scenario, horizon_s, demand_scale, seed):
     checks on the way that ``scheduled`` counts the departures due by each step's end."""
     out = tmp_path / "trips.xml"
     env = sioux_marl.parallel_env(
-        scenario, horizon_s=horizon_s, demand_scale=demand_scale, sumo_options=("--tripinfo-output", str(out), *ALL_TRIPS)
+        scenario,
+        horizon_s=horizon_s,
+        demand_scale=demand_scale,
+        info_metrics="step",
+        sumo_options=("--tripinfo-output", str(out), *ALL_TRIPS),
     )
     env.reset(seed=seed)
     due = sorted(d.depart for d in departures(env.scenario, seed, demand_scale=demand_scale) if d.depart < horizon_s)

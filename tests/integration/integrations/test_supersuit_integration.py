@@ -26,7 +26,7 @@ def test_our_padding_with_supersuit_vector_constructors():
         assert venv.num_envs == 2 * N_AGENTS and obs.shape == (18, 58) and obs.dtype == np.float32
         assert [i["action_mask"].sum() for i in infos[:N_AGENTS]] == [2, 4, 2, 2, 2, 2, 3, 2, 2]
         obs, rewards, terms, truncs, infos = venv.step(np.full(venv.num_envs, 3))  # 3 is padded for most agents
-        assert rewards.shape == (18,) and not truncs.any() and infos[0]["sim_time_s"] == 5
+        assert rewards.shape == (18,) and not truncs.any() and set(infos[0]) == {"local_reward", "action_mask"}
     finally:
         venv.close()
 

@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -35,6 +37,7 @@ def test_numpy_scalars_are_accepted_and_stored_as_python_numbers():
         ({"reward_clip": (1, -1)}, "reward_clip", "low < high"),
         ({"wave_range_m": 0}, "wave_range_m", "(0.0"),
         ({"demand_scale": float("nan")}, "demand_scale", "number"),
+        ({"info_metrics": "always"}, "info_metrics", "('end', 'step')"),
     ],
 )
 def test_invalid_values_name_field_and_allowed(kw, field, allowed):
@@ -52,3 +55,20 @@ def test_from_kwargs_rejects_unknown_fields_and_accepts_lists():
 def test_frozen():
     with pytest.raises(AttributeError):
         EnvConfig().mode = "signal"
+
+
+def test_every_setting_is_documented_where_it_is_defined():
+    import ast
+    import inspect
+
+    from sioux_marl.envs import config, cooperation
+
+    documented = set()
+    for module in (config, cooperation):
+        body = ast.parse(inspect.getsource(module)).body
+        for cls in (n for n in body if isinstance(n, ast.ClassDef) and n.name in ("EnvConfig", "Coefficients")):
+            for field, doc in zip(cls.body, cls.body[1:]):
+                is_doc = isinstance(doc, ast.Expr) and isinstance(doc.value, ast.Constant) and isinstance(doc.value.value, str)
+                if isinstance(field, ast.AnnAssign) and is_doc and doc.value.value.strip():
+                    documented.add(field.target.id)
+    assert documented == {f.name for f in dataclasses.fields(EnvConfig)}
