@@ -26,7 +26,6 @@ from __future__ import annotations
 import argparse
 import multiprocessing as mp
 import pickle
-import traceback
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any, TypeVar
@@ -34,6 +33,7 @@ from typing import Any, TypeVar
 from tqdm.auto import tqdm
 
 from sioux_marl.errors import ConfigError
+from sioux_marl.remote import pack_error, rebuild_error
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -57,32 +57,18 @@ def parallel_kwargs(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _call(fn: Callable[[T], R], task: T) -> tuple[bool, Any]:
-    """Run one task; on error return (type, args, attributes, traceback) instead of raising.
-
-    Exceptions with a custom ``__init__`` (ConfigError, ScenarioError) do not survive pickling,
-    which would break the pool or Ray's error path; their parts do, and are rebuilt below.
-    """
+    """Run one task; on error return its parts (:func:`sioux_marl.remote.pack_error`) instead of raising."""
     try:
         return True, fn(task)
     except Exception as exc:
-        payload = (type(exc), exc.args, dict(vars(exc)), traceback.format_exc())
-        try:
-            pickle.loads(pickle.dumps(payload))
-        except Exception:
-            payload = (RuntimeError, (f"{type(exc).__name__}: {exc}",), {}, traceback.format_exc())
-        return False, payload
+        return False, pack_error(exc)
 
 
 def _unwrap(index: int, outcome: tuple[bool, Any]) -> Any:
     ok, value = outcome
     if ok:
         return value
-    cls, args, state, tb = value
-    exc = cls.__new__(cls)  # bypass __init__: args and attributes are restored as they were
-    exc.args = args
-    exc.__dict__.update(state)
-    exc.add_note(f"raised in task {index}:\n{tb}")
-    raise exc
+    raise rebuild_error(value, f"task {index}")
 
 
 def run_tasks(

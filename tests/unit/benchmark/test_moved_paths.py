@@ -13,6 +13,7 @@ import sioux_marl.benchmark as bench
     [
         ("sioux_marl.agents.policies", "sioux_marl.benchmark.policy"),
         ("sioux_marl.agents.baselines", "sioux_marl.benchmark.baselines"),
+        ("sioux_marl.agents.vector", "sioux_marl.envs.vector"),
     ],
 )
 def test_old_module_paths_warn_and_give_the_same_objects(old, new):

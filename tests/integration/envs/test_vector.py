@@ -13,9 +13,10 @@ import numpy as np
 import pytest
 
 import sioux_marl
-from sioux_marl.agents.vector import VectorEnv
-from sioux_marl.agents.worker import pack_error, rebuild_error, worker_cpus
+from sioux_marl.envs.vector import VectorEnv
+from sioux_marl.envs.worker import worker_cpus
 from sioux_marl.errors import ConfigError, InvalidActionError, ScenarioError
+from sioux_marl.remote import pack_error, rebuild_error
 
 SCENARIO = "paper_example"
 HORIZON = 100  # 20 control steps
@@ -115,11 +116,12 @@ def test_two_workers_equal_two_plain_envs_and_seeds_differ(venv):
     assert any(r0[1] != r1[1] for r0, r1 in zip(same[0][1:], same[1][1:]))
 
 
-def test_episode_metrics_match_last_infos(venv):
+def test_episode_metrics_match_last_infos():
     probe = MAKE()
     actions = [action_plan(probe, 5, 3)] * 2
-    got = vector_episodes(venv, [4, 5], actions)
-    metrics = venv.episode_metrics()
+    with VectorEnv(partial(MAKE, info_metrics="step"), n_envs=2) as venv:
+        got = vector_episodes(venv, [4, 5], actions)
+        metrics = venv.episode_metrics()
     for i in range(2):
         info = dict(got[i][-1][4][venv.possible_agents[0]])
         info.pop("local_reward")
@@ -254,15 +256,21 @@ def test_error_transport_keeps_package_types():
         try:
             raise exc
         except Exception as e:
-            rebuilt = rebuild_error(0, pack_error(e))
+            rebuilt = rebuild_error(pack_error(e), "vector env worker 0")
         assert type(rebuilt) is type(exc) and str(rebuilt) == str(exc)
         assert {k: v for k, v in vars(rebuilt).items() if k != "__notes__"} == vars(exc)
-        assert "worker 0" in rebuilt.__notes__[0]
+        assert "worker 0" in rebuilt.__notes__[0] and "raise exc" in rebuilt.__notes__[0]
     try:
         raise ConfigError("x", lambda: 0, "anything picklable")  # attribute cannot be pickled
     except Exception as e:
-        rebuilt = rebuild_error(1, pack_error(e))
-    assert type(rebuilt) is RuntimeError and "worker 1" in str(rebuilt) and "ConfigError" in str(rebuilt)
+        rebuilt = rebuild_error(pack_error(e), "vector env worker 1")
+    assert type(rebuilt) is RuntimeError and str(rebuilt).startswith("ConfigError: config field 'x'")
+    assert "worker 1" in rebuilt.__notes__[0]
+    try:
+        raise KeyError("signal_9")  # any picklable exception keeps its type
+    except Exception as e:
+        rebuilt = rebuild_error(pack_error(e), "task 3")
+    assert type(rebuilt) is KeyError and rebuilt.args == ("signal_9",) and "task 3" in rebuilt.__notes__[0]
     with pytest.raises(ConfigError):
         VectorEnv(MAKE, n_envs=0)
     with pytest.raises(ConfigError):

@@ -1,50 +1,23 @@
-"""The worker process of :class:`~sioux_marl.agents.vector.VectorEnv` and what crosses its pipe.
+"""The worker process of :class:`~sioux_marl.envs.vector.VectorEnv` and what crosses its pipe.
 
 Each worker owns one env (and so one libsumo simulation) and answers the parent's commands
 ("reset", "step", "metrics", "close") in order. Per-agent arrays travel as one array (:func:`pack`),
-errors as their parts (:func:`pack_error`), so the parent re-raises them with their type.
+errors as their parts (:func:`sioux_marl.remote.pack_error`), so the parent re-raises them with their type.
 """
 
 from __future__ import annotations
 
-import contextlib
 import os
-import pickle
 import signal
-import traceback
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from sioux_marl.errors import SiouxMarlError
+from sioux_marl.remote import pack_error
 
 if TYPE_CHECKING:
     from sioux_marl.envs.sioux_env import SiouxParallelEnv
-
-
-def pack_error(exc: BaseException) -> tuple:
-    """(type, args, attributes, traceback) of a package error, else only the traceback. Parts, not the
-    exception: pickle recreates one via ``__init__(*args)``, which custom ones (ScenarioError) reject."""
-    tb = traceback.format_exc()
-    if isinstance(exc, SiouxMarlError):
-        payload = (type(exc), exc.args, dict(vars(exc)), tb)
-        with contextlib.suppress(Exception):  # e.g. ConfigError.value holding an unpicklable object
-            pickle.dumps(payload)
-            return payload
-    return (None, None, None, tb)
-
-
-def rebuild_error(index: int, payload: tuple) -> BaseException:
-    """The exception of a :func:`pack_error` payload from worker ``index``, its traceback as a note."""
-    cls, args, state, tb = payload
-    if cls is None:
-        return RuntimeError(f"vector env worker {index} raised:\n{tb}")
-    exc = cls.__new__(cls)  # bypass __init__: args and attributes are restored as they were
-    exc.args = args
-    exc.__dict__.update(state)
-    exc.add_note(f"raised in vector env worker {index}:\n{tb}")
-    return exc
 
 
 Sizes = list[tuple[str, int]]  # (agent, length of its array), in possible_agents order

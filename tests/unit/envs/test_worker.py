@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from sioux_marl.agents.worker import pack, unpack
+from sioux_marl.envs.worker import pack, unpack
 
 SIZES = [("signal_1", 2), ("route_1", 3)]
 
