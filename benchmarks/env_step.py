@@ -1,13 +1,13 @@
 """Env overhead: one episode of the same actions through the env and through raw libsumo.
 
-    python benchmarks/env_step.py [--scenario sioux_falls] [--repeats 7]
+    python -m benchmarks.env_step [--scenario sioux_falls] [--repeats 7]
 
 (a) ``parallel_env`` (observations, rewards, metrics, fingerprints); (b) libsumo directly with
 no observations: SUMO started with the env's own command line (:func:`sioux_marl.sim.sumo_command`,
 so SUMO does the same work), the same signal states (same phase machine) and the same reroutes,
 then ``simulationStep``. Actions: signals cycle their phases every 30 s, routing agents pick seeded
 random routes. Both runs must end with the same arrivals (same traffic). Prints both times and the
-ratio (target: env <= 1.15 x raw). Runs alternate; the ratio of the fastest runs and the median
+ratio env / raw. Runs alternate; the ratio of the fastest runs and the median
 ratio of back-to-back pairs are printed (this 2-core machine is noisy). A third run, "bare SUMO",
 drops the one option that is the env's measurement rather than traffic (SUMO's trip statistics,
 which give the tripinfo-exact delay), to show SUMO's own share of the overhead.
@@ -140,11 +140,11 @@ def main() -> None:
     print(f"{a.scenario}: {len(plan)} control steps, {env_arrived:.0f} arrived, {a.repeats} runs each")
     print(f"  raw libsumo  {result['raw_s']:.2f} s  (the env's SUMO command line)")
     print(f"  env          {result['env_s']:.2f} s")
-    print(f"  ratio        {result['ratio']:.3f}  (fastest env / fastest raw; target <= 1.15)")
+    print(f"  ratio        {result['ratio']:.3f}  (fastest env / fastest raw)")
     print(f"  median ratio {result['median_pair_ratio']:.3f}  (of {len(pair_ratios)} back-to-back raw/env pairs)")
     print(
-        f"  bare SUMO    {result['bare_sumo_s']:.2f} s  (without SUMO's trip statistics): ratio {result['ratio_vs_bare_sumo']:.3f}, "
-        f"median {result['median_pair_ratio_vs_bare_sumo']:.3f}"
+        f"  bare SUMO    {result['bare_sumo_s']:.2f} s  (without SUMO's trip statistics): "
+        f"ratio {result['ratio_vs_bare_sumo']:.3f}, median {result['median_pair_ratio_vs_bare_sumo']:.3f}"
     )
     if a.json:
         a.json.write_text(json.dumps(result, indent=2))

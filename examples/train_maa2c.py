@@ -1,4 +1,5 @@
-"""Train MAA2C signal and routing agents on Sioux Falls, then evaluate them on held-out seeds.
+"""Train MAA2C signal and routing agents on Sioux Falls, then compare them on held-out seeds with
+the fixed-time plan, max-pressure and the shipped joint policy (where this version ships one).
 
     python examples/train_maa2c.py                          # short demo: 10 episodes, 2 envs
     python examples/train_maa2c.py --total-steps 500000     # the paper's budget (695 episodes)
@@ -7,9 +8,11 @@
 
 Everything lands in the run directory (``--out``, default ``runs/maa2c_demo``): ``args.json``,
 ``progress.csv`` (one row per episode: Eq. 17 total reward, each agent's reward, arrived vehicles,
-delay, speed, queue), ``checkpoint.pt``, ``tb/`` (if tensorboard is installed) and the evaluation
-as ``evaluation.json`` and ``evaluation.md``. The same run from the command line:
-``sioux-marl train --out DIR`` then ``sioux-marl evaluate DIR``.
+delay, speed, queue), ``checkpoint.pt``, ``tb/`` (if tensorboard is installed), the evaluation
+as ``evaluation.json`` and ``evaluation.md``, and the comparison as ``comparison.md`` and
+``comparison.png``. The same from the command line: ``sioux-marl train --out DIR``, then
+``sioux-marl evaluate DIR`` and ``sioux-marl evaluate --policy baseline:max_pressure``.
+The protocol (seeds, metrics, intervals): docs/benchmark.md.
 """
 
 from __future__ import annotations
@@ -19,9 +22,15 @@ import dataclasses
 from functools import partial
 
 import sioux_marl
+from sioux_marl.agents import pretrained
 from sioux_marl.agents.maa2c import Args, load_policy, train
 from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
+from sioux_marl.benchmark.spec import resolve
 from sioux_marl.envs.config import MODES
+from sioux_marl.errors import SiouxMarlError
+from sioux_marl.experiments import plots
+
+BESIDE = {"fixed-time plan": "baseline:fixed_time", "max-pressure": "baseline:max_pressure"}
 
 
 def main() -> None:
@@ -58,13 +67,16 @@ def main() -> None:
     run_dir = train(args)
 
     # 2. Evaluate the trained policy on held-out seeds (never used in training), one episode each.
+    seeds = eval_seeds(a.eval_episodes)
+    workers = min(2, a.eval_episodes)
     policy = load_policy(run_dir, greedy=a.greedy)
     make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())
-    results = evaluate(policy, make_env, eval_seeds(a.eval_episodes), workers=min(2, a.eval_episodes), progress=True)
-    summary = summarise(results)
+    results = evaluate(policy, make_env, seeds, workers=workers, progress=True)
     how = "greedy" if a.greedy else "sampled"
+    label = f"maa2c {args.mode} (this demo, {how})"
+    table = {label: summarise(results)}
     write_report(
-        summary,
+        table[label],
         run_dir / "evaluation.json",
         results,
         title=f"MAA2C ({how}), {args.mode} control, {args.scenario}",
@@ -72,9 +84,30 @@ def main() -> None:
         scenario=args.scenario,
     )
 
-    print(f"\n{len(results)} held-out episodes, mean ± 95% CI:\n")
-    print(markdown_table({f"maa2c {args.mode}": summary}))
-    print(f"run directory: {run_dir}/ (progress.csv, checkpoint.pt, evaluation.md)")
+    # 3. The same episodes under other policies, each in the env mode it needs.
+    beside = dict(BESIDE)
+    shipped = pretrained.available().get("joint")
+    if shipped:
+        beside["shipped joint policy"] = shipped
+    for name, spec in beside.items():
+        other = resolve(spec, greedy=a.greedy)
+        make_env = partial(sioux_marl.parallel_env, args.scenario, mode=other.mode, **other.settings)
+        table[name] = summarise(evaluate(other.policy, make_env, seeds, workers=workers))
+
+    title = f"{args.scenario}, {len(seeds)} held-out episodes (seeds {seeds[0]}..{seeds[-1]}; Table 2 uses 10), mean ± 95% CI"
+    (run_dir / "comparison.md").write_text(f"## {title}\n\n{markdown_table(table)}")
+    print(f"\n{title}:\n\n{markdown_table(table)}")
+    if not shipped:
+        print("No pretrained policy is shipped in this version, so the table has no row for one.")
+    try:
+        plots.bars_with_ci(
+            {k: {m: (v["mean"], v["ci95"] or 0.0) for m, v in s.items()} for k, s in table.items()},
+            run_dir / "comparison.png",
+            f"{args.scenario}: {len(seeds)} held-out episodes, mean ± 95% CI",
+        )
+    except SiouxMarlError as exc:  # matplotlib is an extra: the table above stands without the figure
+        print(f"no comparison.png: {exc}")
+    print(f"run directory: {run_dir}/ (progress.csv, checkpoint.pt, evaluation.md, comparison.md, comparison.png)")
 
 
 if __name__ == "__main__":

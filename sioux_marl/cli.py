@@ -7,8 +7,10 @@ import json
 import sys
 
 from sioux_marl.agents import commands as agent_commands
+from sioux_marl.benchmark import commands as benchmark_commands
 from sioux_marl.errors import SiouxMarlError
 from sioux_marl.experiments import commands as experiment_commands
+from sioux_marl.scenario import commands as scenario_commands
 
 
 def _simulate(args: argparse.Namespace) -> int:
@@ -39,8 +41,10 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--json", action="store_true", help="print the metrics as JSON")
     sim.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     sim.set_defaults(func=_simulate)
-    agent_commands.register(sub)  # train, evaluate
+    agent_commands.register(sub)  # train
+    benchmark_commands.register(sub)  # evaluate
     experiment_commands.register(sub)  # experiment table2 | curves | compliance | demand
+    scenario_commands.register(sub)  # scenario import
     return parser
 
 

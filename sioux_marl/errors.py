@@ -132,6 +132,20 @@ class RecoveryWarning(UserWarning):
     dead or hung env worker (training restarted from the last checkpoint)."""
 
 
+class PolicySpecError(SiouxMarlError, ValueError):
+    """A policy spec (``baseline:<name>``, ``maa2c:<run dir>``, ``module:factory``) that names no usable
+    policy: malformed, not importable, a factory that is not callable or returns no Policy, or a
+    policy that acts for agents the env lacks or outside an agent's action space. ``spec`` is the
+    spec as given, ``problem`` what is wrong with it."""
+
+    def __init__(self, spec: str, problem: str):
+        self.spec, self.problem = str(spec), problem
+        super().__init__(f"policy spec {self.spec!r}: {problem}")
+
+    def __reduce__(self):
+        return (type(self), (self.spec, self.problem))
+
+
 class SumoNotFoundError(SiouxMarlError, RuntimeError):
     """SUMO (its binaries or the libsumo/traci bindings) cannot be found."""
 

@@ -37,10 +37,13 @@ def simulate_fixed_time(
         obs, _ = env.reset(seed=seed)
         policy.reset(env, seed)
         with tqdm(total=scenario.horizon_s, desc=f"{scenario.name} fixed-time", unit="s", disable=not progress) as bar:
+            steps = 0
             while env.agents:
-                obs, _, _, _, infos = env.step(policy.act(obs, env))
+                obs, *_ = env.step(policy.act(obs, env))
                 bar.update(env.config.control_step_s)
-                bar.set_postfix(arrived=int(next(iter(infos.values()))["arrived"]), refresh=False)
+                steps += 1
+                if steps % 60 == 0:  # the metrics read every running vehicle: once per 5 simulated minutes
+                    bar.set_postfix(arrived=int(env.episode_metrics()["arrived"]), refresh=False)
         return env.episode_metrics()
     finally:
         env.close()

@@ -1,7 +1,9 @@
 """The settings of a MAA2C training run (:class:`Args`), validated; defaults are the paper's.
 
 Kept apart from :mod:`~sioux_marl.agents.maa2c` (which re-exports ``Args``) so that the trainer
-reads top to bottom; every field is documented where it is declared.
+reads top to bottom. Every field is documented once, in the docstring under its declaration: the
+API reference renders it, and ``sioux-marl train --help`` shows it as the option's help
+(:mod:`~sioux_marl.agents.field_docs`).
 """
 
 from __future__ import annotations
@@ -16,8 +18,8 @@ from pathlib import Path
 from typing import Any
 
 from sioux_marl.agents import PRECISIONS
-from sioux_marl.agents.vector import STEP_TIMEOUT_S
 from sioux_marl.envs.config import MODES
+from sioux_marl.envs.vector import STEP_TIMEOUT_S
 from sioux_marl.errors import ConfigError, RunDirError
 
 RUN_SEEDS, EPISODE_SEEDS = 1_000, 10_000  # run seeds 0..999; 10 000 distinct episode seeds per run, all < 10**7
@@ -50,7 +52,7 @@ class Args:
     total_steps: int = 500_000
     """Control steps to train, summed over envs; training ends with the episode that reaches them."""
     seed: int = 0
-    """Seeds the nets' initialisation, the action sampling and the training episodes' env seeds."""
+    """Run seed, 0-999: it seeds the nets' initialisation, the action sampling and the training episodes' env seeds."""
     n_envs: int = 1
     """Envs stepped in parallel, one worker process each; 1 runs in-process (the paper's schedule)."""
     pipeline: bool = True
@@ -123,7 +125,7 @@ class Args:
     """multiprocessing start method of the env workers."""
     pin_cpus: bool = False
     """Pin env worker i to this process's i-th allowed CPU (cycling; see
-    :class:`~sioux_marl.agents.vector.VectorEnv`). Only scheduling: the run is the same either way;
+    :class:`~sioux_marl.envs.vector.VectorEnv`). Only scheduling: the run is the same either way;
     on 2 cores it measured no faster. Two pinned runs on one machine need disjoint CPU sets."""
     precision: str = "float32"
     """Arithmetic of the training forward/backward: ``float32``, or ``bfloat16`` for the FC layers and

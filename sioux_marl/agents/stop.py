@@ -6,9 +6,12 @@ from __future__ import annotations
 import os
 import signal
 import threading
+import warnings
+from pathlib import Path
 from typing import Any
 
-from sioux_marl.errors import EnvWorkerError
+from sioux_marl.agents.rundir import CHECKPOINT, PREVIOUS, load_checkpoint
+from sioux_marl.errors import EnvWorkerError, RecoveryWarning, TrainingStopped
 
 
 class StopSignals:
@@ -61,3 +64,34 @@ class WorkerLost(Exception):
     def __init__(self, error: EnvWorkerError):
         super().__init__(str(error))
         self.error = error
+
+
+class Restarts:
+    """The restarts of the run in ``out`` after lost env workers: each goes on from the checkpoint on
+    disk (or from the start, before the first), with a RecoveryWarning; at most ``retries`` of them."""
+
+    def __init__(self, out: Path, retries: int):
+        self.out, self.retries, self.count = out, retries, 0
+
+    def restart(self, lost: WorkerLost, stop: StopSignals) -> tuple[dict[str, Any] | None, Path | None]:
+        """The checkpoint to restart from after ``lost`` and its file (None, None: the start). Raises
+        TrainingStopped where a stop was asked for, and the worker's error once past ``retries``."""
+        on_disk = (self.out / CHECKPOINT).is_file() or (self.out / PREVIOUS).is_file()
+        checkpoint, source = load_checkpoint(self.out) if on_disk else (None, None)
+        if stop.name is not None:  # asked to stop anyway: what is on disk is where it stops
+            episode, step = (checkpoint["episode"], checkpoint["global_step"]) if checkpoint else (0, 0)
+            raise TrainingStopped(str(self.out), episode, step, stop.name, saved=False) from lost.error
+        self.count += 1
+        if self.count > self.retries:
+            lost.error.add_note(
+                f"the run gave up after {self.retries} restart(s) (worker_retries); its last "
+                f"checkpoint stands: resume with 'sioux-marl train --resume {self.out}'"
+            )
+            raise lost.error from None
+        since = f"its last checkpoint, at episode {checkpoint['episode']}" if checkpoint else "the start (no checkpoint yet)"
+        warnings.warn(
+            f"{lost.error}; restart {self.count} of at most {self.retries} (worker_retries): training goes on from {since}",
+            RecoveryWarning,
+            stacklevel=3,  # the caller of train()
+        )
+        return checkpoint, source

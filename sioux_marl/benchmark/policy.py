@@ -10,6 +10,11 @@ A policy drives one env episode by episode::
 the env (its scenario, ``env.sim``) and call ``env.set_fingerprints`` with its action
 probabilities, which the next observation then shows as fingerprints (§4.1); a policy that does not
 leaves the env's default, the one-hot of its last action.
+
+A policy named by a spec (``module:factory``, see :mod:`sioux_marl.benchmark.spec`) may declare the
+env it needs with two optional attributes, outside the Protocol so that a policy without them
+still is one: ``mode`` (``"joint"``, ``"signal"`` or ``"routing"``; without it, the mode asked
+for, joint by default) and ``env_config`` (a dict of ``parallel_env`` settings).
 """
 
 from __future__ import annotations

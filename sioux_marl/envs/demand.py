@@ -4,7 +4,9 @@ Per OD, the flow in period p is ``ratio[p] * peak_flow * demand_scale`` (veh/h).
 departures place the k-th vehicle where the cumulative expected count reaches k - 1/2, so a
 period's fractional vehicle carries over to the next; ``poisson`` draws a Poisson count per period
 with uniform departure times. Compliance (§5.3) is drawn per vehicle from its own stream, so the
-same seed gives the same departures whatever the compliance rate. The expected number of
+same seed gives the same departures whatever the compliance rate. An OD with vehicle types
+(:mod:`~sioux_marl.scenario.vtypes`) gives its k-th vehicle the type furthest behind its share
+after k vehicles, so the types interleave evenly and draw nothing from the seed. The expected number of
 departures after ``demand_scale`` may not exceed
 :data:`~sioux_marl.scenario.loader.MAX_EPISODE_VEHICLES` (a ConfigError, raised before any
 departure is drawn).
@@ -22,7 +24,8 @@ import numpy as np
 
 from sioux_marl.errors import ConfigError
 from sioux_marl.scenario.loader import MAX_EPISODE_VEHICLES, expected_vehicles
-from sioux_marl.scenario.model import Scenario
+from sioux_marl.scenario.model import OD, Scenario
+from sioux_marl.scenario.vtypes import BUILTIN
 
 DEPARTURE_MODES = ("even", "poisson")
 
@@ -33,6 +36,7 @@ class Departure:
     od: int
     depart: float
     compliant: bool
+    vtype: str = BUILTIN
 
 
 def route_id(od: int, route: int) -> str:
@@ -46,6 +50,20 @@ def _even_times(rates: np.ndarray, period_s: float) -> np.ndarray:
     targets = np.arange(0.5, cumulative[-1], 1.0)
     edges = np.arange(len(cumulative)) * period_s
     return np.interp(targets, cumulative, edges)  # monotone: zero-rate periods are skipped over
+
+
+def _vehicle_types(od: OD, n: int) -> list[str]:
+    if len(od.vehicle_types) < 2:
+        return [od.vehicle_types[0][0] if od.vehicle_types else BUILTIN] * n
+    ids = [vid for vid, _ in od.vehicle_types]
+    shares = np.array([share for _, share in od.vehicle_types])
+    given = np.zeros(len(ids))
+    out = []
+    for k in range(1, n + 1):
+        t = int(np.argmax(shares * k - given))
+        given[t] += 1
+        out.append(ids[t])
+    return out
 
 
 def _poisson_times(rates: np.ndarray, period_s: float, rng: np.random.Generator) -> np.ndarray:
@@ -83,10 +101,11 @@ def departures(
     for od in scenario.ods:
         rates = np.asarray(scenario.profiles[od.profile]) * od.peak_flow * demand_scale
         times = _even_times(rates, scenario.period_s) if mode == "even" else _poisson_times(rates, scenario.period_s, demand_rng)
-        out += [Departure(f"{od.index}.{k}", od.index, round(float(t), 2), False) for k, t in enumerate(times)]
+        types = _vehicle_types(od, len(times))
+        out += [Departure(f"{od.index}.{k}", od.index, round(float(t), 2), False, types[k]) for k, t in enumerate(times)]
     out.sort(key=lambda d: (d.depart, d.od, d.vehicle))
     draws = compliance_rng.random(len(out))
-    return [Departure(d.vehicle, d.od, d.depart, bool(u < compliance)) for d, u in zip(out, draws)]
+    return [Departure(d.vehicle, d.od, d.depart, bool(u < compliance), d.vtype) for d, u in zip(out, draws)]
 
 
 def _real(x) -> bool:
@@ -94,18 +113,21 @@ def _real(x) -> bool:
 
 
 def write_routes(scenario: Scenario, deps: list[Departure], path: Path) -> Path:
-    """A SUMO route file: the vehicle type, every OD's routes, and the vehicles on the
+    """A SUMO route file: the vehicle types, every OD's routes, and the vehicles on the
     pre-defined route (route agents change it at run time)."""
     v = scenario.vehicle
-    lines = [
-        "<routes>",
-        f'  <vType id="car" length="{v.length_m:g}" accel="{v.accel_m_s2:g}" decel="{v.decel_m_s2:g}"'
-        f' maxSpeed="{v.max_speed_m_s:g}"/>',
-    ]
+    lines = ["<routes>"]
+    if BUILTIN not in scenario.vehicle_types:
+        lines.append(
+            f'  <vType id="{BUILTIN}" length="{v.length_m:g}" accel="{v.accel_m_s2:g}" decel="{v.decel_m_s2:g}"'
+            f' maxSpeed="{v.max_speed_m_s:g}"/>'
+        )
+    for vid, attrs in scenario.vehicle_types.items():
+        lines.append(f"  <vType id={quoteattr(vid)}" + "".join(f" {k}={quoteattr(a)}" for k, a in attrs.items()) + "/>")
     for od in scenario.ods:
         lines += [f'  <route id="{route_id(od.index, r.index)}" edges="{" ".join(r.edges)}"/>' for r in od.routes]
     lines += [
-        f'  <vehicle id={quoteattr(d.vehicle)} type="car" route="{route_id(d.od, 0)}" depart="{d.depart:.2f}"'
+        f'  <vehicle id={quoteattr(d.vehicle)} type={quoteattr(d.vtype)} route="{route_id(d.od, 0)}" depart="{d.depart:.2f}"'
         ' departLane="best" departSpeed="max"/>'
         for d in deps
     ]

@@ -14,6 +14,11 @@ from sioux_marl.experiments.parallel import add_parallel_args, parallel_kwargs
 def _table2(ns: argparse.Namespace) -> int:
     from sioux_marl.experiments.table2 import MODES, default_baselines, table2, table2_from_evaluations
 
+    if ns.policy and ns.from_evaluations:
+        raise ConfigError("policy", dict(ns.policy), "none with --from-evaluations (it simulates nothing)")
+    labels = [label for label, _ in ns.policy or ()]
+    if len(set(labels)) < len(labels):
+        raise ConfigError("policy", labels, "one spec per label")
     if ns.baselines_from and not ns.from_evaluations:
         raise ConfigError(
             "baselines_from", ns.baselines_from, "only with --from-evaluations (otherwise the baselines are simulated)"
@@ -45,6 +50,7 @@ def _table2(ns: argparse.Namespace) -> int:
             episodes=ns.episodes,
             baselines=default_baselines() if ns.baselines is None else ns.baselines,
             modes=tuple(MODES if ns.modes is None else ns.modes),
+            policies=dict(ns.policy or ()),
             horizon_s=ns.horizon_s,
             train=not ns.no_train,
             greedy=not ns.sampled,
@@ -68,12 +74,13 @@ def _sweep(ns: argparse.Namespace) -> int:
 
     sweep(
         ns.command_name,
-        ns.runs,
+        ns.runs or [],
         ns.levels,
         Path(ns.out),
         scenario=ns.scenario,
         episodes=ns.episodes,
         greedy=not ns.sampled,
+        policy=ns.policy,
         **parallel_kwargs(ns),
     )
     print(f"written: {Path(ns.out) / ns.command_name}.csv/.json/.png")
@@ -107,6 +114,16 @@ def _positive(text: str) -> int:
     return value
 
 
+def _labelled_spec(text: str) -> tuple[str, str]:
+    label, sep, spec = text.partition("=")
+    if not sep or not label.strip() or not spec:
+        raise argparse.ArgumentTypeError(f"expected LABEL=SPEC, got {text!r}")
+    return label.strip(), spec
+
+
+_SPEC_HELP = "baseline:NAME, maa2c:DIR or MODULE:FACTORY (a callable returning a Policy; see docs/benchmark.md)"
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     from sioux_marl.experiments.sweeps import COMPLIANCE_LEVELS, DEMAND_SCALES
 
@@ -127,6 +144,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="MAA2C modes [all three]; give the flag alone for none (a table of the baselines)",
     )
     t2.add_argument("--baselines", nargs="*", default=None, help="baseline names [all]; give the flag alone for none")
+    t2.add_argument(
+        "--policy",
+        metavar="LABEL=SPEC",
+        action="append",
+        type=_labelled_spec,
+        help=f"an extra row LABEL beside the baselines and MAA2C, the policy SPEC: {_SPEC_HELP}; "
+        "in the mode it declares, joint otherwise; repeatable",
+    )
     t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
     t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")
     t2.add_argument(
@@ -165,8 +190,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     ab.set_defaults(func=_ablation)
 
     for name, levels, what in (("compliance", COMPLIANCE_LEVELS, "Fig. 11"), ("demand", DEMAND_SCALES, "Fig. 12")):
-        sw = cmds.add_parser(name, help=f"{what}: trained joint policies under varying {name}")
-        sw.add_argument("--runs", nargs="+", required=True, help="trained joint run directories")
+        sw = cmds.add_parser(name, help=f"{what}: trained joint policies (or one policy spec) under varying {name}")
+        who = sw.add_mutually_exclusive_group(required=True)
+        who.add_argument("--runs", nargs="+", help="trained joint run directories (their episodes pooled per level)")
+        who.add_argument("--policy", metavar="SPEC", help=f"instead of --runs, one policy: {_SPEC_HELP}")
         sw.add_argument("--levels", type=float, nargs="+", default=list(levels))
         sw.add_argument("--scenario", default="sioux_falls")
         sw.add_argument("--episodes", type=_positive, default=10)

@@ -1,7 +1,9 @@
-"""Fig. 11 (compliance 0 %…100 %) and Fig. 12 (demand × 0.5…1.5) for trained joint policies.
+"""Fig. 11 (compliance 0 %…100 %) and Fig. 12 (demand × 0.5…1.5) for trained joint policies, or
+for any one policy named by a spec (:mod:`sioux_marl.benchmark.spec`).
 
     sioux-marl experiment compliance --runs results/runs/joint_s0 results/runs/joint_s1 --out results/fig11
     sioux-marl experiment demand --runs results/runs/joint_s0 --out results/fig12
+    sioux-marl experiment demand --policy baseline:max_pressure+travel_time --out results/fig12_mp
 
 Every (run, level, held-out seed) is one episode task run in parallel; the rows go to
 ``<name>.csv``, mean ± 95 % CI per level to ``<name>.json`` and the figure to ``<name>.png``.
@@ -13,8 +15,10 @@ import csv
 import json
 from pathlib import Path
 
+from sioux_marl.benchmark import spec
 from sioux_marl.benchmark.protocol import EVAL_SEED_BASE
 from sioux_marl.benchmark.stats import summarise
+from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
@@ -35,12 +39,18 @@ def sweep(
     greedy: bool = True,
     workers: int = 2,
     ray_address: str | None = None,
+    policy: str | None = None,
 ) -> dict:
+    """Sweep either the MAA2C ``runs`` (their episodes pooled per level) or the one ``policy`` spec."""
+    if bool(runs) == (policy is not None):
+        raise ConfigError("runs", runs, "either trained run directories or a policy spec, not both")
+    if policy is not None:
+        spec.check(policy)
     field = SWEPT[kind]
     tasks = [
         EpisodeTask(
             f"{kind}={x:g}",
-            f"maa2c:{run}",
+            policy or f"maa2c:{run}",
             scenario,
             EVAL_SEED_BASE + e,
             env={field: x},
@@ -48,7 +58,7 @@ def sweep(
             extra={field: x, "run": run},
         )
         for x in levels
-        for run in runs
+        for run in runs or [policy]
         for e in range(episodes)
     ]
     rows = run_tasks(run_episode, tasks, workers=workers, ray_address=ray_address, desc=f"{kind} sweep")
@@ -60,7 +70,14 @@ def sweep(
     summary = {x: summarise([r for r in rows if r[field] == x]) for x in levels}
     (out / f"{kind}.json").write_text(
         json.dumps(
-            {"runs": runs, "episodes": episodes, "levels": levels, "summary": {str(x): s for x, s in summary.items()}}, indent=2
+            {
+                "runs": runs,
+                "policy": policy,
+                "episodes": episodes,
+                "levels": levels,
+                "summary": {str(x): s for x, s in summary.items()},
+            },
+            indent=2,
         )
     )
 

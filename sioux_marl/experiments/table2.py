@@ -31,6 +31,7 @@ import numpy as np
 
 from sioux_marl.benchmark.protocol import EVAL_SEED_BASE
 from sioux_marl.benchmark.registry import BASELINES
+from sioux_marl.benchmark.spec import check as check_spec
 from sioux_marl.benchmark.stats import markdown_table, summarise, t_quantile_975
 from sioux_marl.envs.config import MODES
 from sioux_marl.errors import ConfigError
@@ -125,6 +126,7 @@ def table2(
     episodes: int,
     baselines: list[str],
     modes: tuple[str, ...] = MODES,
+    policies: dict[str, str] | None = None,
     horizon_s: int | None = None,
     train: bool = True,
     greedy: bool = True,
@@ -132,11 +134,19 @@ def table2(
     ray_address: str | None = None,
     trainer: dict | None = None,
 ) -> dict:
-    """``trainer``: Args fields for the runs this call starts, e.g. ``{"n_envs": 4, "precision": "bfloat16"}``
+    """``policies``: extra rows, label -> policy spec (:mod:`sioux_marl.benchmark.spec`), each in
+    the mode it fixes or declares (joint otherwise); checked before any work.
+    ``trainer``: Args fields for the runs this call starts, e.g. ``{"n_envs": 4, "precision": "bfloat16"}``
     (runs it resumes keep their own); checked, the device included, before any work."""
     unknown = sorted(set(baselines) - set(BASELINES))
     if unknown:
         raise ConfigError("baselines", unknown, f"names among {sorted(BASELINES)}")
+    policies = dict(policies or {})
+    taken = sorted(label for label in policies if label in baselines or label.startswith("maa2c "))
+    if taken:
+        raise ConfigError("policy", taken, "labels that are no baseline's and do not start with 'maa2c ' (MAA2C's rows)")
+    for policy_spec in policies.values():
+        check_spec(policy_spec)
     if train:
         trainer = dict(trainer or {})
         if trainer:
@@ -159,6 +169,11 @@ def table2(
     ]
     tasks += [
         EpisodeTask(b, f"baseline:{b}", scenario, e, env=env, extra={"train_seed": -1}) for b in baselines for e in eval_seeds
+    ]
+    tasks += [
+        EpisodeTask(label, policy_spec, scenario, e, env=env, greedy=greedy, extra={"train_seed": -1})
+        for label, policy_spec in policies.items()
+        for e in eval_seeds
     ]
     rows = run_tasks(run_episode, tasks, workers=workers, ray_address=ray_address, desc="evaluation episodes")
     write_episodes(rows, out)

@@ -1,4 +1,5 @@
-"""Scenarios as data: loading, validation, route-agent derivation and the relevance graph."""
+"""Scenarios as data: loading, validation, route-agent derivation, the relevance graph, and importing
+any SUMO network with its demand (:mod:`.importer`)."""
 
 from sioux_marl.scenario.loader import available_scenarios, load_scenario
 from sioux_marl.scenario.model import OD, Relevance, Route, RouteAgent, Scenario, Signal

@@ -21,6 +21,10 @@ ratios p1..pN (profiles.csv)               [0, 10] (:data:`MAX_PROFILE_RATIO`)
 total scheduled demand                     (0, 10**6] vehicles (:data:`MAX_EPISODE_VEHICLES`)
 =========================================  =================================================
 
+Imported networks (:mod:`.importer`) may add ``vehicle_types`` to ``scenario.json`` with a
+``vehicle_types`` column in od.csv (:mod:`.vtypes`), and ``uncontrolled_signals``: traffic lights
+that keep the network's own program and need no phases in signals.csv.
+
 The total scheduled demand is the expected number of departures of one episode: the sum over ODs
 of peak_flow_veh_h x (sum of the profile's ratios) x period_s / 3600. A table with no demand rows,
 or whose demand sums to zero, is an error too; :func:`~sioux_marl.envs.demand.departures` applies
@@ -40,6 +44,7 @@ from sioux_marl.scenario.model import OD, Edge, Phase, Route, Scenario, Signal, 
 from sioux_marl.scenario.relevance import relevance_graph
 from sioux_marl.scenario.route_agents import derive_route_agents
 from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H, read_number, read_rows
+from sioux_marl.scenario.vtypes import BUILTIN, check_vehicle_types, parse_shares
 
 STATE_CHARS = set("rugGyYoOs")
 
@@ -112,6 +117,10 @@ def _spec(path: Path) -> dict:
         if key not in VEHICLE_BOUNDS:
             raise ScenarioError(file, f"unknown key; known: {sorted(VEHICLE_BOUNDS)}", field=f"vehicle.{key}")
         _json_number(file, f"vehicle.{key}", value, 0.0, VEHICLE_BOUNDS[key], open_lo=True)
+    spec["vehicle_types"] = check_vehicle_types(file, spec.get("vehicle_types", {}))
+    uncontrolled = spec.get("uncontrolled_signals", [])
+    if not isinstance(uncontrolled, list) or not all(isinstance(j, str) for j in uncontrolled):
+        raise ScenarioError(file, f"must be a list of traffic-light ids, got {uncontrolled!r}", field="uncontrolled_signals")
     return spec
 
 
@@ -129,7 +138,9 @@ def _json_number(file, field, value, lo, hi, *, integer=False, open_lo=False):
     return value
 
 
-def _signals(file: Path, net) -> tuple[Signal, ...]:
+def _signals(file: Path, net, uncontrolled: list[str], spec_file: Path) -> tuple[Signal, ...]:
+    """The phase sets of signals.csv; every traffic light of the network has one, except those
+    scenario.json lists as ``uncontrolled_signals`` (they keep the network's own program)."""
     links, out_links = {}, {}
     for tls in net.getTrafficLights():
         by_index = {idx: (lane.getID(), out.getID()) for lane, out, idx in tls.getConnections()}
@@ -161,7 +172,11 @@ def _signals(file: Path, net) -> tuple[Signal, ...]:
                 file, f"state {state!r} has characters outside {''.join(sorted(STATE_CHARS))}", row=i, field="state"
             )
         phases[j][k] = Phase(r["name"], state, read_number(file, i, "green_s", r["green_s"], minimum=1.0, maximum=MAX_GREEN_S))
-    missing = sorted(set(links) - set(phases), key=natural_key)
+    for j in uncontrolled:
+        if j not in links or j in phases:
+            why = "has phases in signals.csv" if j in phases else "is not a traffic light of the network"
+            raise ScenarioError(spec_file, f"{j!r} {why}", field="uncontrolled_signals")
+    missing = sorted(set(links) - set(phases) - set(uncontrolled), key=natural_key)
     if missing:
         raise ScenarioError(file, f"traffic lights without phases: {missing}", field="junction")
     signals = []
@@ -188,7 +203,7 @@ def _profiles(file: Path, n_periods: int) -> dict[int, tuple[float, ...]]:
     return out
 
 
-def _ods(file: Path, nodes, edge_between, profiles, period_s: int) -> tuple[OD, ...]:
+def _ods(file: Path, nodes, edge_between, profiles, period_s: int, vehicle_types) -> tuple[OD, ...]:
     cols = ("index", "origin", "destination", "peak_flow_veh_h", "profile", "routes")
     ods: dict[int, OD] = {}
     rows = read_rows(file, cols)
@@ -219,15 +234,18 @@ def _ods(file: Path, nodes, edge_between, profiles, period_s: int) -> tuple[OD, 
                 raise ScenarioError(
                     file, f"route {' '.join(seq)!r} is not a path on the network: no edge {a!r} -> {b!r}", row=i, field="routes"
                 )
-            if len(set(seq)) != len(seq):
-                raise ScenarioError(file, f"route {' '.join(seq)!r} visits a node twice", row=i, field="routes")
+            # A node may recur (a trip that turns back), an edge not: a route agent would reroute a
+            # vehicle each time it entered its upstream edge, and send it round again.
+            if len(set(hops)) != len(hops):
+                raise ScenarioError(file, f"route {' '.join(seq)!r} uses an edge twice", row=i, field="routes")
             routes.append(Route(len(routes), tuple(seq), tuple(hops)))
         if not routes:
             raise ScenarioError(file, f"OD {idx} has no route", row=i, field="routes")
         if len({r_.edges for r_ in routes}) != len(routes):
             raise ScenarioError(file, f"OD {idx} lists the same route twice", row=i, field="routes")
         flow = read_number(file, i, "peak_flow_veh_h", r["peak_flow_veh_h"], maximum=MAX_PEAK_FLOW_VEH_H)
-        ods[idx] = OD(idx, r["origin"], r["destination"], flow, profile, tuple(routes))
+        types = parse_shares(file, i, r.get("vehicle_types"), {BUILTIN, *vehicle_types})
+        ods[idx] = OD(idx, r["origin"], r["destination"], flow, profile, tuple(routes), types)
     _check_total_demand(file, list(ods.values()), profiles, period_s)
     return tuple(ods[k] for k in sorted(ods))
 
@@ -277,9 +295,9 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
             raise ScenarioError(files["network"], f"two edges join {pair[0]!r} -> {pair[1]!r}; node paths would be ambiguous")
         edge_between[pair] = e.getID()
         edges[e.getID()] = Edge(e.getID(), *pair, e.getLength(), tuple(lane.getID() for lane in e.getLanes()))
-    signals = _signals(files["signals"], net)
+    signals = _signals(files["signals"], net, spec.get("uncontrolled_signals", []), root / "scenario.json")
     profiles = _profiles(files["profiles"], spec["horizon_s"] // spec["period_s"])
-    ods = _ods(files["demand"], nodes, edge_between, profiles, spec["period_s"])
+    ods = _ods(files["demand"], nodes, edge_between, profiles, spec["period_s"], spec["vehicle_types"])
     route_agents = derive_route_agents(ods, {s.junction for s in signals})
     edges = {k: edges[k] for k in sorted(edges)}
     loaded = {"scenario.json": root / "scenario.json", **{Path(v).as_posix(): root / v for v in spec["files"].values()}}
@@ -301,4 +319,6 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
         relevance=relevance_graph(signals, edges.values(), route_agents),
         content_hash=files_digest(loaded),
         edge_between=edge_between,
+        vehicle_types=spec["vehicle_types"],
+        uncontrolled_signals=tuple(sorted(spec.get("uncontrolled_signals", []), key=natural_key)),
     )

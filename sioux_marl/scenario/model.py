@@ -70,6 +70,8 @@ class OD:
     peak_flow: float  # veh/h
     profile: int
     routes: tuple[Route, ...]
+    # (SUMO vType id, share) of its vehicles; empty: all of the scenario's ``vehicle`` type
+    vehicle_types: tuple[tuple[str, float], ...] = ()
 
     @property
     def predefined(self) -> Route:
@@ -135,6 +137,10 @@ class Scenario:
     relevance: Relevance  # derived from signals, edges and RAs (scenario.relevance)
     content_hash: str  # of the files it was loaded from (scenario.identity)
     edge_between: Mapping[tuple[str, str], str] = field(repr=False)
+    # SUMO vType id -> its attributes, as scenario.json's ``vehicle_types`` gives them (imported networks)
+    vehicle_types: Mapping[str, Mapping[str, str]] = field(default_factory=dict)
+    # traffic lights of the network that no agent controls: they run the network's own program
+    uncontrolled_signals: tuple[str, ...] = ()
 
     @property
     def signal_ids(self) -> tuple[str, ...]:

@@ -151,4 +151,5 @@ def test_site_builds_with_warnings_as_errors(tmp_path: Path):
     training = (tmp_path / "site" / "training" / "index.html").read_text()
     assert "update_per_env" in training and "One Adam step per env" in training
     environment = (tmp_path / "site" / "environment" / "index.html").read_text()
-    assert "time_to_teleport_s=600" in environment
+    assert "SUMO&#39;s jam teleport" in environment or "SUMO's jam teleport" in environment  # EnvConfig's field docs
+    assert "info_metrics" in environment

@@ -181,7 +181,7 @@ def test_updates_per_env_batch_keep_the_papers_count_at_any_n_envs(tmp_path, mon
 
     calls = []
     real = maa2c.update
-    monkeypatch.setattr(maa2c, "update", lambda *a, **k: calls.append(a[3]["actions"].shape[2]) or real(*a, **k))
+    monkeypatch.setattr(maa2c, "update", lambda *a, **k: calls.append(a[3].actions.shape[2]) or real(*a, **k))
     train(
         replace(
             SHORT,

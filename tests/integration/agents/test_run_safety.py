@@ -21,8 +21,8 @@ import torch
 from sioux_marl.agents import maa2c
 from sioux_marl.agents.maa2c import Args, load_policy, train
 from sioux_marl.agents.rundir import kept_rows, read_checkpoint
-from sioux_marl.agents.vector import VectorEnv
 from sioux_marl.cli import main
+from sioux_marl.envs.vector import VectorEnv
 from sioux_marl.errors import ConfigError, EnvWorkerError, RecoveryWarning, RunDirError
 
 TINY_NETS = dict(signal_hidden=(8, 8, 8, 8), route_hidden=(8, 8, 8, 8), lstm_size=8)

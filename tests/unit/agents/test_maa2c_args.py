@@ -1,9 +1,14 @@
-"""Args validation and the env grouping of the pipelined rollout (no SUMO)."""
+"""Args validation, the env grouping of the pipelined rollout and the train command's help (no SUMO)."""
+
+import dataclasses
 
 import pytest
 import torch
 
-from sioux_marl.agents.maa2c import Args, env_groups, torch_device
+from sioux_marl.agents.field_docs import field_docs
+from sioux_marl.agents.maa2c import Args, torch_device
+from sioux_marl.agents.pipeline import env_groups
+from sioux_marl.cli import main
 from sioux_marl.errors import ConfigError
 
 
@@ -63,3 +68,17 @@ def test_a_cuda_device_torch_cannot_use_is_refused_naming_why(monkeypatch):
     )
     with pytest.raises(ConfigError, match="this machine has 2 CUDA device"):
         torch_device(Args(device="cuda:2"))
+
+
+def test_every_args_field_is_documented_and_the_train_help_is_that_doc(capsys):
+    docs = field_docs(Args)
+    assert set(docs) == {f.name for f in dataclasses.fields(Args)}
+    assert docs["overwrite"].startswith("A fresh run onto a directory that holds a run (args.json, checkpoint.pt,")
+    assert "(RunDirError)" in docs["overwrite"] and "``" not in docs["overwrite"]  # reST made plain text
+    with pytest.raises(SystemExit):
+        main(["train", "--help"])
+    shown = " ".join(capsys.readouterr().out.split())  # argparse wraps the help at spaces
+    for option, field in [("--n-envs N_ENVS", "n_envs"), ("--step-timeout-s SECONDS|none", "step_timeout_s")]:
+        assert f"{option} {docs[field]} [{getattr(Args(), field)}]" in shown
+    for flag, setting in [("--no-pipeline", "pipeline=False"), ("--pin-cpus", "pin_cpus=True")]:
+        assert f"{flag} {setting} ({setting.split('=')[0]}: {docs[setting.split('=')[0]]})" in shown

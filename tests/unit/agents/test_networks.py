@@ -1,4 +1,4 @@
-"""The stacked networks compute exactly what separate per-agent nets (the paper's) would."""
+"""The stacked networks compute exactly what the separate per-agent nets of sioux_marl.agents.reference (the paper's) do."""
 
 import math
 
@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 import torch
 from gymnasium.spaces import Discrete
-from torch import nn
 
 from sioux_marl.agents.a2c import clip_grad_norm_per_net_
 from sioux_marl.agents.evaluation import MAA2CPolicy
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic, StackedLSTM
+from sioux_marl.agents.reference import agent_nets, unroll
 
 # Block sizes per agent (SA: wave, wait, arrival, fingerprint; RA: arrival, down, wave, fingerprint).
 # Agents of a kind differ, some blocks are empty, and the RAs' wave block is empty for all of them.
@@ -62,58 +62,6 @@ def random_obs(rng, steps: int, n_envs: int) -> list[list[dict[str, np.ndarray]]
     ]
 
 
-class AgentNet(nn.Module):
-    """One agent's net as the paper draws it: an FC per state type, LSTM cell, head."""
-
-    def __init__(self, tower, kind: str, i: int, g: int, sizes, out: int):
-        super().__init__()
-        widths = HIDDEN[kind]
-        self.sizes = sizes
-        self.fc = nn.ModuleList(nn.Linear(s, w) if s else None for s, w in zip(sizes, widths))
-        self.fc_bias = [tower.fc[kind][j].bias[i] for j in range(4)]  # an empty block's FC is ReLU(bias)
-        self.cell = nn.LSTMCell(sum(widths), LSTM)
-        self.head = nn.Linear(LSTM, out)
-        with torch.no_grad():
-            for j, layer in enumerate(self.fc):
-                if layer is not None:
-                    layer.weight.copy_(tower.fc[kind][j].weight[i, : sizes[j]].T)
-                    layer.bias.copy_(tower.fc[kind][j].bias[i])
-            self.cell.weight_ih.copy_(tower.ih[kind].weight[i].T)
-            self.cell.bias_ih.copy_(tower.ih[kind].bias[i])
-            self.cell.weight_hh.copy_(tower.hh.weight[g].T)
-            self.cell.bias_hh.zero_()
-            self.head.weight.copy_(tower.head.weight[g, :, :out].T)
-            self.head.bias.copy_(tower.head.bias[g, :out])
-
-    def forward(self, obs: torch.Tensor, state):
-        parts, start = [], 0
-        for j, size in enumerate(self.sizes):
-            block = obs[start : start + size]
-            start += size
-            parts.append(torch.relu(self.fc[j](block) if size else self.fc_bias[j].detach()))
-        h, c = self.cell(torch.cat(parts).unsqueeze(0), state)
-        return self.head(h)[0], (h, c)
-
-
-def reference(model: ActorCritic, observations, tower_name: str):
-    """Outputs of separate per-agent nets over the sequence: {agent: (steps, envs, out)}."""
-    tower = getattr(model, tower_name)
-    out = {}
-    for lay in model.layouts:
-        for i, (a, g) in enumerate(zip(lay.agents, lay.index)):
-            net = AgentNet(tower, lay.kind, i, g, SIZES[a], N_ACTIONS[a] if tower_name == "policy" else 1)
-            per_env = []
-            for e in range(len(observations[0])):
-                state = (torch.zeros(1, LSTM), torch.zeros(1, LSTM))
-                seq = []
-                for step in observations:
-                    y, state = net(torch.from_numpy(step[e][a]), state)
-                    seq.append(y)
-                per_env.append(torch.stack(seq))
-            out[a] = torch.stack(per_env, dim=1)
-    return out
-
-
 def batched(model: ActorCritic, inputs: Inputs, observations):
     packed = [inputs.pack(step) for step in observations]
     xs = {k: torch.cat([p[k] for p in packed], dim=1) for k in packed[0]}
@@ -126,7 +74,7 @@ def test_batched_forward_equals_separate_per_agent_nets():
     obs = random_obs(np.random.default_rng(1), steps=5, n_envs=2)
     with torch.no_grad():
         logits, values, _, _ = batched(model, inputs, obs)
-        ref_pi, ref_v = reference(model, obs, "policy"), reference(model, obs, "value")
+        ref_pi, ref_v = (unroll(agent_nets(model, tower), model.layouts, obs) for tower in ("policy", "value"))
     for g, a in enumerate(AGENTS):
         assert torch.allclose(logits[g, ..., : N_ACTIONS[a]], ref_pi[a], atol=1e-5)
         assert torch.allclose(values[g], ref_v[a][..., 0], atol=1e-5)
@@ -138,20 +86,17 @@ def test_batched_gradients_equal_separate_per_agent_nets():
     logits, values, _, _ = batched(model, inputs, obs)
     weights = torch.randn(logits.shape, generator=torch.Generator().manual_seed(3))
     (torch.where(torch.isinf(logits), 0.0, logits * weights).sum() + values.sum()).backward()
+    nets = agent_nets(model, "policy")
+    outputs = unroll(nets, model.layouts, obs)
+    sum((outputs[a] * weights[g, ..., : N_ACTIONS[a]]).sum() for g, a in enumerate(AGENTS)).backward()
     for lay in model.layouts:
         for i, (a, g) in enumerate(zip(lay.agents, lay.index)):
-            net = AgentNet(model.policy, lay.kind, i, g, SIZES[a], N_ACTIONS[a])
-            state = (torch.zeros(1, LSTM), torch.zeros(1, LSTM))
-            loss = 0.0
-            for t, step in enumerate(obs):
-                y, state = net(torch.from_numpy(step[0][a]), state)
-                loss = loss + (y * weights[g, t, 0, : N_ACTIONS[a]]).sum()
-            loss.backward()
+            net = nets[a]
             assert torch.allclose(model.policy.ih[lay.kind].weight.grad[i], net.cell.weight_ih.grad.T, atol=1e-5)
             assert torch.allclose(model.policy.hh.weight.grad[g], net.cell.weight_hh.grad.T, atol=1e-5)
             assert torch.allclose(model.policy.head.weight.grad[g, :, : N_ACTIONS[a]], net.head.weight.grad.T, atol=1e-5)
             for j, layer in enumerate(net.fc):
-                if layer is not None:
+                if SIZES[a][j]:
                     stacked = model.policy.fc[lay.kind][j].weight.grad[i]
                     assert torch.allclose(stacked[: SIZES[a][j]], layer.weight.grad.T, atol=1e-5)
                     assert not stacked[SIZES[a][j] :].any()  # padded rows get no gradient

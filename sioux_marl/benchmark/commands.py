@@ -1,0 +1,103 @@
+"""``sioux-marl evaluate`` (registered into :mod:`sioux_marl.cli`): a benchmark tool, not the trainer's.
+
+    sioux-marl evaluate runs/joint --episodes 10 --sampled          # a trained MAA2C run
+    sioux-marl evaluate --policy baseline:max_pressure               # a baseline, in its own mode
+    sioux-marl evaluate --policy my_policies:make --mode signal      # any module:factory
+
+Table 2's metrics over held-out episodes, mean ± 95% CI, printed and written as JSON and Markdown.
+Policy specs and how a policy's env mode is chosen: :mod:`sioux_marl.benchmark.spec`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+from functools import partial
+from pathlib import Path
+
+from sioux_marl.envs.config import MODES
+
+
+def _integer(lo: int):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if value < lo:
+            raise argparse.ArgumentTypeError(f"{value} is invalid; allowed: an integer >= {lo}")
+        return value
+
+    parse.__name__ = f"integer >= {lo}"
+    return parse
+
+
+def _evaluate(ns: argparse.Namespace) -> int:
+    import sioux_marl
+    from sioux_marl.agents.evaluation import MAA2CPolicy, policy_about
+    from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
+    from sioux_marl.benchmark.spec import resolve
+    from sioux_marl.errors import ConfigError
+
+    if (ns.run_dir is None) == (ns.policy is None):
+        raise ConfigError("policy", ns.policy, "either a run directory DIR or --policy SPEC, not both")
+    spec = ns.policy or f"maa2c:{ns.run_dir}"
+    resolved = resolve(spec, mode=ns.mode, greedy=not ns.sampled)
+    policy, mode = resolved.policy, resolved.mode
+    trained = isinstance(policy, MAA2CPolicy)
+    if ns.sampled and not trained:
+        raise ConfigError("sampled", True, "only for a MAA2C policy (DIR or --policy maa2c:DIR)")
+    scenario = ns.scenario or (policy.scenario if trained else "sioux_falls")
+    settings = resolved.settings | ({} if ns.horizon_s is None else {"horizon_s": ns.horizon_s})
+    make_env = partial(sioux_marl.parallel_env, scenario, mode=mode, **settings)
+    results = evaluate(policy, make_env, eval_seeds(ns.episodes), workers=ns.workers, progress=not ns.no_progress)
+    summary = summarise(results)
+    if trained:
+        run, how = spec.partition(":")[2], "sampled" if ns.sampled else "greedy"
+        title, label = f"MAA2C ({how}), {mode} control, {scenario}", f"maa2c {mode}"
+        about, out = policy_about(policy, run), Path(run) / "evaluation.json"
+        print(f"{ns.episodes} held-out episodes ({how} actions), mean ± 95% CI:\n")
+    else:
+        title, label = f"{policy.name} ({spec}), {mode} control, {scenario}", policy.name
+        about = {"policy": spec, "scenario": scenario, "mode": mode, "env_config": settings}
+        out = Path("evaluations") / (re.sub(r"[^\w.+-]", "_", policy.name) + ".json")
+        print(f"{ns.episodes} held-out episodes, mean ± 95% CI:\n")
+    json_path, md_path = write_report(summary, ns.out or out, results, title=title, label=label, about=about)
+    print(markdown_table({label: summary}))
+    print(f"written: {json_path}, {md_path}")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``evaluate`` subcommand to the ``sioux-marl`` parser."""
+    ev = sub.add_parser(
+        "evaluate",
+        help="evaluate a trained run or any policy spec on held-out seeds (Table 2's metrics)",
+        description="Run full episodes of a policy on held-out seeds; print and write mean ± 95% CI. "
+        "The policy: a trained MAA2C run directory DIR, or --policy SPEC.",
+    )
+    ev.add_argument("run_dir", metavar="DIR", nargs="?", help="training run directory (holds checkpoint.pt)")
+    ev.add_argument(
+        "--policy",
+        metavar="SPEC",
+        help="instead of DIR: baseline:NAME, maa2c:DIR or MODULE:FACTORY (a callable of an importable module, "
+        "or of a .py file in the current directory, returning a Policy)",
+    )
+    ev.add_argument(
+        "--mode", choices=MODES, help="env mode of a MODULE:FACTORY policy that declares none [joint]; others fix their own"
+    )
+    ev.add_argument("--scenario", help="scenario name or folder [a run's own; otherwise sioux_falls]")
+    ev.add_argument("--horizon-s", type=_integer(5), help="episode length in s, a multiple of 5 [the scenario's]")
+    ev.add_argument("--episodes", type=_integer(1), default=10, help="episodes, seeds 10000000 + i [10]")
+    how = ev.add_mutually_exclusive_group()
+    how.add_argument("--greedy", action="store_true", help="MAA2C: argmax actions (the default)")
+    how.add_argument("--sampled", action="store_true", help="MAA2C: sample actions from the policy")
+    ev.add_argument("--workers", type=_integer(1), default=1, help="episodes in parallel processes [1]")
+    ev.add_argument(
+        "--out",
+        type=Path,
+        metavar="FILE",
+        help="JSON report (and a .md beside it) [DIR/evaluation.json, or evaluations/<policy name>.json]",
+    )
+    ev.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    ev.set_defaults(func=_evaluate)

@@ -1,0 +1,245 @@
+"""Any SUMO network with its demand as a scenario folder (``sioux-marl scenario import``).
+
+    from sioux_marl.scenario.importer import import_network
+    report = import_network("grid4x4.net.xml", ["grid4x4_1.rou.xml"], "grid4x4")
+    report = import_network(None, None, "cologne8", sumocfg="cologne8.sumocfg")
+    env = sioux_marl.parallel_env("grid4x4", mode="joint")
+
+What it infers, and what overrides it:
+
+* **Signals**: every traffic light with a usable program becomes a signal agent, its green phases
+  the phase set and the program the fixed-time plan (:mod:`.tls_programs`); the env's transition
+  time is the programs' median yellow + all-red time. ``exclude_signals`` leaves junctions to
+  their own program, as are those without a usable one.
+* **Window**: the episode starts where the demand does (its first departure, whole seconds) and
+  ends after its last, unless ``begin``/``end`` or the sumocfg's ``<time>`` say otherwise. Episode
+  second 0 is second ``begin`` of the source. The horizon is whole ``period_s`` periods and at least
+  the env's default episode (3600 s), so that ``parallel_env(folder)`` runs with its defaults.
+* **Demand**: vehicles, trips and flows (:mod:`.route_files`) grouped into ODs by first and last
+  edge and counted per ``period_s`` (:mod:`.od_demand`): an OD's flow profile is its count per
+  period, its peak flow the largest; the env then draws departures from it (``departures=even``
+  or ``poisson``), so counts per period are kept, exact departure times are not.
+* **Routes**: an OD's routes from the file where it gives two or more, otherwise its route (or the
+  fastest path) and the next fastest, up to ``k``; ``routed_ods`` busiest ODs (``"all"``: every
+  one) get alternatives, or exactly the ``ods`` named as (first edge, last edge). Route agents and
+  the relevance graph follow as for every scenario (:mod:`.route_agents`, :mod:`.relevance`).
+* **Vehicle types**: the file's vTypes as they are, in each OD's shares (:mod:`.vtypes`).
+
+Written: ``network.net.xml`` (the network byte for byte), ``signals.csv``, ``od.csv``,
+``profiles.csv``, ``scenario.json``, and ``import_report.json``: what was imported and what was
+skipped, and why (not part of the scenario's content hash). Bad input raises a
+:class:`~sioux_marl.errors.ScenarioError` naming the file and the element.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import shutil
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+from sioux_marl.errors import ConfigError, ScenarioError
+from sioux_marl.scenario.import_report import build_report, demand_report
+from sioux_marl.scenario.loader import MAX_HORIZON_S, load_scenario
+from sioux_marl.scenario.model import natural_key
+from sioux_marl.scenario.od_demand import Window, group_demand, route_sets, type_shares, used_types
+from sioux_marl.scenario.route_files import read_route_files
+from sioux_marl.scenario.sumocfg import read_sumocfg
+from sioux_marl.scenario.tls_programs import common_transition_s, signal_plans
+
+DEFAULT_K = 3
+DEFAULT_PERIOD_S = 300
+DEFAULT_ROUTED_ODS = 20
+MIN_HORIZON_S = 3600  # the env's default episode
+REPORT = "import_report.json"
+FILES = {"network": "network.net.xml", "signals": "signals.csv", "demand": "od.csv", "profiles": "profiles.csv"}
+
+
+def _read_net(net_file: Path):
+    import sumolib
+
+    if not net_file.is_file():
+        raise ScenarioError(net_file, "file not found")
+    try:
+        net = sumolib.net.readNet(str(net_file), withPrograms=True)
+    except Exception as exc:  # sumolib raises plain SAX/XML errors
+        raise ScenarioError(net_file, f"not a readable SUMO network: {exc}") from None
+    if not net.getEdges():
+        raise ScenarioError(net_file, "not a readable SUMO network: it has no edges")
+    between: dict[tuple[str, str], str] = {}
+    for e in sorted(net.getEdges(), key=lambda e: natural_key(e.getID())):
+        pair = (e.getFromNode().getID(), e.getToNode().getID())
+        if pair in between:
+            raise ScenarioError(
+                net_file,
+                f"edges {between[pair]!r} and {e.getID()!r} both join {pair[0]!r} -> {pair[1]!r}; a scenario names routes "
+                "by their junctions, so parallel edges cannot be told apart",
+            )
+        between[pair] = e.getID()
+    for n in net.getNodes():
+        if any(c.isspace() or c == "|" for c in n.getID()):
+            raise ScenarioError(net_file, f"junction id {n.getID()!r} holds whitespace or '|', which od.csv uses as separators")
+    return net
+
+
+def _window(items, begin, end, period_s: int, cfg, route_paths) -> tuple[Window, str]:
+    """The demand's window and how it was chosen: given, from the sumocfg, or the demand's own span."""
+    how = []
+    if begin is None and cfg is not None and cfg.begin is not None:
+        begin = cfg.begin
+        how.append("begin from the sumocfg")
+    if end is None and cfg is not None and cfg.end is not None:
+        end = cfg.end
+        how.append("end from the sumocfg")
+    if not items and (begin is None or end is None):
+        raise ScenarioError(route_paths[0], "no vehicles, trips or flows to import")
+    if begin is None:
+        begin = math.floor(min(i.begin for i in items))
+        how.append("begin at the first departure")
+    if end is None:
+        end = max(i.end if i.end > i.begin else math.floor(i.begin) + 1 for i in items)
+        how.append("end after the last")
+    if not end > begin:
+        raise ScenarioError(route_paths[0], f"the window [{begin:g}, {end:g}) s is empty")
+    horizon = int(math.ceil(max(end - begin, MIN_HORIZON_S) / period_s) * period_s)
+    if horizon > MAX_HORIZON_S:
+        raise ScenarioError(
+            route_paths[0], f"the window [{begin:g}, {end:g}) s is longer than a day ({MAX_HORIZON_S} s); pass begin/end"
+        )
+    return Window(float(begin), float(end), period_s, horizon), "; ".join(how) or "begin and end as given"
+
+
+def _routed(demand, ods: Sequence[tuple[str, str]], routed_ods, route_paths) -> set[tuple[str, str]]:
+    if ods:
+        missing = [od for od in ods if tuple(od) not in demand]
+        if missing:
+            raise ScenarioError(route_paths[0], f"no demand in the window runs from and to the edges {missing} (option ods)")
+        return {tuple(od) for od in ods}
+    busiest = sorted(demand, key=lambda key: (-demand[key].vehicles, key))
+    return set(busiest if routed_ods == "all" else busiest[:routed_ods])
+
+
+def _check_options(k, period_s, routed_ods) -> None:
+    for name, value in (("k", k), ("period_s", period_s)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ConfigError(name, value, "an integer >= 1")
+    if routed_ods != "all" and (isinstance(routed_ods, bool) or not isinstance(routed_ods, int) or routed_ods < 0):
+        raise ConfigError("routed_ods", routed_ods, "an integer >= 0 or 'all'")
+
+
+def _write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence]) -> None:
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(header)
+        w.writerows(rows)
+
+
+def _nodes(net, edges: Sequence[str]) -> list[str]:
+    return [net.getEdge(edges[0]).getFromNode().getID(), *(net.getEdge(e).getToNode().getID() for e in edges)]
+
+
+def _write_demand(out: Path, net, demand, sets, window: Window) -> None:
+    profiles: dict[tuple[str, ...], int] = {}
+    rows = []
+    for index, key in enumerate(sorted(sets, key=lambda kv: (natural_key(kv[0]), natural_key(kv[1]))), start=1):
+        od = demand[key]
+        peak = float(od.counts.max())
+        ratios = tuple(f"{c / peak:.9g}" for c in od.counts)
+        profile = profiles.setdefault(ratios, len(profiles) + 1)
+        nodes = [_nodes(net, r) for r in sets[key]]
+        routes = "|".join(" ".join(n) for n in nodes)
+        flow = f"{peak * 3600 / window.period_s:.9g}"
+        rows.append([index, nodes[0][0], nodes[0][-1], flow, profile, routes, type_shares(od), " ".join(key)])
+    _write_csv(
+        out / FILES["demand"],
+        ["index", "origin", "destination", "peak_flow_veh_h", "profile", "routes", "vehicle_types", "edges"],
+        rows,
+    )
+    header = ["profile", *(f"p{n + 1}" for n in range(window.n_periods))]
+    _write_csv(out / FILES["profiles"], header, ([k, *ratios] for ratios, k in profiles.items()))
+
+
+def _inputs(net, routes, sumocfg):
+    """(sumocfg or None, network file, route files): as given, else as the sumocfg names them."""
+    cfg = read_sumocfg(sumocfg) if sumocfg is not None else None
+    net_file = Path(net) if net is not None else cfg.net if cfg else None
+    given = [routes] if isinstance(routes, (str, Path)) else list(routes or ())
+    route_paths = [Path(r) for r in given] or list(cfg.routes if cfg else ())
+    if net_file is None or not route_paths:
+        raise ConfigError("net/routes", (net, routes), "a network and route files, or a sumocfg naming them")
+    return cfg, net_file, route_paths
+
+
+def _spec(name: str, net_file: Path, route_paths, window: Window, yellow_s: float, vehicle_types, uncontrolled, options) -> dict:
+    sources = ", ".join(p.name for p in (net_file, *route_paths))
+    return {
+        "name": name,
+        "description": f"Imported by sioux-marl scenario import from {sources}.",
+        "horizon_s": window.horizon_s,
+        "period_s": window.period_s,
+        "files": FILES,
+        "fixed_time": {"yellow_s": yellow_s},
+        "vehicle_types": vehicle_types,
+        "uncontrolled_signals": sorted(uncontrolled, key=natural_key),
+        "import": {
+            "network": net_file.name,
+            "routes": [p.name for p in route_paths],
+            "time_origin_s": window.begin_s,
+            "window_end_s": window.end_s,
+            "options": options,
+        },
+    }
+
+
+def import_network(
+    net: str | Path | None,
+    routes: str | Path | Sequence[str | Path] | None,
+    out: str | Path,
+    *,
+    sumocfg: str | Path | None = None,
+    begin: float | None = None,
+    end: float | None = None,
+    period_s: int = DEFAULT_PERIOD_S,
+    k: int = DEFAULT_K,
+    routed_ods: int | str = DEFAULT_ROUTED_ODS,
+    ods: Sequence[tuple[str, str]] = (),
+    exclude_signals: Iterable[str] = (),
+    name: str | None = None,
+) -> dict:
+    """Write a scenario folder at ``out`` from a network and route files (or a ``sumocfg`` naming
+    them); returns the import report, also written as ``out/import_report.json``."""
+    _check_options(k, period_s, routed_ods)
+    cfg, net_file, route_paths = _inputs(net, routes, sumocfg)
+    network = _read_net(net_file)
+    exclude_signals = sorted(set(exclude_signals), key=natural_key)
+    plans, uncontrolled = signal_plans(network, net_file, exclude_signals)
+    rf = read_route_files(route_paths)
+    window, window_from = _window(rf.items, begin, end, period_s, cfg, route_paths)
+    demand = group_demand(rf, network, window, rf.skipped)
+    sets = route_sets(demand, network, rf.vtypes, _routed(demand, ods, routed_ods, route_paths), k, rf.skipped)
+    if not sets:
+        raise ScenarioError(route_paths[0], "no demand left to import (see the skipped reasons)")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(net_file, out / FILES["network"])
+    signal_rows = [[p.junction, i, n, state, f"{g:g}"] for p in plans for i, (n, state, g) in enumerate(p.phases)]
+    _write_csv(out / FILES["signals"], ["junction", "phase", "name", "state", "green_s"], signal_rows)
+    _write_demand(out, network, demand, sets, window)
+    options = {
+        "period_s": period_s,
+        "k": k,
+        "routed_ods": routed_ods,
+        "ods": [list(o) for o in ods],
+        "exclude_signals": exclude_signals,
+    }
+    yellow_s = round(common_transition_s(plans), 3)
+    types = used_types([demand[key] for key in sets], rf)
+    spec = _spec(name or out.resolve().name, net_file, route_paths, window, yellow_s, types, uncontrolled, options)
+    (out / "scenario.json").write_text(json.dumps(spec, indent=2) + "\n", encoding="utf-8")
+    scenario = load_scenario(out)  # the folder must load as it is
+    report = build_report(scenario, out, cfg, (net_file, route_paths), (window, window_from), (plans, uncontrolled, yellow_s))
+    report.update(demand_report(demand, sets, rf, k))
+    (out / REPORT).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+    return report
