@@ -2,13 +2,11 @@
 evaluation report records about it.
 
 The protocol itself (held-out seeds, episodes, statistics, reports) lives in
-:mod:`sioux_marl.benchmark`; its names are still importable from here for one version, with a
-DeprecationWarning.
+:mod:`sioux_marl.benchmark`.
 """
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -20,30 +18,6 @@ from sioux_marl.agents.a2c import select_actions
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.errors import ConfigError
-
-_MOVED = {
-    "EVAL_SEED_BASE": "protocol",
-    "eval_seeds": "protocol",
-    "play_episode": "protocol",
-    "evaluate": "protocol",
-    "METRICS": "stats",
-    "t_quantile_975": "stats",
-    "summarise": "stats",
-    "markdown_table": "stats",
-    "write_report": "stats",
-}
-
-
-def __getattr__(name: str):
-    if name in _MOVED:
-        import importlib
-
-        module = f"sioux_marl.benchmark.{_MOVED[name]}"
-        warnings.warn(
-            f"sioux_marl.agents.evaluation.{name} moved to {module}; the old path goes in 0.3.0", DeprecationWarning, stacklevel=2
-        )
-        return getattr(importlib.import_module(module), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 class MAA2CPolicy:

@@ -77,6 +77,8 @@ Version history
     pairing), time_to_teleport_s 600; shared rewards normalised by the receiving agent's factor
     (Eqs. 9-10); metrics average_waiting_s, average_delay_all_s, backlog, completion relative to
     scheduled demand.
+    v1 (0.3.0): the same task (results of 0.2.0 compare); the metrics come with the last step's
+    infos only, unless ``info_metrics="step"``.
 """
 
 from __future__ import annotations

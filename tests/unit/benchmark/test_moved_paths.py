@@ -1,52 +1,27 @@
-"""The benchmark tools' old paths under sioux_marl.agents still work for one version, with a warning."""
+"""Moved import paths work for one version, with a warning, and then go."""
 
 import importlib
 import sys
 
 import pytest
 
-import sioux_marl.benchmark as bench
 
-
-@pytest.mark.parametrize(
-    ("old", "new"),
-    [
-        ("sioux_marl.agents.policies", "sioux_marl.benchmark.policy"),
-        ("sioux_marl.agents.baselines", "sioux_marl.benchmark.baselines"),
-        ("sioux_marl.agents.vector", "sioux_marl.envs.vector"),
-    ],
-)
-def test_old_module_paths_warn_and_give_the_same_objects(old, new):
-    sys.modules.pop(old, None)
-    with pytest.warns(DeprecationWarning, match=new):
-        module = importlib.import_module(old)
-    moved = importlib.import_module(new)
+def test_the_vector_envs_old_path_warns_and_gives_the_same_objects():
+    sys.modules.pop("sioux_marl.agents.vector", None)
+    with pytest.warns(DeprecationWarning, match="sioux_marl.envs.vector"):
+        module = importlib.import_module("sioux_marl.agents.vector")
+    moved = importlib.import_module("sioux_marl.envs.vector")
     assert module.__all__ and all(getattr(module, name) is getattr(moved, name) for name in moved.__all__)
 
 
-@pytest.mark.parametrize(
-    "name",
-    [
-        "EVAL_SEED_BASE",
-        "eval_seeds",
-        "evaluate",
-        "play_episode",
-        "METRICS",
-        "summarise",
-        "markdown_table",
-        "t_quantile_975",
-        "write_report",
-    ],
-)
-def test_old_evaluation_names_warn_and_give_the_benchmarks(name):
-    import sioux_marl.agents.evaluation as old
-
-    with pytest.warns(DeprecationWarning, match="sioux_marl.benchmark"):
-        assert getattr(old, name) is getattr(bench, name)
+@pytest.mark.parametrize("old", ["sioux_marl.agents.policies", "sioux_marl.agents.baselines"])
+def test_the_paths_moved_in_0_2_are_gone(old):
+    with pytest.raises(ModuleNotFoundError):
+        importlib.import_module(old)
 
 
-def test_unknown_names_are_still_attribute_errors():
-    import sioux_marl.agents.evaluation as old
+def test_the_protocols_old_names_in_agents_evaluation_are_gone():
+    import sioux_marl.agents.evaluation as evaluation
 
-    with pytest.raises(AttributeError):
-        old.no_such_name  # noqa: B018
+    for name in ("eval_seeds", "evaluate", "summarise", "markdown_table"):
+        assert not hasattr(evaluation, name)
