@@ -19,22 +19,8 @@ import sys
 
 from sioux_marl.agents import PRECISIONS, maa2c_args
 from sioux_marl.agents.field_docs import field_docs
+from sioux_marl.argtypes import integer
 from sioux_marl.envs.config import MODES
-
-
-def _integer(lo: int):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-        if value < lo:
-            raise argparse.ArgumentTypeError(f"{value} is invalid; allowed: an integer >= {lo}")
-        return value
-
-    parse.__name__ = f"integer >= {lo}"
-    return parse
-
 
 _NO_LIMIT = "none"  # what --step-timeout-s none parses to: None would read as "not given"
 
@@ -69,19 +55,19 @@ def _env_setting(text: str) -> tuple[str, object]:
 _VALUE_OPTIONS = {
     "scenario": {},
     "mode": dict(choices=MODES),
-    "total_steps": dict(type=_integer(1)),
-    "seed": dict(type=_integer(0)),
+    "total_steps": dict(type=integer(1)),
+    "seed": dict(type=integer(0)),
     "out": {},
-    "n_envs": dict(type=_integer(1)),
-    "n_steps": dict(type=_integer(1)),
-    "checkpoint_every": dict(type=_integer(1)),
-    "horizon_s": dict(type=_integer(5)),
-    "eval_episodes": dict(type=_integer(0)),
+    "n_envs": dict(type=integer(1)),
+    "n_steps": dict(type=integer(1)),
+    "checkpoint_every": dict(type=integer(1)),
+    "horizon_s": dict(type=integer(5)),
+    "eval_episodes": dict(type=integer(0)),
     "precision": dict(choices=PRECISIONS),
-    "torch_threads": dict(type=_integer(0)),
+    "torch_threads": dict(type=integer(0)),
     "device": {},
     "step_timeout_s": dict(type=_timeout, metavar="SECONDS|none"),
-    "worker_retries": dict(type=_integer(0)),
+    "worker_retries": dict(type=integer(0)),
 }
 _FIELDS = dataclasses.fields(maa2c_args.Args)
 _DOCS = field_docs(maa2c_args.Args)

@@ -15,21 +15,8 @@ import re
 from functools import partial
 from pathlib import Path
 
+from sioux_marl.argtypes import integer
 from sioux_marl.envs.config import MODES
-
-
-def _integer(lo: int):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-        if value < lo:
-            raise argparse.ArgumentTypeError(f"{value} is invalid; allowed: an integer >= {lo}")
-        return value
-
-    parse.__name__ = f"integer >= {lo}"
-    return parse
 
 
 def _evaluate(ns: argparse.Namespace) -> int:
@@ -87,12 +74,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--mode", choices=MODES, help="env mode of a MODULE:FACTORY policy that declares none [joint]; others fix their own"
     )
     ev.add_argument("--scenario", help="scenario name or folder [a run's own; otherwise sioux_falls]")
-    ev.add_argument("--horizon-s", type=_integer(5), help="episode length in s, a multiple of 5 [the scenario's]")
-    ev.add_argument("--episodes", type=_integer(1), default=10, help="episodes, seeds 10000000 + i [10]")
+    ev.add_argument("--horizon-s", type=integer(5), help="episode length in s, a multiple of 5 [the scenario's]")
+    ev.add_argument("--episodes", type=integer(1), default=10, help="episodes, seeds 10000000 + i [10]")
     how = ev.add_mutually_exclusive_group()
     how.add_argument("--greedy", action="store_true", help="MAA2C: argmax actions (the default)")
     how.add_argument("--sampled", action="store_true", help="MAA2C: sample actions from the policy")
-    ev.add_argument("--workers", type=_integer(1), default=1, help="episodes in parallel processes [1]")
+    ev.add_argument("--workers", type=integer(1), default=1, help="episodes in parallel processes [1]")
     ev.add_argument(
         "--out",
         type=Path,

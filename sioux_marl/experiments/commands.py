@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from sioux_marl.agents import PRECISIONS
+from sioux_marl.argtypes import integer
 from sioux_marl.envs.config import MODES
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments.parallel import add_parallel_args, parallel_kwargs
@@ -107,13 +108,6 @@ def _ablation(ns: argparse.Namespace) -> int:
     return 0
 
 
-def _positive(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"{value} is invalid; allowed: an integer >= 1")
-    return value
-
-
 def _labelled_spec(text: str) -> tuple[str, str]:
     label, sep, spec = text.partition("=")
     if not sep or not label.strip() or not spec:
@@ -134,8 +128,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     t2.add_argument("--runs-dir", default="results/runs", help="where the training runs live [results/runs]")
     t2.add_argument("--out", default="results/table2")
     t2.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2], help="training seeds [0 1 2]")
-    t2.add_argument("--total-steps", type=_positive, default=500_000, help="control steps per run [500000, the paper's]")
-    t2.add_argument("--episodes", type=_positive, default=10, help="held-out evaluation episodes per run/baseline [10]")
+    t2.add_argument("--total-steps", type=integer(1), default=500_000, help="control steps per run [500000, the paper's]")
+    t2.add_argument("--episodes", type=integer(1), default=10, help="held-out evaluation episodes per run/baseline [10]")
     t2.add_argument(
         "--modes",
         nargs="*",
@@ -152,10 +146,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         help=f"an extra row LABEL beside the baselines and MAA2C, the policy SPEC: {_SPEC_HELP}; "
         "in the mode it declares, joint otherwise; repeatable",
     )
-    t2.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
+    t2.add_argument("--horizon-s", type=integer(1), default=None, help="episode length (s) [the scenario's]")
     t2.add_argument("--no-train", action="store_true", help="only evaluate the runs already in --runs-dir")
     t2.add_argument(
-        "--n-envs", type=_positive, help="env workers of each new training run [1]; with n > 1 give --workers 1 on 2 cores"
+        "--n-envs", type=integer(1), help="env workers of each new training run [1]; with n > 1 give --workers 1 on 2 cores"
     )
     t2.add_argument("--precision", choices=PRECISIONS, help="training arithmetic of each new run [float32]")
     t2.add_argument("--device", help="torch device of each new run's nets: cpu, cuda or cuda:N [cpu]")
@@ -177,12 +171,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     ab = cmds.add_parser("ablation", help="which change of sioux_marl_v1 moves learning: one change at a time, same budget")
     ab.add_argument("--mode", choices=MODES, default="signal")
-    ab.add_argument("--episodes", type=_positive, default=100, help="training episodes per variant [100]")
+    ab.add_argument("--episodes", type=integer(1), default=100, help="training episodes per variant [100]")
     ab.add_argument("--seed", type=int, default=0, help="run seed [0]")
     ab.add_argument("--variants", nargs="+", default=None, help="variant names [every one that changes anything in --mode]")
     ab.add_argument("--scenario", default="sioux_falls")
-    ab.add_argument("--horizon-s", type=_positive, default=None, help="episode length (s) [the scenario's]")
-    ab.add_argument("--window", type=_positive, default=10, help="last episodes averaged in the table [10]")
+    ab.add_argument("--horizon-s", type=integer(1), default=None, help="episode length (s) [the scenario's]")
+    ab.add_argument("--window", type=integer(1), default=10, help="last episodes averaged in the table [10]")
     ab.add_argument("--runs-dir", default="runs/ablation", help="where the variants' runs live [runs/ablation]")
     ab.add_argument("--out", default="results/ablation")
     ab.add_argument("--eval-episodes", type=int, default=0, help="held-out episodes each variant's policy plays, sampled [0]")
@@ -196,7 +190,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         who.add_argument("--policy", metavar="SPEC", help=f"instead of --runs, one policy: {_SPEC_HELP}")
         sw.add_argument("--levels", type=float, nargs="+", default=list(levels))
         sw.add_argument("--scenario", default="sioux_falls")
-        sw.add_argument("--episodes", type=_positive, default=10)
+        sw.add_argument("--episodes", type=integer(1), default=10)
         sw.add_argument("--out", default=f"results/{'fig11' if name == 'compliance' else 'fig12'}")
         sw.add_argument("--sampled", action="store_true")
         add_parallel_args(sw).set_defaults(func=_sweep, command_name=name)
