@@ -42,6 +42,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     sim.set_defaults(func=_simulate)
     agent_commands.register(sub)  # train
+    agent_commands.register_pretrained(sub)  # pretrained list | export
     benchmark_commands.register(sub)  # evaluate
     experiment_commands.register(sub)  # experiment table2 | curves | compliance | demand
     scenario_commands.register(sub)  # scenario import

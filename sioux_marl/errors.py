@@ -133,10 +133,10 @@ class RecoveryWarning(UserWarning):
 
 
 class PolicySpecError(SiouxMarlError, ValueError):
-    """A policy spec (``baseline:<name>``, ``maa2c:<run dir>``, ``module:factory``) that names no usable
-    policy: malformed, not importable, a factory that is not callable or returns no Policy, or a
-    policy that acts for agents the env lacks or outside an agent's action space. ``spec`` is the
-    spec as given, ``problem`` what is wrong with it."""
+    """A policy spec (``baseline:<name>``, ``maa2c:<run dir>``, ``pretrained:<name>``, ``module:factory``)
+    that names no usable policy: malformed, not importable, a factory that is not callable or returns
+    no Policy, or a policy that acts for agents the env lacks or outside an agent's action space.
+    ``spec`` is the spec as given, ``problem`` what is wrong with it."""
 
     def __init__(self, spec: str, problem: str):
         self.spec, self.problem = str(spec), problem
@@ -144,6 +144,20 @@ class PolicySpecError(SiouxMarlError, ValueError):
 
     def __reduce__(self):
         return (type(self), (self.spec, self.problem))
+
+
+class PretrainedError(SiouxMarlError, ValueError):
+    """A shipped policy (:mod:`~sioux_marl.agents.pretrained`) that cannot be loaded: a name that is
+    not shipped, or a file of its folder that is missing, corrupt or does not fit the others.
+    ``name`` is the policy's name, ``path`` the folder or file, ``problem`` what is wrong, ``fix``
+    what to do (for an unknown name: the names available)."""
+
+    def __init__(self, name: str, path: str, problem: str, fix: str = ""):
+        self.name, self.path, self.problem, self.fix = str(name), str(path), problem, fix
+        super().__init__(f"pretrained policy {self.name!r}: {self.path} {problem}" + (f"; {fix}" if fix else ""))
+
+    def __reduce__(self):
+        return (type(self), (self.name, self.path, self.problem, self.fix))
 
 
 class SumoNotFoundError(SiouxMarlError, RuntimeError):

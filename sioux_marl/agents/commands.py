@@ -1,7 +1,10 @@
-"""``sioux-marl train`` (registered into :mod:`sioux_marl.cli`; ``evaluate`` is in :mod:`sioux_marl.benchmark.commands`).
+"""``sioux-marl train`` and ``sioux-marl pretrained`` (registered into :mod:`sioux_marl.cli`;
+``evaluate`` is in :mod:`sioux_marl.benchmark.commands`).
 
     sioux-marl train --scenario sioux_falls --mode joint --total-steps 500000 --seed 0 --out runs/joint
     sioux-marl train --resume runs/joint --total-steps 600000     # continue, here for longer
+    sioux-marl pretrained list                                    # the policies shipped with the package
+    sioux-marl pretrained export runs/joint --name joint          # ship a run's policy (sioux_marl.agents.pretrained)
 
 Bad values exit with status 2: argparse's own errors, or the package's ConfigError (printed by
 :func:`sioux_marl.cli.main`), e.g. ``train --out`` onto a directory that holds a run, without
@@ -16,6 +19,7 @@ import argparse
 import dataclasses
 import json
 import sys
+from pathlib import Path
 
 from sioux_marl.agents import PRECISIONS, maa2c_args
 from sioux_marl.agents.field_docs import field_docs
@@ -141,3 +145,48 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="one env setting, repeatable; VALUE is read as JSON where it parses. " + _help("env"),
     )
     tr.set_defaults(func=_train)
+
+
+def _pretrained_list(ns: argparse.Namespace) -> int:
+    from sioux_marl.agents.pretrained import available, default_root, read_about
+
+    root = ns.root or default_root()
+    names = available(root)
+    if not names:
+        print(f"no pretrained policies in {root}")
+    for name in names:
+        about = read_about(Path(root) / name)
+        episode = about["figure"]["episode"]
+        print(
+            f"{name}: {about['mode']} control of {about['scenario']}, {about['trained_steps']} control steps; held-out "
+            f"episode 0: total reward {episode['total_reward']:.1f}, arrived {episode['arrived']:g}"
+        )
+    return 0
+
+
+def _pretrained_export(ns: argparse.Namespace) -> int:
+    from sioux_marl.agents.pretrained import export_pretrained, read_about
+
+    print(f"exporting the policy of {ns.run_dir} and playing held-out episode 0 from the exported files ...", flush=True)
+    folder = export_pretrained(ns.run_dir, ns.name, root=ns.root, overwrite=ns.overwrite)
+    about = read_about(folder)
+    print(f"written: {folder}/ ({about['weights']['parameters']} parameters as {about['weights']['dtype']})")
+    print(f"figure (held-out episode 0, greedy): {json.dumps(about['figure']['episode'])}")
+    return 0
+
+
+def register_pretrained(sub: argparse._SubParsersAction) -> None:
+    """Add the ``pretrained`` subcommand (``list``, ``export``) to the ``sioux-marl`` parser."""
+    pre = sub.add_parser("pretrained", help="list the MAA2C policies shipped with the package, or export a run's policy")
+    actions = pre.add_subparsers(dest="action", required=True)
+    ls = actions.add_parser("list", help="the shipped policies, with what they control and their figure")
+    ex = actions.add_parser(
+        "export",
+        help="write a run's policy nets (float16) and about.json, with its figure: held-out episode 0 played from them",
+    )
+    ex.add_argument("run_dir", metavar="RUN_DIR", help="training run directory (holds checkpoint.pt)")
+    ex.add_argument("--name", required=True, help="the policy's name (sioux-marl evaluate --pretrained NAME)")
+    ex.add_argument("--overwrite", action="store_true", help="replace a policy of that name")
+    for parser, func in ((ls, _pretrained_list), (ex, _pretrained_export)):
+        parser.add_argument("--root", type=Path, help="folder of policies [the package's assets/pretrained/]")
+        parser.set_defaults(func=func)

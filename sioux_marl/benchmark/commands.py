@@ -2,6 +2,7 @@
 
     sioux-marl evaluate runs/joint --episodes 10 --sampled          # a trained MAA2C run
     sioux-marl evaluate --policy baseline:max_pressure               # a baseline, in its own mode
+    sioux-marl evaluate --pretrained joint                           # a policy shipped with the package
     sioux-marl evaluate --policy my_policies:make --mode signal      # any module:factory
 
 Table 2's metrics over held-out episodes, mean ± 95% CI, printed and written as JSON and Markdown.
@@ -26,23 +27,30 @@ def _evaluate(ns: argparse.Namespace) -> int:
     from sioux_marl.benchmark.spec import resolve
     from sioux_marl.errors import ConfigError
 
-    if (ns.run_dir is None) == (ns.policy is None):
-        raise ConfigError("policy", ns.policy, "either a run directory DIR or --policy SPEC, not both")
-    spec = ns.policy or f"maa2c:{ns.run_dir}"
+    given = [x for x in (ns.run_dir, ns.policy, ns.pretrained) if x is not None]
+    if len(given) != 1:
+        raise ConfigError(
+            "policy", given or None, "either a run directory DIR or --policy SPEC or --pretrained NAME (one of them)"
+        )
+    spec = ns.policy or (f"pretrained:{ns.pretrained}" if ns.pretrained else f"maa2c:{ns.run_dir}")
     resolved = resolve(spec, mode=ns.mode, greedy=not ns.sampled)
     policy, mode = resolved.policy, resolved.mode
     trained = isinstance(policy, MAA2CPolicy)
     if ns.sampled and not trained:
-        raise ConfigError("sampled", True, "only for a MAA2C policy (DIR or --policy maa2c:DIR)")
+        raise ConfigError("sampled", True, "only for a MAA2C policy (DIR, --pretrained NAME, or --policy maa2c:DIR)")
     scenario = ns.scenario or (policy.scenario if trained else "sioux_falls")
     settings = resolved.settings | ({} if ns.horizon_s is None else {"horizon_s": ns.horizon_s})
     make_env = partial(sioux_marl.parallel_env, scenario, mode=mode, **settings)
     results = evaluate(policy, make_env, eval_seeds(ns.episodes), workers=ns.workers, progress=not ns.no_progress)
     summary = summarise(results)
     if trained:
-        run, how = spec.partition(":")[2], "sampled" if ns.sampled else "greedy"
+        (kind, _, target), how = spec.partition(":"), "sampled" if ns.sampled else "greedy"
         title, label = f"MAA2C ({how}), {mode} control, {scenario}", f"maa2c {mode}"
-        about, out = policy_about(policy, run), Path(run) / "evaluation.json"
+        about, out = policy_about(policy, target), Path(target) / "evaluation.json"
+        if kind == "pretrained":  # shipped with the package: no run directory to record or write into
+            title, label = f"MAA2C ({how}), {spec}, {mode} control, {scenario}", spec
+            about = {"policy": spec, **{k: v for k, v in about.items() if k != "run_dir"}}
+            out = Path("evaluations") / f"pretrained_{target}.json"
         print(f"{ns.episodes} held-out episodes ({how} actions), mean ± 95% CI:\n")
     else:
         title, label = f"{policy.name} ({spec}), {mode} control, {scenario}", policy.name
@@ -61,14 +69,19 @@ def register(sub: argparse._SubParsersAction) -> None:
         "evaluate",
         help="evaluate a trained run or any policy spec on held-out seeds (Table 2's metrics)",
         description="Run full episodes of a policy on held-out seeds; print and write mean ± 95% CI. "
-        "The policy: a trained MAA2C run directory DIR, or --policy SPEC.",
+        "The policy: a trained MAA2C run directory DIR, --policy SPEC, or --pretrained NAME.",
     )
     ev.add_argument("run_dir", metavar="DIR", nargs="?", help="training run directory (holds checkpoint.pt)")
     ev.add_argument(
         "--policy",
         metavar="SPEC",
-        help="instead of DIR: baseline:NAME, maa2c:DIR or MODULE:FACTORY (a callable of an importable module, "
-        "or of a .py file in the current directory, returning a Policy)",
+        help="instead of DIR: baseline:NAME, maa2c:DIR, pretrained:NAME or MODULE:FACTORY (a callable of an "
+        "importable module, or of a .py file in the current directory, returning a Policy)",
+    )
+    ev.add_argument(
+        "--pretrained",
+        metavar="NAME",
+        help="instead of DIR: a MAA2C policy shipped with the package (sioux-marl pretrained list), in its own env",
     )
     ev.add_argument(
         "--mode", choices=MODES, help="env mode of a MODULE:FACTORY policy that declares none [joint]; others fix their own"
@@ -84,7 +97,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--out",
         type=Path,
         metavar="FILE",
-        help="JSON report (and a .md beside it) [DIR/evaluation.json, or evaluations/<policy name>.json]",
+        help="JSON report (and a .md beside it) [DIR/evaluation.json, evaluations/pretrained_NAME.json, or "
+        "evaluations/<policy name>.json]",
     )
     ev.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     ev.set_defaults(func=_evaluate)

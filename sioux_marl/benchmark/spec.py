@@ -4,17 +4,20 @@
 
     baseline:<name>          a baseline of BASELINES, e.g. baseline:max_pressure
     maa2c:<run dir>          a trained MAA2C run, e.g. maa2c:runs/joint
+    pretrained:<name>        a MAA2C policy shipped with the package, e.g. pretrained:joint
     <module>:<factory>       e.g. my_policies:make or my_pkg.policies:Greedy.create
 
 ``<factory>`` is a callable (a function or a class) of ``<module>`` that, called without
 arguments, returns a :class:`~sioux_marl.benchmark.policy.Policy`. The module is imported from
 ``sys.path`` and, failing that, from the current directory (as ``python -m`` would), so a
-``my_policies.py`` beside the shell works; ``baseline`` and ``maa2c`` are not taken as modules.
+``my_policies.py`` beside the shell works; ``baseline``, ``maa2c`` and ``pretrained`` are not taken
+as modules.
 
-The env a policy runs in: a baseline and a MAA2C run fix their own mode and settings. A factory's
-policy may declare its own with the optional attributes ``mode`` (one of MODES) and ``env_config``
-(``parallel_env`` settings), as MAA2C's does; a policy that declares no mode runs in the mode asked
-for (``--mode``), ``joint`` by default. Asking for another mode than a policy fixes is an error.
+The env a policy runs in: a baseline, a MAA2C run and a pretrained policy fix their own mode and
+settings. A factory's policy may declare its own with the optional attributes ``mode`` (one of
+MODES) and ``env_config`` (``parallel_env`` settings), as MAA2C's does; a policy that declares no
+mode runs in the mode asked for (``--mode``), ``joint`` by default. Asking for another mode than a
+policy fixes is an error.
 
 A factory's policy is checked when it first acts in each episode: an action for an agent the env
 does not have, no action for one of its agents, or one outside the agent's action space raises
@@ -35,8 +38,8 @@ from sioux_marl.envs.config import MODES
 from sioux_marl.errors import PolicySpecError, SiouxMarlError
 
 DEFAULT_MODE = "joint"
-_KINDS = ("baseline", "maa2c")
-_GRAMMAR = "'baseline:<name>', 'maa2c:<run dir>' or '<module>:<factory>'"
+_KINDS = ("baseline", "maa2c", "pretrained")
+_GRAMMAR = "'baseline:<name>', 'maa2c:<run dir>', 'pretrained:<name>' or '<module>:<factory>'"
 
 
 @dataclass(frozen=True)
@@ -49,13 +52,18 @@ class ResolvedPolicy:
 
 
 def parse(spec: str) -> tuple[str, str]:
-    """``(kind, rest)``: kind ``baseline``, ``maa2c`` or ``factory`` (rest then ``module:attr``)."""
+    """``(kind, rest)``: kind ``baseline``, ``maa2c``, ``pretrained`` or ``factory`` (rest then ``module:attr``)."""
     head, sep, rest = str(spec).partition(":")
     if not sep or not head or not rest:
         raise PolicySpecError(spec, f"expected {_GRAMMAR}")
     if head in _KINDS:
         if head == "baseline" and rest not in BASELINES:
             raise PolicySpecError(spec, f"unknown baseline {rest!r}; allowed: {sorted(BASELINES)}")
+        if head == "pretrained":
+            from sioux_marl.agents.pretrained import available
+
+            if rest not in available():
+                raise PolicySpecError(spec, f"no pretrained policy {rest!r} is shipped; allowed: {sorted(available())}")
         return head, rest
     if not all(part.isidentifier() for part in (*head.split("."), *rest.split("."))):
         raise PolicySpecError(spec, f"{head!r}:{rest!r} is not a dotted module and attribute name; expected {_GRAMMAR}")
@@ -71,10 +79,11 @@ def resolve(spec: str, mode: str | None = None, greedy: bool = True) -> Resolved
     if kind == "baseline":
         fixed, settings, factory = BASELINES[rest]
         resolved = ResolvedPolicy(factory(), fixed, dict(settings))
-    elif kind == "maa2c":
+    elif kind in ("maa2c", "pretrained"):
         from sioux_marl.agents.maa2c import load_policy
+        from sioux_marl.agents.pretrained import load_pretrained
 
-        policy = load_policy(rest, greedy=greedy)
+        policy = (load_policy if kind == "maa2c" else load_pretrained)(rest, greedy=greedy)
         resolved = ResolvedPolicy(policy, policy.mode, dict(policy.env_config))
     else:
         return _from_factory(spec, rest, mode)

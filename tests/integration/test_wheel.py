@@ -1,4 +1,5 @@
-"""The built wheel carries the assets: install it outside the source tree and load scenarios."""
+"""The built wheel carries the assets: install it outside the source tree and load scenarios and the
+shipped policies (sioux_marl.agents.pretrained)."""
 
 import subprocess
 import sys
@@ -19,6 +20,10 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
     for scenario in ("sioux_falls", "paper_example"):
         for f in ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv"):
             assert f"sioux_marl/assets/{scenario}/{f}" in names
+    shipped = sorted(p.parent.name for p in (ROOT / "assets" / "pretrained").glob("*/about.json"))
+    for name in shipped:
+        for f in ("about.json", "policy.pt"):
+            assert f"sioux_marl/assets/pretrained/{name}/{f}" in names
     target = tmp_path / "site"
     subprocess.run(
         [sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "--target", str(target), str(wheel)],
@@ -29,7 +34,9 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
         "import sioux_marl, sys; s = sioux_marl.load_scenario('sioux_falls');"
         "assert sioux_marl.__file__.startswith(sys.argv[1]), sioux_marl.__file__;"
         "assert str(s.root).startswith(sys.argv[1]), s.root;"
-        "print(len(s.signals), len(s.route_agents))"
+        "from sioux_marl.agents.pretrained import available, default_root;"
+        "assert str(default_root()).startswith(sys.argv[1]), default_root();"
+        "print(len(s.signals), len(s.route_agents), *available())"
     )
     out = subprocess.run(
         [sys.executable, "-c", code, str(target)],
@@ -39,4 +46,4 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
         cwd=tmp_path,
         env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"},
     )
-    assert out.stdout.split() == ["17", "12"]
+    assert out.stdout.split() == ["17", "12", *shipped]

@@ -97,7 +97,7 @@ def test_the_grammar(spec, kind, rest):
 def test_a_malformed_spec_says_what_is_expected(spec):
     error = raises(spec)
     assert isinstance(error, SiouxMarlError) and isinstance(error, ValueError)
-    assert "'baseline:<name>', 'maa2c:<run dir>' or '<module>:<factory>'" in str(error)
+    assert "'baseline:<name>', 'maa2c:<run dir>', 'pretrained:<name>' or '<module>:<factory>'" in str(error)
 
 
 def test_an_unknown_baseline_lists_the_known_ones():
