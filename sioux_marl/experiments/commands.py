@@ -194,3 +194,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         sw.add_argument("--out", default=f"results/{'fig11' if name == 'compliance' else 'fig12'}")
         sw.add_argument("--sampled", action="store_true")
         add_parallel_args(sw).set_defaults(func=_sweep, command_name=name)
+
+    from sioux_marl.experiments.leaderboard import register as register_leaderboard
+
+    register_leaderboard(cmds)  # experiment leaderboard run | table

@@ -7,6 +7,9 @@ module                      extra                         gives
 :mod:`.torchrl`             ``sioux-marl[torchrl]``       TorchRL ``PettingZooWrapper``, BenchMARL task
 :mod:`.rllib`               ``sioux-marl[rllib]``         RLlib ``MultiAgentEnv``, policy mapping
 :mod:`.supersuit`           ``sioux-marl[supersuit]``     SuperSuit parameter-sharing vector envs
+:mod:`.torchrl_policy`      ``sioux-marl[torchrl]``       trained TorchRL/BenchMARL policy: ``Policy``
+:mod:`.rllib_policy`        ``sioux-marl[rllib]``         trained RLlib checkpoint: ``Policy``
+:mod:`.shared_policy`       (core)                        one shared model (SuperSuit): ``Policy``
 ==========================  ============================  ==========================================
 
 Importing this package (or any of those modules) never imports ray, torchrl, tensordict,

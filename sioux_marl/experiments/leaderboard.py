@@ -1,0 +1,300 @@
+"""Reference results of third-party learners beside MAA2C and the baselines: ``results/leaderboard.md``.
+
+    python -m sioux_marl.experiments.leaderboard run --learners mappo ippo rllib_ppo --seeds 0 \
+        --total-steps 7200 --eval-episodes 3 --runs-dir runs/leaderboard --out results/v1/leaderboard
+    python -m sioux_marl.experiments.leaderboard table --results results/v1/leaderboard --md results/leaderboard.md
+
+``run`` trains each (learner, seed) at one control-step budget
+(:mod:`~sioux_marl.experiments.third_party`), plays its policy on the held-out seeds
+(:func:`~sioux_marl.benchmark.eval_seeds`, sampled actions unless ``--greedy``) through
+:func:`~sioux_marl.benchmark.evaluate`, writes ``<out>/<learner>_s<seed>.json`` (+ ``.md``,
+``.csv`` of the episodes) and then the table. ``table`` only reads result files: the third-party
+runs, the baselines' ``table2.json`` and MAA2C's evaluation files (throughput from the
+``ablation.json`` that trained them). Each file's recorded env id and scenario hash pick its
+table, so numbers of two env versions never share one.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import shlex
+import sys
+from collections.abc import Iterable, Sequence
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+from sioux_marl.benchmark.stats import METRICS, summarise, write_report
+from sioux_marl.errors import ConfigError
+from sioux_marl.version import UNVERSIONED_ENV
+
+DEFAULT_BASELINES = Path("results/v1/baselines/table2.json")
+DEFAULT_MAA2C = (Path("results/v1/ablation/evaluations/v1_sampled.json"), Path("results/v1/ablation/evaluations/v1_greedy.json"))
+DEFAULT_ABLATION = Path("results/v1/ablation/ablation.json")
+COLUMNS = ("policy", "learner", "mode", "training (control steps)", "seeds", "episodes", "actions", "training steps/s")
+
+
+def run_one(
+    learner: str, spec: Any, runs_dir: Path, out: Path, eval_episodes: int, greedy: bool = False, command: str = ""
+) -> Path:
+    """Train, evaluate and record one (learner, seed); returns the result JSON's path."""
+    import sioux_marl
+    from sioux_marl.benchmark.protocol import eval_seeds, evaluate
+    from sioux_marl.experiments.third_party import train
+
+    if isinstance(eval_episodes, bool) or not isinstance(eval_episodes, int) or eval_episodes < 1:
+        raise ConfigError("eval_episodes", eval_episodes, "an integer >= 1")
+    name = f"{learner}_s{spec.seed}"
+    load_before = os.getloadavg()[0]
+    trained = train(learner, spec, runs_dir / name)
+    load = {"cpus": os.cpu_count(), "load_avg_1m": [round(load_before, 2), round(os.getloadavg()[0], 2)]}
+    trained.policy.greedy = greedy  # the adapters sample by default; the protocol may ask for argmax
+    seeds = eval_seeds(eval_episodes)
+    episodes = evaluate(trained.policy, partial(sioux_marl.parallel_env, spec.scenario, spec.mode), seeds)
+    about = {
+        "learner": learner,
+        "scenario": spec.scenario,
+        "mode": spec.mode,
+        "seed": spec.seed,
+        "budget_steps": spec.total_steps,
+        "train_horizon_s": spec.horizon_s,
+        "eval_seeds": seeds,
+        "greedy": greedy,
+        "command": command,
+        **trained.record(),
+        "machine": load,  # training throughput depends on what else ran: load before and after training
+    }
+    path, _ = write_report(
+        summarise(episodes), out / f"{name}.json", episodes, title=f"{learner}, seed {spec.seed}", label=learner, about=about
+    )
+    with path.with_suffix(".csv").open("w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(episodes[0]))
+        writer.writeheader()
+        writer.writerows(episodes)
+    return path
+
+
+def _identity(report: dict) -> tuple[str, str, str | None]:
+    return report.get("env", UNVERSIONED_ENV), report.get("scenario", "?"), report.get("scenario_hash")
+
+
+def _actions(greedy: Any) -> str:
+    return "greedy" if greedy else "sampled"
+
+
+def third_party_rows(paths: Iterable[Path]) -> list[dict]:
+    """One row per (learner, budget, env identity), the seeds' episodes pooled."""
+    pooled: dict[tuple, list[dict]] = {}
+    for path in paths:
+        report = json.loads(Path(path).read_text())
+        if "learner" in report:
+            key = (report["learner"], report["budget_steps"], report["mode"], bool(report["greedy"]), _identity(report))
+            pooled.setdefault(key, []).append(report)
+    rows = []
+    for (learner, budget, mode, greedy, identity), reports in sorted(pooled.items(), key=lambda kv: str(kv[0])):
+        reports = sorted(reports, key=lambda r: r["seed"])
+        episodes = [e for r in reports for e in r["episodes"]]
+        rows.append(
+            {
+                "identity": identity,
+                "policy": learner,
+                "learner": reports[0]["library"],
+                "mode": mode,
+                "training (control steps)": f"{budget:,}".replace(",", " "),
+                "seeds": " ".join(str(r["seed"]) for r in reports),
+                "episodes": len(episodes),
+                "actions": _actions(greedy),
+                "training steps/s": " / ".join(f"{r['throughput_steps_s']:.1f}" for r in reports),  # in seed order
+                "summary": summarise(episodes),
+                "commands": sorted({r["command"] for r in reports if r.get("command")}),
+            }
+        )
+    return rows
+
+
+def baseline_rows(path: Path) -> list[dict]:
+    """The baselines of a ``sioux-marl experiment table2`` result (``table2.json``), in their modes."""
+    from sioux_marl.benchmark.registry import BASELINES
+
+    report = json.loads(Path(path).read_text())
+    rows = []
+    for name, summary in report["summary"].items():
+        if name not in BASELINES:
+            continue  # MAA2C rows of a table2 with training: read from evaluation files instead
+        rows.append(
+            {
+                "identity": _identity(report),
+                "policy": name,
+                "learner": "baseline",
+                "mode": BASELINES[name][0],
+                "training (control steps)": "—",
+                "seeds": "—",
+                "episodes": max(s["n"] for s in summary.values()),
+                "actions": "its rule",
+                "training steps/s": "—",
+                "summary": summary,
+                "commands": [],
+            }
+        )
+    return rows
+
+
+def maa2c_rows(paths: Iterable[Path], ablation: Path | None = None) -> list[dict]:
+    """MAA2C rows from ``sioux-marl evaluate`` files; throughput from the ablation run that trained each, if given."""
+    trained = {}  # run -> (wall_s, run seed)
+    if ablation is not None and Path(ablation).is_file():
+        record = json.loads(Path(ablation).read_text())
+        for variant in record["variants"].values():
+            trained[variant["run"]] = (variant["wall_s"], record.get("seed", "?"))
+    rows = []
+    for path in paths:
+        report = json.loads(Path(path).read_text())
+        steps = report.get("trained_steps")
+        wall, seed = trained.get(report.get("run_dir"), (None, "?"))
+        rows.append(
+            {
+                "identity": _identity(report),
+                "policy": f"maa2c ({Path(report.get('run_dir', path)).name})",
+                "learner": "sioux_marl MAA2C",
+                "mode": report.get("mode", "?"),
+                "training (control steps)": "?" if steps is None else f"{steps:,}".replace(",", " "),
+                "seeds": str(seed),
+                "episodes": max(s["n"] for s in report["summary"].values()),
+                "actions": _actions(report.get("greedy")),
+                "training steps/s": f"{steps / wall:.1f}" if steps and wall else "—",
+                "summary": report["summary"],
+                "commands": [],
+            }
+        )
+    return rows
+
+
+def _cell(stat: dict | None) -> str:
+    if stat is None:
+        return ""
+    return f"{stat['mean']:.4g}" + ("" if stat["ci95"] is None else f" ± {stat['ci95']:.3g}")
+
+
+def leaderboard_markdown(rows: Sequence[dict], note: str = "") -> str:
+    """One Markdown table per env identity (env id, scenario, scenario hash) of ``rows``, then the commands."""
+    by_identity: dict[tuple, list[dict]] = {}
+    for row in rows:
+        by_identity.setdefault(row["identity"], []).append(row)
+    parts = ["# Leaderboard\n", note] if note else ["# Leaderboard\n"]
+    for (env, scenario, digest), group in sorted(by_identity.items(), key=lambda kv: str(kv[0])):
+        metrics = [(k, h) for k, h in METRICS if any(k in r["summary"] for r in group)]
+        header = list(COLUMNS) + [h for _, h in metrics]
+        lines = [
+            f"## env {env}, scenario {scenario} (scenario_hash {digest[:12] + '…' if digest else 'not recorded'})\n",
+            "| " + " | ".join(header) + " |",
+            "|---" * len(header) + "|",
+        ]
+        for row in group:
+            cells = [str(row[c]) for c in COLUMNS] + [_cell(row["summary"].get(k)) for k, _ in metrics]
+            lines.append("| " + " | ".join(cells) + " |")
+        commands = sorted({c for row in group for c in row["commands"]})
+        if commands:
+            lines += ["", "Third-party rows made by:", "", "```bash", *commands, "```"]
+        parts.append("\n".join(lines) + "\n")
+    return "\n".join(parts)
+
+
+NOTE = """Means ± 95 % CI (Student t) over the held-out episodes (seeds 10 000 000 + i), one row per policy;
+a learner's seeds are pooled. **Budgets differ**: the third-party learners (BenchMARL MAPPO/IPPO, RLlib
+PPO, all in joint mode) trained for the control-step budget in their row, all the same, far below MAA2C's
+500 000 (the budget that fits this shared 2-core machine; see `sioux_marl/experiments/third_party.py` for
+their common batch and epochs); the MAA2C rows are the signal-only ablation runs (`results/v1/ablation/`);
+the baselines do not train. Training steps/s is control steps over training wall time on a shared
+2-core CPU machine, one value per seed in the seeds' order; other work shared the machine (each run's
+file records its load average), so it compares libraries only roughly. MAA2C's ran 4 envs.
+Baseline and MAA2C commands: `results/README.md`; this file: `python -m sioux_marl.experiments.leaderboard table`.
+"""
+
+
+def write_leaderboard(
+    md: Path,
+    results: Iterable[Path],
+    baselines: Path | None = DEFAULT_BASELINES,
+    maa2c: Iterable[Path] = DEFAULT_MAA2C,
+    ablation: Path | None = DEFAULT_ABLATION,
+) -> Path:
+    """Write ``md`` from the third-party result files ``results``, the baselines' ``table2.json`` and MAA2C's evaluations."""
+    rows = third_party_rows(results)
+    rows += maa2c_rows([p for p in maa2c if Path(p).is_file()], ablation)
+    if baselines is not None and Path(baselines).is_file():
+        rows += baseline_rows(baselines)
+    md = Path(md)
+    md.parent.mkdir(parents=True, exist_ok=True)
+    md.write_text(leaderboard_markdown(rows, NOTE))
+    return md
+
+
+def _result_files(folder: Path) -> list[Path]:
+    return sorted(p for p in Path(folder).glob("*.json"))
+
+
+def add_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The ``run`` and ``table`` subcommands on ``p`` (this module's ``main``, or ``sioux-marl experiment leaderboard``)."""
+    from sioux_marl.experiments.third_party import LEARNERS
+
+    sub = p.add_subparsers(dest="leaderboard_command", required=True)
+    run = sub.add_parser("run", help="train and evaluate learners, then write the table")
+    run.add_argument("--learners", nargs="+", choices=LEARNERS, default=list(LEARNERS))
+    run.add_argument("--seeds", type=int, nargs="+", default=[0])
+    run.add_argument("--total-steps", type=int, default=7200, help="control steps per run [7200 = 10 episodes]")
+    run.add_argument("--eval-episodes", type=int, default=3, help="held-out episodes per run [3]")
+    run.add_argument("--scenario", default="sioux_falls")
+    run.add_argument("--mode", default="joint")
+    run.add_argument("--greedy", action="store_true", help="argmax actions in evaluation (default: sampled, as trained)")
+    run.add_argument("--horizon-s", type=int, default=None, help="training episode length (s) [the scenario's]")
+    run.add_argument("--batch-steps", type=int, default=720, help="control steps per training iteration [720]")
+    run.add_argument("--runs-dir", type=Path, default=Path("runs/leaderboard"), help="training artefacts [runs/leaderboard]")
+    run.add_argument("--out", type=Path, default=Path("results/v1/leaderboard"), help="result files [results/v1/leaderboard]")
+    table = sub.add_parser("table", help="only write the table from result files")
+    table.add_argument("--results", type=Path, default=Path("results/v1/leaderboard"), help="third-party result files")
+    for sp in (run, table):
+        sp.add_argument("--md", type=Path, default=Path("results/leaderboard.md"))
+        sp.add_argument("--baselines", type=Path, default=DEFAULT_BASELINES, help="a table2.json with the baselines")
+        sp.add_argument("--maa2c", type=Path, nargs="*", default=list(DEFAULT_MAA2C), help="MAA2C evaluation files")
+        sp.add_argument("--ablation", type=Path, default=DEFAULT_ABLATION, help="the ablation.json that trained them")
+    p.set_defaults(func=run_command, command_line=None)
+    return p
+
+
+def run_command(ns: argparse.Namespace) -> int:
+    """Run the parsed ``run``/``table`` command; prints the table."""
+    from sioux_marl.experiments.third_party import TrainSpec
+
+    if ns.leaderboard_command == "run":
+        command = ns.command_line or shlex.join(["sioux-marl", *sys.argv[1:]])
+        for seed in ns.seeds:
+            for learner in ns.learners:
+                spec = TrainSpec(ns.scenario, ns.mode, seed, ns.total_steps, ns.batch_steps, ns.horizon_s)
+                path = run_one(learner, spec, ns.runs_dir, ns.out, ns.eval_episodes, ns.greedy, command)
+                print(f"written: {path}", flush=True)
+    folder = ns.out if ns.leaderboard_command == "run" else ns.results
+    md = write_leaderboard(ns.md, _result_files(folder), ns.baselines, ns.maa2c, ns.ablation)
+    print(md.read_text())
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``leaderboard`` to a subcommand set (``sioux-marl experiment``'s)."""
+    add_arguments(sub.add_parser("leaderboard", help="train third-party learners and write results/leaderboard.md"))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = add_arguments(
+        argparse.ArgumentParser(prog="python -m sioux_marl.experiments.leaderboard", description=__doc__.splitlines()[0])
+    )
+    args = list(sys.argv[1:] if argv is None else argv)
+    ns = p.parse_args(args)
+    ns.command_line = shlex.join(["python", "-m", "sioux_marl.experiments.leaderboard", *args])
+    return run_command(ns)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

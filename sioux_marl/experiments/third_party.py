@@ -1,0 +1,206 @@
+"""Train third-party learners on sioux_marl at a given control-step budget, timed like for like.
+
+Every learner gets the same budget and the same batch: ``batch_steps`` control steps (one full
+episode by default) per iteration, then 3 PPO epochs over it, each library's default networks and
+learning rate otherwise. A control step is one env step (every agent acts once), what BenchMARL
+counts as a frame and RLlib as an env step. Throughput is control steps over the wall time of
+training alone (sampling and updates, not building the learner), so it compares libraries.
+
+=============  ==================================================================================
+learner        what trains
+=============  ==================================================================================
+``mappo``      BenchMARL MAPPO (critic over the global ``state``), one env in a worker process
+``ippo``       BenchMARL IPPO (decentralised critics), one env in a worker process
+``rllib_ppo``  RLlib PPO (new API stack), one module per group, one env runner process
+=============  ==================================================================================
+
+Each trains over :func:`~sioux_marl.integrations.torchrl.torchrl_env` /
+:func:`~sioux_marl.integrations.rllib.ppo_config`'s padded groups (``signal``, ``route``) and
+returns its trained policy as a :class:`~sioux_marl.benchmark.policy.Policy` (the adapters of
+:mod:`sioux_marl.integrations`), with its artefacts (a BenchMARL run folder, an RLlib checkpoint)
+under ``run_dir``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, fields
+from importlib.metadata import version
+from pathlib import Path
+from typing import Any
+
+from sioux_marl.errors import ConfigError
+from sioux_marl.integrations import require
+
+EPOCHS = 3
+MINIBATCHES = 5  # per epoch, over one batch
+
+
+@dataclass(frozen=True)
+class TrainSpec:
+    scenario: str = "sioux_falls"
+    mode: str = "joint"
+    seed: int = 0
+    total_steps: int = 7200
+    batch_steps: int = 720
+    horizon_s: int | None = None  # None: the scenario's (3600 s, 720 control steps)
+
+    def __post_init__(self) -> None:
+        for name, low in (("total_steps", 1), ("batch_steps", MINIBATCHES), ("seed", 0)):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise ConfigError(name, value, f"an integer >= {low}")
+        if self.batch_steps % MINIBATCHES:
+            raise ConfigError("batch_steps", self.batch_steps, f"a multiple of {MINIBATCHES} (the minibatches per epoch)")
+
+    def env_config(self) -> dict[str, Any]:
+        return {} if self.horizon_s is None else {"horizon_s": self.horizon_s}
+
+
+@dataclass
+class Trained:
+    """A trained learner: its policy, what it trained on and how fast."""
+
+    policy: Any
+    library: str
+    steps: int
+    train_wall_s: float
+    setup_wall_s: float
+    artefact: str
+    hyperparameters: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def throughput(self) -> float:
+        """Control steps per second of training."""
+        return self.steps / self.train_wall_s
+
+    def record(self) -> dict[str, Any]:
+        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "policy"}  # asdict would deep-copy the policy
+        return {**out, "throughput_steps_s": self.throughput}
+
+
+def train_benchmarl(algorithm: str, spec: TrainSpec, run_dir: Path) -> Trained:
+    """BenchMARL MAPPO or IPPO (``algorithm``), its run folder and checkpoint under ``run_dir``."""
+    require("benchmarl", "torchrl", f"the {algorithm} learner")
+    from benchmarl.algorithms import IppoConfig, MappoConfig
+    from benchmarl.experiment import Experiment, ExperimentConfig
+    from benchmarl.models.mlp import MlpConfig
+
+    from sioux_marl.integrations.torchrl import benchmarl_task
+    from sioux_marl.integrations.torchrl_policy import from_benchmarl
+
+    started = time.perf_counter()
+    cfg = ExperimentConfig.get_from_yaml()
+    cfg.max_n_iters, cfg.max_n_frames = None, spec.total_steps
+    cfg.on_policy_collected_frames_per_batch, cfg.on_policy_n_envs_per_worker = spec.batch_steps, 1
+    cfg.on_policy_minibatch_size = spec.batch_steps // MINIBATCHES
+    cfg.on_policy_n_minibatch_iters = EPOCHS * MINIBATCHES
+    # A worker process for the training env: BenchMARL also builds a test env in this process,
+    # which takes this process's libsumo; in-process, the training env would fall back to TraCI.
+    cfg.parallel_collection = True
+    cfg.evaluation, cfg.render, cfg.loggers, cfg.create_json, cfg.checkpoint_at_end = False, False, ["csv"], False, True
+    cfg.save_folder = str(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    algo = {"mappo": MappoConfig, "ippo": IppoConfig}[algorithm].get_from_yaml()
+    experiment = Experiment(
+        task=benchmarl_task(spec.scenario, mode=spec.mode, **spec.env_config()),
+        algorithm_config=algo,
+        model_config=MlpConfig.get_from_yaml(),
+        critic_model_config=MlpConfig.get_from_yaml(),
+        seed=spec.seed,
+        config=cfg,
+    )
+    setup = time.perf_counter() - started
+    started = time.perf_counter()
+    experiment.run()  # closes its envs at the end
+    wall = time.perf_counter() - started
+    checkpoints = sorted((experiment.folder_name / "checkpoints").glob("checkpoint_*.pt"))
+    hyper = {
+        "lr": cfg.lr,
+        "gamma": cfg.gamma,
+        "batch_steps": spec.batch_steps,
+        "minibatch_steps": cfg.on_policy_minibatch_size,
+        "epochs": EPOCHS,
+        "share_policy_params": cfg.share_policy_params,
+        "model": "BenchMARL MlpConfig default",
+    }
+    return Trained(
+        from_benchmarl(experiment, name=algorithm),
+        f"benchmarl {version('benchmarl')} (torchrl {version('torchrl')})",
+        int(experiment.total_frames),
+        wall,
+        setup,
+        str(checkpoints[-1]) if checkpoints else str(experiment.folder_name),
+        hyper,
+    )
+
+
+def train_rllib_ppo(spec: TrainSpec, run_dir: Path, num_env_runners: int = 1) -> Trained:
+    """RLlib PPO, one module per group; its checkpoint in ``run_dir/checkpoint``. Starts (and stops) a local Ray."""
+    ray = require("ray", "rllib", "the rllib_ppo learner")
+    from sioux_marl.envs.sioux_env import parallel_env
+    from sioux_marl.integrations.padding import prefix_groups
+    from sioux_marl.integrations.rllib import ppo_config
+    from sioux_marl.integrations.rllib_policy import from_checkpoint
+
+    started = time.perf_counter()
+    owns_ray = not ray.is_initialized()
+    if owns_ray:
+        ray.init(include_dashboard=False, log_to_driver=False)
+    try:
+        # RLlib's minibatch rows are agent steps of one module (the largest module sets the count per
+        # epoch), BenchMARL's control steps with the group's agents stacked: the same 5 per epoch would
+        # be batch / 5 x agents rows, but RLlib refuses a minibatch above the batch's env steps.
+        agents = parallel_env(spec.scenario, spec.mode).possible_agents  # not started: no simulation
+        largest = max(len(members) for members in prefix_groups(agents).values())
+        config = (
+            ppo_config(spec.scenario, spec.mode, num_env_runners=num_env_runners, **spec.env_config())
+            .env_runners(rollout_fragment_length=spec.batch_steps // max(1, num_env_runners))
+            .training(
+                train_batch_size_per_learner=spec.batch_steps,
+                minibatch_size=min(spec.batch_steps, spec.batch_steps // MINIBATCHES * largest),
+                num_epochs=EPOCHS,
+            )
+            .debugging(seed=spec.seed)
+        )
+        algo = config.build_algo()
+        setup = time.perf_counter() - started
+        started, steps = time.perf_counter(), 0
+        while steps < spec.total_steps:
+            steps = int(algo.train()["env_runners"]["num_env_steps_sampled_lifetime"])
+        wall = time.perf_counter() - started
+        checkpoint = run_dir / "checkpoint"
+        algo.save_to_path(str(checkpoint.resolve()))
+        hyper = {
+            "lr": config.lr,
+            "gamma": config.gamma,
+            "batch_steps": spec.batch_steps,
+            "minibatch_agent_steps": config.minibatch_size,
+            "epochs": EPOCHS,
+            "num_env_runners": num_env_runners,
+            "model": "RLlib DefaultPPOTorchRLModule default",
+        }
+        algo.stop()
+    finally:
+        if owns_ray:
+            ray.shutdown()
+    return Trained(
+        from_checkpoint(checkpoint, name="rllib_ppo"), f"ray[rllib] {version('ray')}", steps, wall, setup, str(checkpoint), hyper
+    )
+
+
+LEARNERS = ("mappo", "ippo", "rllib_ppo")
+
+
+def train(learner: str, spec: TrainSpec, run_dir: Path) -> Trained:
+    """Train ``learner`` (one of :data:`LEARNERS`) as ``spec`` says, on one torch thread in this process."""
+    import torch
+
+    # As MAA2C's runs (--torch-threads 1): on a few shared cores, more threads only contend with
+    # the env processes (10x slower updates measured on 2 cores with the default).
+    torch.set_num_threads(1)
+    if learner in ("mappo", "ippo"):
+        return train_benchmarl(learner, spec, run_dir)
+    if learner == "rllib_ppo":
+        return train_rllib_ppo(spec, run_dir)
+    raise ConfigError("learner", learner, f"one of {list(LEARNERS)}")

@@ -1,0 +1,104 @@
+"""A parameter-sharing model trained on SuperSuit's vector env, through the benchmark protocol."""
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+pytest.importorskip("supersuit")
+
+from torch import nn  # noqa: E402
+
+import sioux_marl  # noqa: E402
+from sioux_marl.benchmark import Policy, eval_seeds, evaluate  # noqa: E402
+from sioux_marl.integrations.acting import PaddedGroups  # noqa: E402
+from sioux_marl.integrations.shared_policy import ENV_VAR, from_file, from_model  # noqa: E402
+from sioux_marl.integrations.supersuit import vec_env  # noqa: E402
+
+ENV = {"scenario": "paper_example", "mode": "joint", "horizon_s": 300}
+STEPS = ENV["horizon_s"] // 5  # 60 control steps an episode
+
+
+def train_shared_actor(venv, steps: int, seed: int = 0) -> nn.Module:
+    """REINFORCE with a learned baseline on the vector env: one actor for all agents, fed their one-hot id."""
+    torch.manual_seed(seed)
+    n_sub, width, n_actions = venv.num_envs, venv.observation_space.shape[0], int(venv.action_space.n)
+    agent_id = torch.eye(n_sub)  # one env copy: sub-env j is agent j
+    actor = nn.Sequential(nn.Linear(width + n_sub, 32), nn.Tanh(), nn.Linear(32, n_actions))  # builtin layers: loads anywhere
+    critic = nn.Sequential(nn.Linear(width + n_sub, 32), nn.Tanh(), nn.Linear(32, 1))
+    optim = torch.optim.Adam([*actor.parameters(), *critic.parameters()], lr=1e-3)
+    obs, infos = venv.reset(seed=seed)
+    for _ in range(steps // 20):
+        logps, values, rewards = [], [], []
+        for _ in range(20):
+            x = torch.cat([torch.as_tensor(obs), agent_id], dim=1)
+            masks = torch.as_tensor(np.stack([i["action_mask"] for i in infos]), dtype=torch.bool)
+            dist = torch.distributions.Categorical(logits=actor(x).masked_fill(~masks, -1e9))
+            action = dist.sample()
+            obs, reward, _, _, infos = venv.step(action.numpy())
+            logps.append(dist.log_prob(action))
+            values.append(critic(x).squeeze(-1))
+            rewards.append(torch.as_tensor(reward, dtype=torch.float32) / 100.0)
+        returns = torch.stack(rewards).flip(0).cumsum(0).flip(0)
+        advantage = returns - torch.stack(values)
+        loss = -(torch.stack(logps) * advantage.detach()).mean() + advantage.pow(2).mean()
+        optim.zero_grad()
+        loss.backward()
+        optim.step()
+    return actor
+
+
+class WithAgentId(nn.Module):
+    """The trained actor as a model of padded observations alone (appends the one-hot ids itself)."""
+
+    def __init__(self, actor: nn.Module, n_agents: int):
+        super().__init__()
+        self.actor, self.n_agents = actor, n_agents
+
+    def forward(self, obs):
+        return self.actor(torch.cat([obs, torch.eye(self.n_agents)], dim=1))
+
+
+class Predictor:
+    """An SB3-like ``predict`` (sb3-contrib's MaskablePPO signature) over the trained actor."""
+
+    def __init__(self, actor: nn.Module):
+        self.actor, self.masks_seen = actor, []
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=False, action_masks=None):
+        self.masks_seen.append(action_masks)
+        with torch.no_grad():
+            logits = self.actor(torch.as_tensor(obs)).masked_fill(~torch.as_tensor(action_masks), -1e9)
+        actions = logits.argmax(-1) if deterministic else torch.distributions.Categorical(logits=logits).sample()
+        return actions.numpy(), None
+
+
+def test_shared_actor_trained_on_supersuit_plays_held_out_episodes(tmp_path, checked_env, monkeypatch, one_torch_thread):
+    venv = vec_env(ENV["scenario"], ENV["mode"], num_envs=1, num_cpus=0, horizon_s=ENV["horizon_s"])
+    try:
+        actor = train_shared_actor(venv, 4 * STEPS)  # 240 control steps
+        # The adapter builds exactly the batch SuperSuit gave the model in training.
+        obs, _ = venv.reset(seed=7)
+    finally:
+        venv.close()
+    env = sioux_marl.parallel_env(**ENV)
+    plain, _ = env.reset(seed=7)
+    np.testing.assert_array_equal(PaddedGroups(env, "all").batch("agents", plain), obs)
+    env.close()
+
+    make_env, taken = checked_env(**ENV)
+    n_agents = len(env.possible_agents)
+    policy = from_model(actor, agent_id=True)
+    assert isinstance(policy, Policy)
+    (played,) = evaluate(policy, make_env, eval_seeds(1))
+    assert len(taken) == STEPS and played["sim_time_s"] == ENV["horizon_s"]  # every action a real one
+    sampled = list(taken)
+
+    torch.save(WithAgentId(actor, n_agents), tmp_path / "shared.pt")  # the spec factory's file
+    monkeypatch.setenv(ENV_VAR, str(tmp_path / "shared.pt"))
+    taken.clear()
+    assert evaluate(from_file(), make_env, eval_seeds(1)) == [played] and taken == sampled
+
+    predictor = Predictor(WithAgentId(actor, n_agents))
+    taken.clear()
+    evaluate(from_model(predictor, greedy=True), make_env, eval_seeds(1))
+    assert len(taken) == STEPS and predictor.masks_seen[0].shape == (n_agents, 4) and not predictor.masks_seen[0].all()

@@ -1,0 +1,129 @@
+"""The leaderboard table from small synthetic result files: pooling, sources, and one table per env version."""
+
+import json
+
+import pytest
+
+from sioux_marl.errors import ConfigError
+from sioux_marl.experiments.leaderboard import main
+from sioux_marl.experiments.third_party import TrainSpec
+
+V1 = {"env": "sioux_marl_v1", "scenario": "sioux_falls", "scenario_hash": "a" * 64}
+V0 = {"env": "sioux_marl_v0", "scenario": "sioux_falls", "scenario_hash": "b" * 64}
+
+
+def episodes(*arrived):
+    return [
+        {"seed": 10_000_000 + i, "arrived": a, "average_delay_s": 100.0 + i, "total_reward": -a} for i, a in enumerate(arrived)
+    ]
+
+
+def third_party(path, learner, seed, identity, arrived, rate, command="python -m sioux_marl.experiments.leaderboard run"):
+    report = {
+        **identity,
+        "learner": learner,
+        "library": f"lib of {learner}",
+        "mode": "joint",
+        "seed": seed,
+        "budget_steps": 7200,
+        "greedy": False,
+        "throughput_steps_s": rate,
+        "command": command,
+        "episodes": episodes(*arrived),
+    }
+    path.write_text(json.dumps(report))
+
+
+def summary(mean, n=10):
+    return {"arrived": {"mean": mean, "std": 1.0, "ci95": 0.5, "n": n}}
+
+
+@pytest.fixture
+def files(tmp_path):
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    third_party(runs / "mappo_s0.json", "mappo", 0, V1, [3000, 3100], 20.0)
+    third_party(runs / "mappo_s1.json", "mappo", 1, V1, [3200, 3300], 10.0)
+    third_party(runs / "ippo_s0.json", "ippo", 0, V0, [2000], 5.0)  # another env version
+    (runs / "notes.json").write_text(json.dumps({"title": "not a run"}))  # ignored: no learner
+    table2 = tmp_path / "table2.json"
+    table2.write_text(json.dumps({**V1, "summary": {"max_pressure": summary(3441), "maa2c joint": summary(1)}}))
+    maa2c = tmp_path / "v1_sampled.json"
+    maa2c.write_text(
+        json.dumps(
+            {
+                **V1,
+                "run_dir": "runs/ablation/v1",
+                "mode": "signal",
+                "greedy": False,
+                "trained_steps": 72000,
+                "summary": summary(2830),
+            }
+        )
+    )
+    ablation = tmp_path / "ablation.json"
+    ablation.write_text(json.dumps({"seed": 0, "variants": {"v1": {"run": "runs/ablation/v1", "wall_s": 1800.0}}}))
+    return runs, table2, maa2c, ablation
+
+
+def test_leaderboard_pools_seeds_and_never_mixes_env_versions(tmp_path, files, capsys):
+    runs, table2, maa2c, ablation = files
+    md = tmp_path / "leaderboard.md"
+    args = [
+        "table",
+        "--results",
+        str(runs),
+        "--md",
+        str(md),
+        "--baselines",
+        str(table2),
+        "--maa2c",
+        str(maa2c),
+        "--ablation",
+        str(ablation),
+    ]
+    assert main(args) == 0
+    text = md.read_text()
+    assert capsys.readouterr().out.strip() == text.strip()
+    sections = text.split("## env ")[1:]
+    assert [s.split(",")[0] for s in sections] == ["sioux_marl_v0", "sioux_marl_v1"]
+    v0, v1 = sections
+    assert "| ippo |" in v0 and "mappo" not in v0 and "max_pressure" not in v0
+    rows = {
+        line.split(" | ")[0].strip("| "): line.split(" | ")
+        for line in v1.splitlines()
+        if line.startswith("| ") and "---" not in line
+    }
+    assert set(rows) == {"policy", "mappo", "maa2c (v1)", "max_pressure"}  # table2's MAA2C key is not a baseline
+    header = rows["policy"]
+    col = {name.strip("| "): i for i, name in enumerate(header)}
+    mappo, maa2c_row, baseline = rows["mappo"], rows["maa2c (v1)"], rows["max_pressure"]
+    assert mappo[col["seeds"]] == "0 1" and mappo[col["episodes"]] == "4" and mappo[col["training steps/s"]] == "20.0 / 10.0"
+    assert mappo[col["training (control steps)"]] == "7 200" and mappo[col["arrived (veh)"]].startswith("3150 ± ")
+    assert maa2c_row[col["mode"]] == "signal" and maa2c_row[col["training steps/s"]] == "40.0"  # 72 000 steps / 1800 s
+    assert maa2c_row[col["arrived (veh)"]] == "2830 ± 0.5" and maa2c_row[col["seeds"]] == "0"
+    assert baseline[col["mode"]] == "signal" and baseline[col["training (control steps)"]] == "—"
+    assert "python -m sioux_marl.experiments.leaderboard run" in v1 and "Budgets differ" in text
+
+
+def test_train_spec_refuses_bad_budgets():
+    with pytest.raises(ConfigError, match="total_steps"):
+        TrainSpec(total_steps=0)
+    with pytest.raises(ConfigError, match="multiple of 5"):
+        TrainSpec(batch_steps=722)
+    with pytest.raises(ConfigError, match="seed"):
+        TrainSpec(seed=True)
+
+
+def test_register_adds_the_command_to_a_cli(tmp_path, files):
+    import argparse
+
+    from sioux_marl.experiments.leaderboard import register
+
+    runs, table2, maa2c, ablation = files
+    cli = argparse.ArgumentParser(prog="sioux-marl")
+    register(cli.add_subparsers(dest="command").add_parser("experiment").add_subparsers(dest="experiment"))
+    md = tmp_path / "via_cli.md"
+    args = ["experiment", "leaderboard", "table", "--results", str(runs), "--md", str(md), "--baselines", str(table2), "--maa2c"]
+    ns = cli.parse_args(args)
+    assert ns.func(ns) == 0 and "| mappo |" in md.read_text() and "maa2c" not in md.read_text()
