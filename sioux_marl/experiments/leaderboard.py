@@ -153,7 +153,7 @@ def maa2c_rows(paths: Iterable[Path], ablation: Path | None = None) -> list[dict
     for path in paths:
         report = json.loads(Path(path).read_text())
         steps = report.get("trained_steps")
-        wall, seed = trained.get(report.get("run_dir"), (None, "?"))
+        wall, seed = trained.get(report.get("run_dir")) or _run_wall_and_seed(report.get("run_dir"))
         rows.append(
             {
                 "identity": _identity(report),
@@ -170,6 +170,17 @@ def maa2c_rows(paths: Iterable[Path], ablation: Path | None = None) -> list[dict
             }
         )
     return rows
+
+
+def _run_wall_and_seed(run_dir: str | None) -> tuple[float | None, Any]:
+    """A run's training wall time (its last progress row) and seed, where the run is still on disk."""
+    path = Path(run_dir or "")
+    if not (path / "progress.csv").is_file() or not (path / "args.json").is_file():
+        return None, "?"
+    from sioux_marl.experiments.curves import read_progress
+
+    rows = read_progress(path)
+    return (rows[-1]["wall_s"] if rows else None), json.loads((path / "args.json").read_text()).get("seed", "?")
 
 
 def _cell(stat: dict | None) -> str:

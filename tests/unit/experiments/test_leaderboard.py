@@ -127,3 +127,23 @@ def test_register_adds_the_command_to_a_cli(tmp_path, files):
     args = ["experiment", "leaderboard", "table", "--results", str(runs), "--md", str(md), "--baselines", str(table2), "--maa2c"]
     ns = cli.parse_args(args)
     assert ns.func(ns) == 0 and "| mappo |" in md.read_text() and "maa2c" not in md.read_text()
+
+
+def test_a_maa2c_run_without_an_ablation_record_takes_its_speed_and_seed_from_its_run_dir(tmp_path):
+    from sioux_marl.experiments.leaderboard import maa2c_rows
+
+    run = tmp_path / "joint_s2"
+    run.mkdir()
+    (run / "args.json").write_text(json.dumps({"seed": 2, "mode": "joint"}))
+    (run / "progress.csv").write_text("episode,global_step,wall_s\n0,720,30.0\n9,7200,360.0\n")
+    report = tmp_path / "eval.json"
+    report.write_text(
+        json.dumps(
+            {**V1, "run_dir": str(run), "mode": "joint", "greedy": False, "trained_steps": 7200, "summary": summary(2900, n=3)}
+        )
+    )
+    (row,) = maa2c_rows([report])
+    assert (row["seeds"], row["training steps/s"], row["episodes"]) == ("2", "20.0", 3)
+    (run / "progress.csv").unlink()
+    (row,) = maa2c_rows([report])
+    assert (row["seeds"], row["training steps/s"]) == ("?", "—")
