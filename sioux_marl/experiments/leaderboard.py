@@ -32,7 +32,11 @@ from sioux_marl.errors import ConfigError
 from sioux_marl.version import UNVERSIONED_ENV
 
 DEFAULT_BASELINES = Path("results/v1/baselines/table2.json")
-DEFAULT_MAA2C = (Path("results/v1/ablation/evaluations/v1_sampled.json"), Path("results/v1/ablation/evaluations/v1_greedy.json"))
+DEFAULT_MAA2C = (
+    *(Path(f"results/v1/leaderboard/maa2c_joint_7200_s{s}.json") for s in (0, 1, 2)),
+    Path("results/v1/ablation/evaluations/v1_sampled.json"),
+    Path("results/v1/ablation/evaluations/v1_greedy.json"),
+)
 DEFAULT_ABLATION = Path("results/v1/ablation/ablation.json")
 COLUMNS = ("policy", "learner", "mode", "training (control steps)", "seeds", "episodes", "actions", "training steps/s")
 
@@ -143,29 +147,43 @@ def baseline_rows(path: Path) -> list[dict]:
 
 
 def maa2c_rows(paths: Iterable[Path], ablation: Path | None = None) -> list[dict]:
-    """MAA2C rows from ``sioux-marl evaluate`` files; throughput from the ablation run that trained each, if given."""
+    """MAA2C rows from ``sioux-marl evaluate`` files: the runs of one mode, budget and action choice
+    pooled into one row (their episodes, as the third-party learners' seeds are), a file without
+    episodes a row of its own; throughput from the ablation run that trained each, if given, else
+    from the run directory."""
     trained = {}  # run -> (wall_s, run seed)
     if ablation is not None and Path(ablation).is_file():
         record = json.loads(Path(ablation).read_text())
         for variant in record["variants"].values():
             trained[variant["run"]] = (variant["wall_s"], record.get("seed", "?"))
-    rows = []
+    groups: dict[tuple, list[tuple[dict, float | None, Any]]] = {}
     for path in paths:
         report = json.loads(Path(path).read_text())
-        steps = report.get("trained_steps")
         wall, seed = trained.get(report.get("run_dir")) or _run_wall_and_seed(report.get("run_dir"))
+        key = (json.dumps(_identity(report)), report.get("mode"), report.get("trained_steps"), report.get("greedy"))
+        if not report.get("episodes"):
+            key += (str(path),)
+        groups.setdefault(key, []).append((report, wall, seed))
+    rows = []
+    for members in groups.values():
+        members.sort(key=lambda m: str(m[2]))
+        first = members[0][0]
+        steps = first.get("trained_steps")
+        pooled = [e for report, _, _ in members for e in report.get("episodes", [])]
+        names = sorted(Path(r.get("run_dir", "?")).name for r, _, _ in members)
+        rates = ["—" if not (steps and wall) else f"{steps / wall:.1f}" for _, wall, _ in members]
         rows.append(
             {
-                "identity": _identity(report),
-                "policy": f"maa2c ({Path(report.get('run_dir', path)).name})",
+                "identity": _identity(first),
+                "policy": f"maa2c ({', '.join(names)})",
                 "learner": "sioux_marl MAA2C",
-                "mode": report.get("mode", "?"),
+                "mode": first.get("mode", "?"),
                 "training (control steps)": "?" if steps is None else f"{steps:,}".replace(",", " "),
-                "seeds": str(seed),
-                "episodes": max(s["n"] for s in report["summary"].values()),
-                "actions": _actions(report.get("greedy")),
-                "training steps/s": f"{steps / wall:.1f}" if steps and wall else "—",
-                "summary": report["summary"],
+                "seeds": " ".join(str(seed) for _, _, seed in members),
+                "episodes": len(pooled) if pooled else max(s["n"] for s in first["summary"].values()),
+                "actions": _actions(first.get("greedy")),
+                "training steps/s": " / ".join(rates),
+                "summary": summarise(pooled) if pooled else first["summary"],
                 "commands": [],
             }
         )
@@ -214,13 +232,14 @@ def leaderboard_markdown(rows: Sequence[dict], note: str = "") -> str:
 
 
 NOTE = """Means ± 95 % CI (Student t) over the held-out episodes (seeds 10 000 000 + i), one row per policy;
-a learner's seeds are pooled. **Budgets differ**: the third-party learners (BenchMARL MAPPO/IPPO, RLlib
-PPO, all in joint mode) trained for the control-step budget in their row, all the same, far below MAA2C's
-500 000 (the budget that fits this shared 2-core machine; see `sioux_marl/experiments/third_party.py` for
-their common batch and epochs); the MAA2C rows are the signal-only ablation runs (`results/v1/ablation/`);
-the baselines do not train. Training steps/s is control steps over training wall time on a shared
-2-core CPU machine, one value per seed in the seeds' order; other work shared the machine (each run's
-file records its load average), so it compares libraries only roughly. MAA2C's ran 4 envs.
+a learner's seeds are pooled. **Budgets differ between rows**: every learner's is in its row. The
+third-party learners (BenchMARL MAPPO/IPPO, RLlib PPO) and MAA2C's joint-mode rows trained for the
+same control-step budget, far below the paper's 500 000 (what fits a shared 2-core machine; see
+`sioux_marl/experiments/third_party.py` for the third-party learners' common batch and epochs); the
+signal-only MAA2C rows are the ablation's 100-episode run (`results/v1/ablation/`, 4 envs); the
+baselines do not train. Training steps/s is control steps over training wall time, one value per seed
+in the seeds' order, on a 2-core CPU machine that other work shared (each third-party run's file
+records its load average), so it compares libraries only roughly.
 Baseline and MAA2C commands: `results/README.md`; this file: `python -m sioux_marl.experiments.leaderboard table`.
 """
 

@@ -147,3 +147,22 @@ def test_a_maa2c_run_without_an_ablation_record_takes_its_speed_and_seed_from_it
     (run / "progress.csv").unlink()
     (row,) = maa2c_rows([report])
     assert (row["seeds"], row["training steps/s"]) == ("?", "—")
+
+
+def test_maa2c_runs_of_one_mode_and_budget_pool_into_one_row(tmp_path):
+    from sioux_marl.experiments.leaderboard import maa2c_rows
+
+    paths = []
+    for seed, arrived in ((1, [2000, 2200]), (0, [2100])):
+        run = tmp_path / f"joint_s{seed}"
+        run.mkdir()
+        (run / "args.json").write_text(json.dumps({"seed": seed}))
+        (run / "progress.csv").write_text(f"episode,global_step,wall_s\n9,7200,{360.0 * (seed + 1)}\n")
+        path = tmp_path / f"eval_s{seed}.json"
+        report = {**V1, "run_dir": str(run), "mode": "joint", "greedy": False, "trained_steps": 7200,
+                  "summary": summary(0, n=len(arrived)), "episodes": episodes(*arrived)}  # fmt: skip
+        path.write_text(json.dumps(report))
+        paths.append(path)
+    (row,) = maa2c_rows(paths)
+    assert (row["seeds"], row["training steps/s"], row["episodes"]) == ("0 1", "20.0 / 10.0", 3)
+    assert row["summary"]["arrived"]["mean"] == 2100 and row["policy"] == "maa2c (joint_s0, joint_s1)"
