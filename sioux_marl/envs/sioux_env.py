@@ -325,8 +325,8 @@ class SiouxParallelEnv(ParallelEnv):
         self._last_obs = obs
         self._t += 1
         done = self._t >= cfg.num_steps
-        # The metrics read every running vehicle's distance and time loss: at every step that
-        # costs as much as the rest of the env's own work, so by default only the last step pays.
+        # The metrics read every running vehicle's distance and time loss, about a fifth of the
+        # env's own work per step (4.5 % of a step under max-pressure), so by default only the last step pays.
         summary = summarise(self._metrics, sim) if done or cfg.info_metrics == "step" else {}
         agents = self.agents
         infos = {a: {"local_reward": r, **summary} for a, r in zip(agents, local.tolist())}
