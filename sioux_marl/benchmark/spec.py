@@ -80,7 +80,7 @@ def resolve(spec: str, mode: str | None = None, greedy: bool = True) -> Resolved
         fixed, settings, factory = BASELINES[rest]
         resolved = ResolvedPolicy(factory(), fixed, dict(settings))
     elif kind in ("maa2c", "pretrained"):
-        from sioux_marl.agents.maa2c import load_policy
+        from sioux_marl.agents.maa2c_nets import load_policy
         from sioux_marl.agents.pretrained import load_pretrained
 
         policy = (load_policy if kind == "maa2c" else load_pretrained)(rest, greedy=greedy)

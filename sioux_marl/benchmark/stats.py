@@ -97,15 +97,19 @@ def summarise(results: Sequence[Mapping[str, float]]) -> dict[str, dict[str, flo
     return out
 
 
+def format_cell(stat: Mapping[str, float | None] | None) -> str:
+    """One metric's table cell: ``mean ± 95% CI`` (the mean alone without a CI; empty without a value)."""
+    if stat is None:
+        return ""
+    return f"{stat['mean']:.4g}" + ("" if stat["ci95"] is None else f" ± {stat['ci95']:.3g}")
+
+
 def markdown_table(summaries: Mapping[str, Mapping[str, Mapping[str, float | None]]]) -> str:
     """A Table 2-like Markdown table, one row per label: ``mean ± 95% CI`` per metric."""
     keys = [(k, h) for k, h in METRICS if any(k in s for s in summaries.values())]
     lines = ["| policy | " + " | ".join(h for _, h in keys) + " |", "|---" * (len(keys) + 1) + "|"]
     for label, summary in summaries.items():
-        cells = []
-        for key, _ in keys:
-            s = summary.get(key)
-            cells.append("" if s is None else f"{s['mean']:.4g}" + ("" if s["ci95"] is None else f" ± {s['ci95']:.3g}"))
+        cells = [format_cell(summary.get(key)) for key, _ in keys]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

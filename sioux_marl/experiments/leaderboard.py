@@ -27,7 +27,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from sioux_marl.benchmark.stats import METRICS, summarise, write_report
+from sioux_marl.benchmark.stats import METRICS, format_cell, summarise, write_report
 from sioux_marl.errors import ConfigError
 from sioux_marl.version import UNVERSIONED_ENV
 
@@ -201,12 +201,6 @@ def _run_wall_and_seed(run_dir: str | None) -> tuple[float | None, Any]:
     return (rows[-1]["wall_s"] if rows else None), json.loads((path / "args.json").read_text()).get("seed", "?")
 
 
-def _cell(stat: dict | None) -> str:
-    if stat is None:
-        return ""
-    return f"{stat['mean']:.4g}" + ("" if stat["ci95"] is None else f" ± {stat['ci95']:.3g}")
-
-
 def leaderboard_markdown(rows: Sequence[dict], note: str = "") -> str:
     """One Markdown table per env identity (env id, scenario, scenario hash) of ``rows``, then the commands."""
     by_identity: dict[tuple, list[dict]] = {}
@@ -222,7 +216,7 @@ def leaderboard_markdown(rows: Sequence[dict], note: str = "") -> str:
             "|---" * len(header) + "|",
         ]
         for row in group:
-            cells = [str(row[c]) for c in COLUMNS] + [_cell(row["summary"].get(k)) for k, _ in metrics]
+            cells = [str(row[c]) for c in COLUMNS] + [format_cell(row["summary"].get(k)) for k, _ in metrics]
             lines.append("| " + " | ".join(cells) + " |")
         commands = sorted({c for row in group for c in row["commands"]})
         if commands:

@@ -50,11 +50,15 @@ class PaddedGroups:
         size = {a: int(inner.observation_space(a).shape[0]) for a in agents}
         self.width = {g: max(size[a] for a in members) for g, members in self.groups.items()}
         self.n_max = {g: max(self.n[a] for a in members) for g, members in self.groups.items()}
+        # built once: act() needs them at every step of every group
+        self._masks = {
+            g: np.arange(self.n_max[g])[None, :] < np.array([self.n[a] for a in members])[:, None]
+            for g, members in self.groups.items()
+        }
 
     def mask(self, group: str) -> np.ndarray:
-        """[agents, max n] bool, True for each member's real actions."""
-        n = np.array([self.n[a] for a in self.groups[group]])
-        return np.arange(self.n_max[group])[None, :] < n[:, None]
+        """[agents, max n] bool, True for each member's real actions (read-only: shared by every call)."""
+        return self._masks[group]
 
     def batch(self, group: str, observations: Mapping[str, np.ndarray]) -> np.ndarray:
         """[agents, width] float32 in group order; zeros for a member not in ``observations``."""

@@ -50,18 +50,20 @@ class SharedPolicy:
             raise ConfigError("model", type(model).__name__, "a callable, a torch.nn.Module or an object with predict(obs)")
         self.model, self.groups, self.agent_id, self.greedy, self.name = model, groups, agent_id, greedy, name
         predict = getattr(model, "predict", None)
-        self._predict_masks = callable(predict) and "action_masks" in inspect.signature(predict).parameters
+        self._predict = predict if callable(predict) else None
+        self._predict_masks = self._predict is not None and "action_masks" in inspect.signature(predict).parameters
 
     def reset(self, env, seed: int) -> None:
         self._rng = np.random.default_rng(seed)
         self._padded = PaddedGroups(env, self.groups)
+        self._ids = {g: np.eye(len(members), dtype=np.float32) for g, members in self._padded.groups.items()}
 
     def act(self, observations: Mapping[str, np.ndarray], env) -> dict[str, int]:
         actions: dict[str, int] = {}
-        for group, members in self._padded.groups.items():
+        for group in self._padded.groups:
             obs = self._padded.batch(group, observations)
             if self.agent_id:
-                obs = np.concatenate([obs, np.eye(len(members), dtype=np.float32)], axis=1)
+                obs = np.concatenate([obs, self._ids[group]], axis=1)
             with seeded_torch(self._rng):  # a model that samples with torch does so reproducibly
                 out = self._call(obs, self._padded.mask(group))
             if np.issubdtype(out.dtype, np.floating) and out.ndim == 2:
@@ -71,9 +73,9 @@ class SharedPolicy:
         return actions
 
     def _call(self, obs: np.ndarray, mask: np.ndarray) -> np.ndarray:
-        if callable(getattr(self.model, "predict", None)):
+        if self._predict is not None:
             extra = {"action_masks": mask} if self._predict_masks else {}
-            out = self.model.predict(obs, deterministic=self.greedy, **extra)
+            out = self._predict(obs, deterministic=self.greedy, **extra)
             out = out[0] if isinstance(out, tuple) else out  # SB3: (actions, recurrent state)
         elif isinstance(self.model, torch.nn.Module):
             with torch.no_grad():

@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from sioux_marl.errors import ConfigError
-from sioux_marl.scenario.importer import DEFAULT_K, DEFAULT_PERIOD_S, DEFAULT_ROUTED_ODS
+from sioux_marl.scenario.importer import DEFAULT_K, DEFAULT_PERIOD_S, DEFAULT_ROUTED_ODS, REPORT
 
 
 def _routed_ods(text: str) -> int | str:
@@ -47,7 +47,7 @@ def _import(ns: argparse.Namespace) -> int:
         name=ns.name,
     )
     print(report_text(report))
-    print(f"  report   {Path(ns.out) / 'import_report.json'}")
+    print(f"  report   {Path(ns.out) / REPORT}")
     return 0
 
 

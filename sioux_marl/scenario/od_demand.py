@@ -140,7 +140,7 @@ def route_sets(
             if first is None:
                 skipped.add(f"no path from the trip's 'from' to its 'to' edge for vClass {vclass}", od.elements[0], od.vehicles)
                 continue
-        paths = k_fastest(net, first, size, vclass) if size > 1 else [first]
+        paths = k_fastest(net, first, size, vclass)
         out[key] = [tuple(e.getID() for e in p) for p in paths]
     return out
 

@@ -92,7 +92,8 @@ def _label(el) -> str:
     return f'<{el.tag} id="{el.get("id", "")}">'
 
 
-def _parse(path: Path):
+def parse_xml(path: Path):
+    """The root element of an XML file; ScenarioError naming the file if it is missing or not XML."""
     if not path.is_file():
         raise ScenarioError(path, "file not found")
     try:
@@ -245,7 +246,7 @@ def _item(file, el, defaults, defs: _Definitions, skipped: Skipped, notes: list[
 
 
 def read_route_files(paths: Iterable[str | Path]) -> RouteFiles:
-    roots = [(Path(p), _parse(Path(p))) for p in paths]
+    roots = [(Path(p), parse_xml(Path(p))) for p in paths]
     defs, skipped, notes, items = _Definitions(), Skipped(), [], []
     for path, root in roots:  # definitions first: SUMO reads types and routes before vehicles use them
         for el, _ in _elements(root):

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
 from sioux_marl.errors import ScenarioError
-from sioux_marl.scenario.route_files import seconds
+from sioux_marl.scenario.route_files import parse_xml, seconds
 
 
 @dataclass(frozen=True)
@@ -30,12 +29,7 @@ def _values(root, *names: str) -> str | None:
 
 def read_sumocfg(path: str | Path) -> SumoConfig:
     file = Path(path)
-    if not file.is_file():
-        raise ScenarioError(file, "file not found")
-    try:
-        root = ET.parse(file).getroot()
-    except ET.ParseError as exc:
-        raise ScenarioError(file, f"not readable XML: {exc}") from None
+    root = parse_xml(file)
 
     def paths(*names: str) -> tuple[Path, ...]:
         value = _values(root, *names) or ""

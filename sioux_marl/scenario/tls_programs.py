@@ -23,6 +23,7 @@ from dataclasses import dataclass, replace
 from sioux_marl.errors import ScenarioError
 from sioux_marl.scenario.loader import MAX_GREEN_S, MAX_YELLOW_S, STATE_CHARS
 from sioux_marl.scenario.model import natural_key
+from sioux_marl.scenario.phases import GREEN
 
 TRANSITION_CHARS = set("yYu")
 
@@ -37,7 +38,7 @@ class SignalPlan:
 
 
 def is_green(state: str) -> bool:
-    return any(c in "Gg" for c in state) and not any(c in TRANSITION_CHARS for c in state)
+    return any(c in GREEN for c in state) and not any(c in TRANSITION_CHARS for c in state)
 
 
 def plan_from_phases(junction: str, program: str, phases: Iterable[tuple[str, str, float]]) -> SignalPlan | str:
