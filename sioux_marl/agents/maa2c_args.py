@@ -228,6 +228,12 @@ class Args:
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
 
+    def differs(self, other: Args, ignore: tuple[str, ...] = RESUMABLE) -> list[str]:
+        """The fields, besides ``ignore``, in which ``other`` has another value (by default: the
+        settings that make a run what it is, which a resume may not change)."""
+        names = (f.name for f in dataclasses.fields(self) if f.name not in ignore)
+        return [n for n in names if getattr(self, n) != getattr(other, n)]
+
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Args:
         known = {f.name for f in dataclasses.fields(cls)}

@@ -7,7 +7,6 @@ The training loop that uses them is :mod:`~sioux_marl.agents.maa2c`.
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +16,7 @@ import torch
 import sioux_marl
 from sioux_marl.agents.evaluation import MAA2CPolicy
 from sioux_marl.agents.inputs import Inputs
-from sioux_marl.agents.maa2c_args import RESUMABLE, Args
+from sioux_marl.agents.maa2c_args import Args
 from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.agents.rundir import load_checkpoint, why
 from sioux_marl.errors import ConfigError, RunDirError
@@ -71,9 +70,7 @@ def resume_state(
     """Load a checkpoint (read from ``path``, named in errors) into model, optimiser and RNGs;
     returns its episode, step and wall time."""
     saved = Args.from_dict(state["args"])
-    changed = [
-        f.name for f in dataclasses.fields(Args) if f.name not in RESUMABLE and getattr(saved, f.name) != getattr(args, f.name)
-    ]
+    changed = saved.differs(args)
     if changed:
         raise ConfigError("resume", args.resume, f"the run's own settings; these differ from its checkpoint: {changed}")
     try:

@@ -2,13 +2,18 @@
 
     sioux-marl experiment ablation --mode signal --episodes 100 --runs-dir runs/ablation --out results/ablation
 
-Each variant is sioux_marl_v1's MAA2C run (``--n-envs 4``, one update per env's batch, the
-authors' phase programs, shared rewards over the receiver's factor) with one thing put back as
-sioux_marl_v0 had it (:data:`VARIANTS`). A variant that a mode makes identical to v1 is left out
-of that mode: with one agent type (signal or routing mode) every agent has the same reward factor,
-so the order of sharing and normalising changes no reward (``source`` only matters in joint mode).
+Each variant is sioux_marl_v1's MAA2C run (``--n-envs`` envs, 4 unless given; one update per env's
+batch, the authors' phase programs, shared rewards over the receiver's factor) with one thing put
+back as sioux_marl_v0 had it (:data:`VARIANTS`). A variant that changes nothing in a setting is
+left out of it: with one agent type (signal or routing mode) every agent has the same reward
+factor, so the order of sharing and normalising changes no reward (``source`` only matters in
+joint mode); with one env, pooled updates and ``n1`` are v1 itself.
 
-Runs already complete in ``--runs-dir`` are reused (``--no-train``: only those). Written to
+Runs already complete in ``--runs-dir`` are reused (``--no-train``: only those), provided they
+were trained with the variant's settings (the fields a resume keeps and the thread count may
+differ; a scenario counts by its content,
+:func:`~sioux_marl.scenario.identity.same_task`); another run there is a
+:class:`~sioux_marl.errors.ConfigError` naming the fields. Written to
 ``--out``: ``ablation.csv`` (per variant and episode: arrived, delay, entropy over the uniform
 policy's, wall time), ``ablation.md`` / ``ablation.json`` (the last ``--window`` episodes' means,
 the updates made and the run's wall time, with its ratio to v1's) and ``ablation.png``. With
@@ -29,13 +34,13 @@ from typing import Any
 import numpy as np
 
 import sioux_marl
-from sioux_marl.agents.maa2c_args import Args
+from sioux_marl.agents.maa2c_args import RESUMABLE, Args
 from sioux_marl.benchmark.stats import markdown_table
 from sioux_marl.envs.config import MODES, EnvConfig
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.curves import read_progress
-from sioux_marl.scenario.identity import env_identity, require_same_task
+from sioux_marl.scenario.identity import env_identity, require_same_task, same_task
 from sioux_marl.scenario.loader import resolve
 
 
@@ -45,25 +50,30 @@ class Variant:
     changes: dict[str, Any] = field(default_factory=dict)  # Args fields
     phase_design: str | None = None  # the scenario rebuilt with this design
     modes: tuple[str, ...] = MODES  # where it changes anything
+    min_envs: int = 1  # fewer envs in the base run make it v1 itself
 
 
 VARIANTS = {
     "v1": Variant("sioux_marl_v1"),
-    "pooled": Variant("one update over the 4 envs' batches (v0)", {"update_per_env": False}),
-    "n1": Variant("one env (the paper's schedule)", {"n_envs": 1}),
+    "pooled": Variant("one update over the envs' batches (v0)", {"update_per_env": False}, min_envs=2),
+    "n1": Variant("one env (the paper's schedule)", {"n_envs": 1}, min_envs=2),
     "exclusive": Variant("each movement green in one phase (v0 network)", phase_design="exclusive"),
     "source": Variant("shares normalised by the sender's factor (v0)", {"env": {"reward_norm_by": "source"}}, modes=("joint",)),
 }
+# How a run was made, not what it learned: a reused run may differ from its variant's in these.
+HOW_RUN = (*RESUMABLE, "torch_threads")
 SERIES = (("arrived", "arrived (veh)"), ("average_delay_s", "average delay (s)"), ("entropy_ratio", "entropy / uniform"))
 
 
-def run_args(name: str, mode: str, episodes: int, seed: int, runs: Path, scenario: str, horizon_s: int | None = None) -> Args:
-    """The Args of variant ``name``: v1's run of ``episodes`` episodes with the variant's change."""
+def run_args(
+    name: str, mode: str, episodes: int, seed: int, runs: Path, scenario: str, horizon_s: int | None = None, n_envs: int = 4
+) -> Args:
+    """The Args of variant ``name``: v1's run of ``episodes`` episodes on ``n_envs`` envs with the variant's change."""
     base = Args(
         scenario=scenario,
         mode=mode,
         seed=seed,
-        n_envs=4,
+        n_envs=n_envs,
         horizon_s=horizon_s,
         progress=True,
         tensorboard=False,
@@ -110,21 +120,28 @@ def ablation(
     train: bool = True,
     window: int = 10,
     eval_episodes: int = 0,
+    n_envs: int = 4,
 ) -> dict:
     from sioux_marl.agents.maa2c import train as train_run
 
     unknown = sorted(set(variants or ()) - set(VARIANTS))
     if unknown:
         raise ConfigError("variants", unknown, f"names among {sorted(VARIANTS)}")
-    names = [n for n in (variants or VARIANTS) if mode in VARIANTS[n].modes]
+    names = [n for n in (variants or VARIANTS) if mode in VARIANTS[n].modes and n_envs >= VARIANTS[n].min_envs]
     if not names:
-        raise ConfigError("variants", variants, f"variants that change anything in {mode} mode")
+        raise ConfigError("variants", variants, f"variants that change anything in {mode} mode with {n_envs} env(s)")
     series, summary = {}, {}
     for name in names:
-        args = replace(
-            run_args(name, mode, episodes, seed, runs, scenario, horizon_s), scenario=variant_scenario(name, scenario, runs)
-        )
+        args = run_args(name, mode, episodes, seed, runs, scenario, horizon_s, n_envs)
+        args = replace(args, scenario=variant_scenario(name, scenario, runs))
         run = Path(args.out)
+        if (run / "args.json").is_file():
+            theirs = Args.load(run)
+            other = theirs.differs(args, ignore=(*HOW_RUN, "scenario"))
+            if not same_task(theirs.scenario, args.scenario):
+                other.append("scenario")
+            if other:
+                raise ConfigError("runs_dir", str(run), f"the {name} variant's run (it differs in {other})")
         logged = read_progress(run) if (run / "progress.csv").is_file() else []
         if len(logged) < episodes:
             if not train:

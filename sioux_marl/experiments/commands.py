@@ -103,6 +103,7 @@ def _ablation(ns: argparse.Namespace) -> int:
         train=not ns.no_train,
         window=ns.window,
         eval_episodes=ns.eval_episodes,
+        n_envs=ns.n_envs,
     )
     print((Path(ns.out) / "ablation.md").read_text())
     return 0
@@ -176,6 +177,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     ab.add_argument("--variants", nargs="+", default=None, help="variant names [every one that changes anything in --mode]")
     ab.add_argument("--scenario", default="sioux_falls")
     ab.add_argument("--horizon-s", type=integer(1), default=None, help="episode length (s) [the scenario's]")
+    ab.add_argument("--n-envs", type=integer(1), default=4, help="envs of v1's run, which every variant changes one thing of [4]")
     ab.add_argument("--window", type=integer(1), default=10, help="last episodes averaged in the table [10]")
     ab.add_argument("--runs-dir", default="runs/ablation", help="where the variants' runs live [runs/ablation]")
     ab.add_argument("--out", default="results/ablation")

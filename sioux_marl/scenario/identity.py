@@ -2,6 +2,7 @@
 
     scenario_hash("assets/sioux_falls")    # sha256 hex of scenario.json and the files it names
     env_identity("sioux_falls")            # {"env": "sioux_marl_v1", "scenario": "sioux_falls", "scenario_hash": "…"}
+    same_task(folder_a, folder_b)          # the same task, even where a rebuild elsewhere changed the hash
 
 The hash covers exactly what :func:`~sioux_marl.scenario.loader.load_scenario` reads, i.e.
 ``scenario.json`` and every file its ``files`` entry names, each keyed by its path relative to the
@@ -10,7 +11,8 @@ the folder: those only rebuild the loaded files (``sioux_marl.scenario.build``),
 that does not change them does not change the task, while a rebuild that does is seen in the files
 themselves. File names, modification times and the folder's location do not count, so a copy of
 the folder hashes the same; a byte changed in a loaded file (a line-ending conversion included)
-changes the hash.
+changes the hash. A rebuild into another folder records another relative ``source.dir`` in
+``scenario.json`` and so hashes differently; :func:`same_task` takes such folders as one task.
 """
 
 from __future__ import annotations
@@ -45,6 +47,24 @@ def loaded_files(folder: str | Path) -> dict[str, Path]:
 def scenario_hash(folder: str | Path) -> str:
     """sha256 (hex) over the sorted relative paths and bytes of the files the loader reads."""
     return files_digest(loaded_files(folder))
+
+
+# scenario.json's record of where the folder came from: a rebuild into another folder writes
+# ``source.dir`` as another relative path, the same task all the same.
+PROVENANCE = ("source", "build")
+
+
+def same_task(a: str | Path, b: str | Path) -> bool:
+    """Whether two scenario folders (or bundled names) pose the same task: one content hash, or the
+    same loaded files byte for byte with ``scenario.json`` equal as data but for :data:`PROVENANCE`."""
+    a, b = resolve(a), resolve(b)
+    if scenario_hash(a) == scenario_hash(b):
+        return True
+    ours, theirs = loaded_files(a), loaded_files(b)
+    if list(ours) != list(theirs):
+        return False
+    specs = [{k: v for k, v in _spec(root).items() if k not in PROVENANCE} for root in (a, b)]
+    return specs[0] == specs[1] and all(ours[n].read_bytes() == theirs[n].read_bytes() for n in ours if n != "scenario.json")
 
 
 def env_identity(source: Any) -> dict[str, str]:

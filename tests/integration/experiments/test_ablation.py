@@ -63,7 +63,12 @@ def test_ablation_trains_the_variants_and_reports(tmp_path, capsys):
 
 @pytest.mark.parametrize(
     ("extra", "expected"),
-    [(["--variants", "source"], "change anything"), (["--variants", "nope"], "nope"), (["--no-train"], "train it")],
+    [
+        (["--variants", "source"], "change anything"),
+        (["--variants", "nope"], "nope"),
+        (["--no-train"], "train it"),
+        (["--n-envs", "1", "--variants", "pooled", "n1"], "with 1 env(s)"),
+    ],
 )
 def test_ablation_bad_input_is_a_clear_error(tmp_path, capsys, extra, expected):
     argv = [
@@ -85,3 +90,15 @@ def test_ablation_bad_input_is_a_clear_error(tmp_path, capsys, extra, expected):
     ]
     assert main(argv) == 2
     assert expected in capsys.readouterr().err
+
+
+def test_a_run_of_other_settings_is_not_reused(tmp_path, capsys):
+    runs = tmp_path / "runs"
+    (runs / "v1").mkdir(parents=True)
+    theirs = run_args("v1", "signal", 2, 0, runs, "paper_example", 50)
+    (runs / "v1" / "args.json").write_text(json.dumps({**theirs.to_dict(), "seed": 3, "torch_threads": 1}))
+    argv = ["experiment", "ablation", "--scenario", "paper_example", "--mode", "signal", "--episodes", "2"]
+    argv += ["--horizon-s", "50", "--variants", "v1", "--runs-dir", str(runs), "--out", str(tmp_path / "out")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "['seed']" in err and "v1 variant" in err  # the thread count is how it ran, not what it learned

@@ -9,7 +9,7 @@ import pytest
 from sioux_marl import load_scenario
 from sioux_marl.envs.sioux_env import ENV_ID
 from sioux_marl.errors import ConfigError, ScenarioError
-from sioux_marl.scenario.identity import env_identity, loaded_files, scenario_hash
+from sioux_marl.scenario.identity import env_identity, loaded_files, same_task, scenario_hash
 from sioux_marl.scenario.loader import assets_root
 
 LOADED = ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv")
@@ -79,3 +79,27 @@ def test_identity_of_a_name_a_folder_and_a_loaded_scenario_agree(scenario_copy):
     assert ENV_ID == "sioux_marl_v1"
     with pytest.raises(ConfigError, match="source"):
         env_identity(42)
+
+
+def _rewrite_spec(folder, **changes):
+    spec = json.loads((folder / "scenario.json").read_text())
+    (folder / "scenario.json").write_text(json.dumps({**spec, **changes}))
+
+
+def test_a_rebuild_elsewhere_is_the_same_task_though_its_hash_differs(scenario_copy, tmp_path):
+    a = scenario_copy()
+    b = shutil.copytree(a, tmp_path / "rebuilt")
+    _rewrite_spec(b, source={"dialect": "sioux_falls", "dir": "../../elsewhere/sources"}, build="another command")
+    assert scenario_hash(a) != scenario_hash(b)
+    assert same_task(a, b) and same_task("paper_example", b)
+
+
+@pytest.mark.parametrize("change", ["horizon", "network"])
+def test_another_task_is_not_the_same_task(scenario_copy, tmp_path, change):
+    a = scenario_copy()
+    b = shutil.copytree(a, tmp_path / "other")
+    if change == "horizon":
+        _rewrite_spec(b, horizon_s=json.loads((a / "scenario.json").read_text())["horizon_s"] + 360)
+    else:
+        (b / "network.net.xml").write_bytes((b / "network.net.xml").read_bytes() + b" ")
+    assert not same_task(a, b)
