@@ -3,7 +3,7 @@
     python -m benchmarks.env_step [--scenario sioux_falls] [--repeats 7]
 
 (a) ``parallel_env`` (observations, rewards, metrics, fingerprints); (b) libsumo directly with
-no observations: SUMO started with the env's own command line (:func:`sioux_marl.sim.sumo_command`,
+no observations: SUMO started with the env's own command line (:func:`sioux_marl.sumo_bin.sumo_command`,
 so SUMO does the same work), the same signal states (same phase machine) and the same reroutes,
 then ``simulationStep``. Actions: signals cycle their phases every 30 s, routing agents pick seeded
 random routes. Both runs must end with the same arrivals (same traffic). Prints both times and the
@@ -30,7 +30,8 @@ import sioux_marl
 from sioux_marl.envs.config import EnvConfig
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.signals import SignalBank, install_programs
-from sioux_marl.sim import install_program, sumo_command
+from sioux_marl.sim import install_program
+from sioux_marl.sumo_bin import sumo_command
 
 
 def action_plan(env, steps: int, seed: int = 0) -> list[dict[str, int]]:

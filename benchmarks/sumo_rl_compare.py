@@ -37,8 +37,7 @@ from sioux_marl.envs.config import EnvConfig
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.signals import SignalBank
 from sioux_marl.scenario.importer import import_network
-from sioux_marl.sim import sumo_command
-from sioux_marl.sumo_bin import find_binary, sumo_home
+from sioux_marl.sumo_bin import find_binary, sumo_command, sumo_home
 
 HOLD_STEPS, STEP_S, YELLOW_S = 6, 5, 3
 TELEPORT_S = EnvConfig().time_to_teleport_s

@@ -18,7 +18,6 @@ network counters (:class:`Stretch`); trip averages come from SUMO's tripinfo sta
 from __future__ import annotations
 
 import itertools
-import os
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -26,8 +25,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+from sioux_marl.due import DueDepartures
 from sioux_marl.errors import ConfigError, SimulationInUseError, SimulationStartError, SumoNotFoundError
-from sioux_marl.sumo_bin import find_binary
+from sioux_marl.sumo_bin import sumo_command
 
 BACKENDS = ("auto", "libsumo", "traci")
 _libsumo_owner: weakref.ref | None = None
@@ -98,49 +98,6 @@ class _HotCalls:
         self.set_signal_state = pick("trafficlight_setRedYellowGreenState", api.trafficlight.setRedYellowGreenState)
 
 
-def sumo_command(
-    net_file,
-    route_file,
-    *,
-    seed: int,
-    additional: Sequence[str] = (),
-    time_to_teleport: float,
-    gui: bool = False,
-    options: Sequence[str] = (),
-) -> list[str]:
-    """The SUMO command line of a run (public so that benchmarks drive SUMO exactly as the env does)."""
-    binary = find_binary("sumo-gui" if gui else "sumo")
-    cmd = [
-        binary,
-        "-n",
-        str(net_file),
-        "-r",
-        str(route_file),
-        "--seed",
-        str(int(seed)),
-        "--step-length",
-        "1",
-        "--time-to-teleport",
-        f"{time_to_teleport:g}",
-        "--no-step-log",
-        "true",
-        "--no-warnings",
-        "true",
-        "--duration-log.statistics",
-        "true",
-        "--collision.action",
-        "warn",
-        *options,
-    ]
-    if "--log" not in options:  # the statistics would otherwise be printed at close
-        cmd += ["--verbose", "false", "--log", os.devnull]
-    if additional:
-        cmd += ["-a", ",".join(str(a) for a in additional)]
-    if gui:
-        cmd += ["--start", "true", "--quit-on-end", "true"]
-    return cmd
-
-
 class Simulation:
     """One SUMO run. ``start`` may be called again after ``close`` (a new run, same backend rule)."""
 
@@ -209,11 +166,8 @@ class Simulation:
         self._arrived_total = 0
         self._trips: TripStats | None = None  # SUMO's trip averages as of _arrived_total arrivals
         self._departure_sum = 0.0
-        self._loaded: list[float] = []  # scheduled departures of vehicles loaded since the last demand()
+        self._due = DueDepartures()
         self._loaded_at, self._loaded_seen = float("nan"), 0  # when SUMO's loaded list was last read, and its length then
-        self._not_due = np.empty(0)  # sorted scheduled departures of loaded vehicles not yet due
-        self._scheduled = 0
-        self._scheduled_depart_sum = 0.0
         self._read_loaded()  # SUMO loads the first vehicles while starting
 
     def close(self) -> None:
@@ -375,23 +329,17 @@ class Simulation:
         for v in vehicles[seen:]:
             t = departure(v)
             # rounded to SUMO's millisecond clock, so that a departure due exactly now counts as due
-            self._loaded.append(round((t if t >= 0 else now) - delay(v), 3))
+            self._due.add(round((t if t >= 0 else now) - delay(v), 3))
 
     def demand(self) -> Demand:
         """The vehicles due by now and the sums the all-trips delay needs (see :class:`Demand`).
-        Per call: a sorted-array search and one time-loss read per running vehicle."""
+        Per call: a sorted-array search (:class:`~sioux_marl.due.DueDepartures`) and one time-loss
+        read per running vehicle."""
         now = self._read_loaded()
-        if self._loaded:
-            self._not_due = np.sort(np.concatenate((self._not_due, self._loaded)))
-            self._loaded = []
-        k = int(np.searchsorted(self._not_due, now, side="right"))
-        if k:
-            self._scheduled += k
-            self._scheduled_depart_sum += float(self._not_due[:k].sum())
-            self._not_due = self._not_due[k:]
+        due = self._due.by(now)
         return Demand(
-            self._scheduled,
-            self._scheduled_depart_sum,
+            due.count,
+            due.depart_sum,
             self._departure_sum,
             float(sum(map(self._hot.time_loss, self._alive))),
             now,

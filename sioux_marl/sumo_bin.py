@@ -1,4 +1,5 @@
-"""Locating SUMO's binaries (``sumo``, ``sumo-gui``, ``netconvert``) without starting anything.
+"""Locating SUMO's binaries (``sumo``, ``sumo-gui``, ``netconvert``) without starting anything, and
+the command line that runs a simulation (:func:`sumo_command`).
 
 The ``eclipse-sumo`` wheel ships the binaries and sets ``SUMO_HOME`` when imported; a system
 install on ``PATH`` works as well.
@@ -8,6 +9,7 @@ from __future__ import annotations
 
 import os
 import shutil
+from collections.abc import Sequence
 from pathlib import Path
 
 from sioux_marl.errors import SumoNotFoundError
@@ -49,3 +51,46 @@ def find_binary(name: str) -> str:
     raise SumoNotFoundError(
         f"SUMO binary '{name}' not found (looked in {[str(c) for c in candidates]} and PATH); {_INSTALL_HINT}"
     )
+
+
+def sumo_command(
+    net_file,
+    route_file,
+    *,
+    seed: int,
+    additional: Sequence[str] = (),
+    time_to_teleport: float,
+    gui: bool = False,
+    options: Sequence[str] = (),
+) -> list[str]:
+    """The SUMO command line of a run (public so that benchmarks drive SUMO exactly as the env does)."""
+    binary = find_binary("sumo-gui" if gui else "sumo")
+    cmd = [
+        binary,
+        "-n",
+        str(net_file),
+        "-r",
+        str(route_file),
+        "--seed",
+        str(int(seed)),
+        "--step-length",
+        "1",
+        "--time-to-teleport",
+        f"{time_to_teleport:g}",
+        "--no-step-log",
+        "true",
+        "--no-warnings",
+        "true",
+        "--duration-log.statistics",
+        "true",
+        "--collision.action",
+        "warn",
+        *options,
+    ]
+    if "--log" not in options:  # the statistics would otherwise be printed at close
+        cmd += ["--verbose", "false", "--log", os.devnull]
+    if additional:
+        cmd += ["-a", ",".join(str(a) for a in additional)]
+    if gui:
+        cmd += ["--start", "true", "--quit-on-end", "true"]
+    return cmd
