@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import contextlib
-import os
 import time
 from collections.abc import Callable, Iterator
 
@@ -32,10 +31,6 @@ class Clock:
                 self.sync()
             self.total[part] += time.perf_counter() - t0
             self.cpu[part] += time.process_time() - c0
-
-
-def allowed_cpus() -> list[int]:
-    return sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(psutil.cpu_count()))
 
 
 def cpu_seconds(pids: list[int], cpus: list[int]) -> tuple[float, float, float]:

@@ -50,7 +50,7 @@ import numpy as np
 import torch
 
 import sioux_marl
-from benchmarks.clock import Clock, allowed_cpus, cpu_seconds
+from benchmarks.clock import Clock, cpu_seconds
 from benchmarks.env_step import run_raw
 from benchmarks.stand_in import against_sumo, measure_nets
 from sioux_marl.agents import PRECISIONS
@@ -60,6 +60,7 @@ from sioux_marl.agents.maa2c_nets import build_model, build_optimizer, entropy_c
 from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.envs.config import MODES
 from sioux_marl.envs.vector import VectorEnv
+from sioux_marl.envs.worker import allowed_cpus
 from sioux_marl.errors import ConfigError
 
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +19,7 @@ from typing import Any
 from sioux_marl.agents import PRECISIONS
 from sioux_marl.envs.config import MODES
 from sioux_marl.envs.vector import STEP_TIMEOUT_S
+from sioux_marl.envs.worker import allowed_cpus
 from sioux_marl.errors import ConfigError, RunDirError
 
 RUN_SEEDS, EPISODE_SEEDS = 1_000, 10_000  # run seeds 0..999; 10 000 distinct episode seeds per run, all < 10**7
@@ -219,7 +219,7 @@ class Args:
         """``torch_threads`` resolved on this machine."""
         if self.torch_threads:
             return self.torch_threads
-        return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+        return len(allowed_cpus())
 
     def env_config(self) -> dict[str, Any]:
         """Keyword arguments of :func:`sioux_marl.parallel_env` besides scenario and mode."""

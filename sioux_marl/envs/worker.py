@@ -53,11 +53,18 @@ def array_sizes(env) -> tuple[Sizes, Sizes]:
     return ([(a, int(env.observation_spaces[a].shape[0])) for a in agents], [(a, int(env.action_spaces[a].n)) for a in agents])
 
 
+def allowed_cpus() -> list[int]:
+    """The CPUs this process may run on: its affinity, or every CPU where the OS has none."""
+    if hasattr(os, "sched_getaffinity"):
+        return sorted(os.sched_getaffinity(0))
+    return list(range(os.cpu_count() or 1))
+
+
 def worker_cpus(n_envs: int) -> list[int] | None:
     """The CPU each worker is pinned to: this process's allowed CPUs in turn; None without affinity."""
     if not hasattr(os, "sched_setaffinity"):
         return None
-    cpus = sorted(os.sched_getaffinity(0))
+    cpus = allowed_cpus()
     return [cpus[i % len(cpus)] for i in range(n_envs)]
 
 

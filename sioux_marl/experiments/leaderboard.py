@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from sioux_marl.benchmark.stats import METRICS, format_cell, summarise, write_report
+from sioux_marl.envs.worker import allowed_cpus
 from sioux_marl.errors import ConfigError
 from sioux_marl.version import UNVERSIONED_ENV
 
@@ -54,7 +55,7 @@ def run_one(
     name = f"{learner}_s{spec.seed}"
     load_before = os.getloadavg()[0]
     trained = train(learner, spec, runs_dir / name)
-    load = {"cpus": os.cpu_count(), "load_avg_1m": [round(load_before, 2), round(os.getloadavg()[0], 2)]}
+    load = {"cpus": len(allowed_cpus()), "load_avg_1m": [round(load_before, 2), round(os.getloadavg()[0], 2)]}
     trained.policy.greedy = greedy  # the adapters sample by default; the protocol may ask for argmax
     seeds = eval_seeds(eval_episodes)
     episodes = evaluate(trained.policy, partial(sioux_marl.parallel_env, spec.scenario, spec.mode), seeds)
