@@ -187,10 +187,12 @@ class VectorEnv:
         self._send(everyone, messages)
         return self._receive(everyone)
 
-    def _check(self, field: str, items: Sequence[Any] | None, n: int | None = None) -> None:
+    def _open(self) -> None:
         if self._closed:
             raise RuntimeError("the vector env is closed")
-        n = self.n_envs if n is None else n
+
+    @staticmethod
+    def _one_each(field: str, items: Sequence[Any] | None, n: int) -> None:
         if items is not None and len(items) != n:
             raise InvalidActionError(f"{field}: expected {n} items (one per env), got {len(items)}")
 
@@ -209,7 +211,7 @@ class VectorEnv:
         return [int(i) for i in out]
 
     def reset(self, seeds: Sequence[int]) -> tuple[list[dict[str, np.ndarray]], list[dict[str, dict]]]:
-        self._check("seeds", None)
+        self._open()
         self._idle("reset")
         if len(seeds) != self.n_envs:
             raise ConfigError("seeds", seeds, f"{self.n_envs} seeds, one per env")
@@ -232,10 +234,10 @@ class VectorEnv:
         envs: Sequence[int] | None = None,
     ) -> None:
         """Start stepping ``envs`` (indices; None: all) with one action dict (and fingerprints) each."""
-        self._check("", None)
+        self._open()
         envs = self._envs(envs)
-        self._check("actions", actions, len(envs))
-        self._check("fingerprints", fingerprints, len(envs))
+        self._one_each("actions", actions, len(envs))
+        self._one_each("fingerprints", fingerprints, len(envs))
         if busy := sorted(self._pending & set(envs)):
             raise RuntimeError(f"step_async: envs {busy} are still stepping; call step_wait first")
         fps = fingerprints or [None] * len(envs)
@@ -247,7 +249,7 @@ class VectorEnv:
 
     def step_wait(self, envs: Sequence[int] | None = None) -> tuple[list[dict], list[dict], list[dict], list[dict], list[dict]]:
         """The step results of ``envs`` (None: all), started by :meth:`step_async`, in that order."""
-        self._check("", None)
+        self._open()
         envs = self._envs(envs)
         if idle := sorted(set(envs) - self._pending):
             raise RuntimeError(f"step_wait: envs {idle} are not stepping; call step_async first")
@@ -262,7 +264,7 @@ class VectorEnv:
         return [unpack(o, self._obs_sizes) for o in obs], rewards, terms, truncs, infos
 
     def episode_metrics(self) -> list[dict[str, float]]:
-        self._check("", None)
+        self._open()
         self._idle("episode_metrics")
         if self._local is not None:
             return [self._local.episode_metrics()]
