@@ -47,6 +47,13 @@ def build_model(args: Args, agents: list[str], layout, action_spaces, device: to
     return ActorCritic(Inputs(agents, layout).layouts, [action_spaces[a].n for a in agents], hidden, args.lstm_size).to(device)
 
 
+def model_for(nets: Args, env_config: dict[str, Any]) -> tuple[ActorCritic, list[str]]:
+    """The nets ``nets`` sets, freshly initialised, for the agents of its scenario and mode in the env
+    ``env_config`` makes (built, not reset: no SUMO starts), and those agents."""
+    env = sioux_marl.parallel_env(nets.scenario, mode=nets.mode, **env_config)
+    return build_model(nets, env.possible_agents, env.observation_layout, env.action_spaces), env.possible_agents
+
+
 def build_optimizer(args: Args, model: ActorCritic) -> torch.optim.Adam:
     """One Adam over the stacked weights: being elementwise, it is exactly one Adam per agent net.
     The fused kernel makes no temporaries: over 14 M parameters the default loop's fresh buffers
@@ -93,8 +100,7 @@ def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
     checkpoint of another env version or scenario hash is refused (EnvVersionError): its nets fit another task."""
     state, path = load_checkpoint(run_dir)  # checks the identity before any env is built
     args = Args.from_dict(state["args"])
-    env = sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config())  # no reset: no SUMO starts
-    model = build_model(args, env.possible_agents, env.observation_layout, env.action_spaces)
+    model, agents = model_for(args, args.env_config())
     try:
         model.load_state_dict(state["model"])
     except (RuntimeError, TypeError, KeyError) as exc:  # tensors of other shapes or names
@@ -103,7 +109,7 @@ def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
         ) from None
     return MAA2CPolicy(
         model,
-        env.possible_agents,
+        agents,
         greedy,
         mode=args.mode,
         scenario=args.scenario,

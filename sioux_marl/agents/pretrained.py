@@ -44,7 +44,7 @@ import torch
 import sioux_marl
 from sioux_marl.agents.evaluation import MAA2CPolicy
 from sioux_marl.agents.maa2c_args import Args
-from sioux_marl.agents.maa2c_nets import build_model
+from sioux_marl.agents.maa2c_nets import model_for
 from sioux_marl.agents.rundir import load_checkpoint, why
 from sioux_marl.errors import ConfigError, PretrainedError
 from sioux_marl.scenario.identity import env_identity, require_same_task
@@ -170,8 +170,7 @@ def _load(folder: Path, greedy: bool, name: str) -> MAA2CPolicy:
         nets = Args(scenario=about["scenario"], mode=about["mode"], **about["nets"])
     except (ConfigError, TypeError) as exc:
         raise PretrainedError(name, folder / ABOUT, f"records invalid net settings ({exc})", _FIX) from None
-    env = sioux_marl.parallel_env(about["scenario"], mode=about["mode"], **about["env_config"])  # no reset: no SUMO
-    model = build_model(nets, env.possible_agents, env.observation_layout, env.action_spaces)
+    model, agents = model_for(nets, about["env_config"])
     try:
         stored = torch.load(io.BytesIO(data), weights_only=True, map_location="cpu")  # the bytes whose sha256 was checked
         model.policy.load_state_dict({k: v.float() for k, v in stored.items()})
@@ -180,7 +179,7 @@ def _load(folder: Path, greedy: bool, name: str) -> MAA2CPolicy:
     del model.value  # not shipped: a call that needs values fails, rather than read the initialisation's
     return MAA2CPolicy(
         model,
-        env.possible_agents,
+        agents,
         greedy,
         mode=about["mode"],
         scenario=about["scenario"],
