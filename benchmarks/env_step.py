@@ -62,11 +62,14 @@ def run_env(scenario: str, plan, seed: int) -> tuple[float, float]:
 STATISTICS_OPTION = "--duration-log.statistics"  # followed by its value on the command line
 
 
-def run_raw(scenario: str, plan, seed: int, bare: bool = False, mode: str = "joint", before_steps=None) -> tuple[float, float]:
+def run_raw(
+    scenario: str, plan, seed: int, bare: bool = False, mode: str = "joint", before_steps=None, transition_s: int = 5
+) -> tuple[float, float]:
     """Seconds and arrivals of ``plan`` (one action dict per control step, the agents of ``mode``)
     driven through raw libsumo: in routing mode the signals run the env's default fixed-time
-    programs, in signal mode vehicles keep their pre-defined routes, as in the env. ``before_steps``
-    is called once SUMO is ready, just before the timed steps (e.g. a barrier of concurrent runs)."""
+    programs, in signal mode vehicles keep their pre-defined routes, as in the env (with its
+    ``transition_s``). ``before_steps`` is called once SUMO is ready, just before the timed steps
+    (e.g. a barrier of concurrent runs)."""
     import libsumo
 
     sc = sioux_marl.load_scenario(scenario)
@@ -78,7 +81,7 @@ def run_raw(scenario: str, plan, seed: int, bare: bool = False, mode: str = "joi
             at = cmd.index(STATISTICS_OPTION)
             del cmd[at : at + 2]
         libsumo.start(cmd)  # SUMO has read the routes once started
-    bank = SignalBank(sc.signals, 5, 5)
+    bank = SignalBank(sc.signals, 5, transition_s)
     if sets_signals:
         for j, state in bank.reset():
             libsumo.trafficlight.setRedYellowGreenState(j, state)

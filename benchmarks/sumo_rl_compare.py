@@ -32,12 +32,11 @@ from pathlib import Path
 import numpy as np
 
 import sioux_marl
+from benchmarks.env_step import run_raw
 from benchmarks.sumo_rl_nets import nets_dir, network_files
 from sioux_marl.envs.config import EnvConfig
-from sioux_marl.envs.demand import departures, write_routes
-from sioux_marl.envs.signals import SignalBank
 from sioux_marl.scenario.importer import import_network
-from sioux_marl.sumo_bin import find_binary, sumo_command, sumo_home
+from sioux_marl.sumo_bin import find_binary, sumo_home
 
 HOLD_STEPS, STEP_S, YELLOW_S = 6, 5, 3
 TELEPORT_S = EnvConfig().time_to_teleport_s
@@ -61,17 +60,9 @@ def run_env(folder: Path, actions, seed: int) -> tuple[float, float]:
 
 def run_raw_env(folder: Path, actions, seed: int) -> tuple[float, float]:
     """The env's simulation without the env: its command line, its demand, its phase machine."""
-    import libsumo
-
-    sc = sioux_marl.load_scenario(folder)
-    with tempfile.TemporaryDirectory(prefix="raw_") as tmp:
-        routes = write_routes(sc, departures(sc, seed), Path(tmp) / "routes.rou.xml")
-        libsumo.start(sumo_command(sc.net_file, routes, seed=seed, time_to_teleport=TELEPORT_S))
-    bank = SignalBank(sc.signals, STEP_S, YELLOW_S)
-    for j, state in bank.reset():
-        libsumo.trafficlight.setRedYellowGreenState(j, state)
-    junctions = [s.junction for s in sc.signals]
-    return _raw_loop(libsumo, lambda a: bank.plan([a[j] for j in junctions]), actions)
+    return run_raw(
+        str(folder), [{f"signal_{tl}": k for tl, k in a.items()} for a in actions], seed, mode="signal", transition_s=YELLOW_S
+    )
 
 
 def _raw_loop(libsumo, schedule_of, actions) -> tuple[float, float]:
