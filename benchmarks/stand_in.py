@@ -20,9 +20,8 @@ import torch
 
 import sioux_marl
 from benchmarks.clock import Clock
-from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.maa2c import Args, run_episode
-from sioux_marl.agents.maa2c_nets import build_model, build_optimizer, entropy_coefs, torch_device
+from sioux_marl.agents.maa2c_nets import learner, torch_device
 
 
 class StandInEnvs:
@@ -59,9 +58,7 @@ def measure_nets(args: Args, batches: int) -> dict:
     on = torch_device(args)
     env = sioux_marl.parallel_env(args.scenario, mode=args.mode, **args.env_config())  # no reset: no SUMO starts
     agents = env.possible_agents
-    model = build_model(args, agents, env.observation_layout, env.action_spaces, on)
-    optimizer, beta = build_optimizer(args, model), entropy_coefs(args, agents, on)
-    inputs, rng = Inputs(agents, env.observation_layout, env.action_spaces), np.random.default_rng(args.seed)
+    inputs, model, optimizer, rng, beta = learner(args, agents, env.observation_layout, env.action_spaces, on)
     seeds = [0] * args.n_envs  # the stand-in envs ignore them
     run_episode(StandInEnvs(env, args.n_envs, args.n_steps), model, optimizer, args, inputs, rng, beta, seeds)
     clock = Clock(torch.cuda.synchronize if on.type == "cuda" else None)

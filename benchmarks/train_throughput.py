@@ -46,7 +46,6 @@ import time
 from functools import partial
 from pathlib import Path
 
-import numpy as np
 import torch
 
 import sioux_marl
@@ -54,9 +53,8 @@ from benchmarks.clock import Clock, cpu_seconds
 from benchmarks.env_step import run_raw
 from benchmarks.stand_in import against_sumo, measure_nets
 from sioux_marl.agents import PRECISIONS
-from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.maa2c import Args, run_episode, train_seed
-from sioux_marl.agents.maa2c_nets import build_model, build_optimizer, entropy_coefs, torch_device
+from sioux_marl.agents.maa2c_nets import learner, torch_device
 from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.envs.config import MODES
 from sioux_marl.envs.vector import VectorEnv
@@ -94,8 +92,7 @@ def measure(args: Args, batches: int, from_run: Path | None = None) -> dict:
     clock = Clock(torch.cuda.synchronize if nets_on.type == "cuda" else None)
     try:
         agents = vec.possible_agents
-        model = build_model(args, agents, vec.observation_layout, vec.action_spaces, nets_on)
-        optimizer, beta = build_optimizer(args, model), entropy_coefs(args, agents, nets_on)
+        inputs, model, optimizer, rng, beta = learner(args, agents, vec.observation_layout, vec.action_spaces, nets_on)
         if from_run is not None:
             state = read_checkpoint(from_run)
             saved = Args.from_dict(state["args"])
@@ -106,7 +103,6 @@ def measure(args: Args, batches: int, from_run: Path | None = None) -> dict:
             model.load_state_dict(state["model"])
             optimizer.load_state_dict(state["optimizer"])
         seeds = [train_seed(args.seed, i) for i in range(args.n_envs)]
-        inputs, rng = Inputs(agents, vec.observation_layout, vec.action_spaces), np.random.default_rng(args.seed)
         cpus = allowed_cpus()
         w0, idle0, total0 = cpu_seconds(vec.worker_pids, cpus)
         t0, c0 = time.perf_counter(), time.process_time()

@@ -51,7 +51,7 @@ from sioux_marl.agents.batch import Batch
 from sioux_marl.agents.evaluation import policy_about
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RUN_SEEDS, Args
-from sioux_marl.agents.maa2c_nets import build_model, build_optimizer, entropy_coefs, load_policy, resume_state, torch_device
+from sioux_marl.agents.maa2c_nets import learner, load_policy, resume_state, torch_device
 from sioux_marl.agents.networks import ActorCritic, State
 from sioux_marl.agents.pipeline import EnvGroups
 from sioux_marl.agents.rundir import (
@@ -139,11 +139,7 @@ def _train_run(
     vec = VectorEnv(make_env, args.n_envs, args.start_method, args.pin_cpus, args.step_timeout_s)
     try:
         agents = vec.possible_agents
-        inputs = Inputs(agents, vec.observation_layout, vec.action_spaces)
-        model = build_model(args, agents, vec.observation_layout, vec.action_spaces, device)
-        optimizer = build_optimizer(args, model)
-        rng = np.random.default_rng(args.seed)
-        beta = entropy_coefs(args, agents, device)
+        inputs, model, optimizer, rng, beta = learner(args, agents, vec.observation_layout, vec.action_spaces, device)
         if checkpoint:
             episode, step, wall = resume_state(checkpoint, args, model, optimizer, rng, source or "checkpoint")
             del checkpoint  # its tensors now live in the model and the optimiser

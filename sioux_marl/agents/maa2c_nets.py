@@ -8,7 +8,7 @@ The training loop that uses them is :mod:`~sioux_marl.agents.maa2c`.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import torch
@@ -45,6 +45,29 @@ def build_model(args: Args, agents: list[str], layout, action_spaces, device: to
     torch.manual_seed(args.seed)
     hidden = {"signal": args.signal_hidden, "route": args.route_hidden}
     return ActorCritic(Inputs(agents, layout).layouts, [action_spaces[a].n for a in agents], hidden, args.lstm_size).to(device)
+
+
+class Learner(NamedTuple):
+    """What a run learns with: the input packer, the nets, their optimiser, the action-sampling RNG
+    and the agents' entropy coefficients (the arguments of ``maa2c.run_episode`` besides the envs)."""
+
+    inputs: Inputs
+    model: ActorCritic
+    optimizer: torch.optim.Adam
+    rng: np.random.Generator
+    beta: torch.Tensor
+
+
+def learner(args: Args, agents: list[str], layout, action_spaces, device: torch.device | str = "cpu") -> Learner:
+    """A run's initial :class:`Learner` (the nets from the run seed, the RNG seeded by it)."""
+    model = build_model(args, agents, layout, action_spaces, device)
+    return Learner(
+        Inputs(agents, layout, action_spaces),
+        model,
+        build_optimizer(args, model),
+        np.random.default_rng(args.seed),
+        entropy_coefs(args, agents, device),
+    )
 
 
 def model_for(nets: Args, env_config: dict[str, Any]) -> tuple[ActorCritic, list[str]]:
