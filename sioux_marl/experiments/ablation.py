@@ -173,7 +173,7 @@ def ablation(
     if "v1" in summary:
         for s in summary.values():
             s["wall_ratio_to_v1"] = s["wall_s"] / summary["v1"]["wall_s"]
-    write_report(series, summary, out, mode=mode, episodes=episodes, seed=seed, window=window)
+    write_report(series, summary, out, mode=mode, episodes=episodes, seed=seed, window=window, n_envs=n_envs)
     return summary
 
 
@@ -207,7 +207,9 @@ def held_out(run: Path, path: Path, episodes: int) -> dict:
     return summarise(results)
 
 
-def write_report(series: dict, summary: dict, out: Path, *, mode: str, episodes: int, seed: int, window: int) -> None:
+def write_report(
+    series: dict, summary: dict, out: Path, *, mode: str, episodes: int, seed: int, window: int, n_envs: int
+) -> None:
     out.mkdir(parents=True, exist_ok=True)
     keys = ["episode", *(k for k, _ in SERIES), "wall_s"]
     with (out / "ablation.csv").open("w", newline="") as fh:
@@ -216,7 +218,9 @@ def write_report(series: dict, summary: dict, out: Path, *, mode: str, episodes:
         for name, s in summary.items():
             w.writerows([name, *(f"{r[k]:.6g}" for k in keys)] for r in series[s["label"]])
     (out / "ablation.json").write_text(
-        json.dumps({"mode": mode, "episodes": episodes, "seed": seed, "window": window, "variants": summary}, indent=2)
+        json.dumps(
+            {"mode": mode, "episodes": episodes, "seed": seed, "n_envs": n_envs, "window": window, "variants": summary}, indent=2
+        )
     )
     head = (
         f"| variant | updates | arrived (last {window}) | delay s (last {window}) | entropy / uniform (last {window}) "
@@ -229,7 +233,8 @@ def write_report(series: dict, summary: dict, out: Path, *, mode: str, episodes:
         for s in summary.values()
     ]
     note = (
-        f"{mode} control, {episodes} training episodes per variant, run seed {seed}; means of the last {window} training "
+        f"{mode} control, {episodes} training episodes per variant, run seed {seed}, v1's run on {n_envs} env(s); "
+        f"means of the last {window} training "
         f"episodes (± their sd), sampled actions as in training.\n\n"
     )
     text = f"## Ablation, {mode} control\n\n{note}{head}" + "\n".join(lines) + "\n"

@@ -45,6 +45,7 @@ def test_ablation_trains_the_variants_and_reports(tmp_path, capsys):
     ]
     assert main(argv) == 0
     report = json.loads((out / "ablation.json").read_text())["variants"]
+    assert json.loads((out / "ablation.json").read_text())["n_envs"] == 4
     assert list(report) == ["v1", "pooled", "exclusive"]
     assert report["v1"]["updates"] == 4 and report["pooled"]["updates"] == 1  # 10-step episodes: one batch each
     assert report["v1"]["scenario_hash"] != report["exclusive"]["scenario_hash"]
