@@ -44,6 +44,7 @@ from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.import_report import build_report, demand_report
 from sioux_marl.scenario.loader import MAX_HORIZON_S, load_scenario
 from sioux_marl.scenario.model import natural_key
+from sioux_marl.scenario.net_file import read_network
 from sioux_marl.scenario.od_demand import Window, group_demand, route_sets, type_shares, used_types
 from sioux_marl.scenario.route_files import read_route_files
 from sioux_marl.scenario.sumocfg import read_sumocfg
@@ -58,26 +59,7 @@ FILES = {"network": "network.net.xml", "signals": "signals.csv", "demand": "od.c
 
 
 def _read_net(net_file: Path):
-    import sumolib
-
-    if not net_file.is_file():
-        raise ScenarioError(net_file, "file not found")
-    try:
-        net = sumolib.net.readNet(str(net_file), withPrograms=True)
-    except Exception as exc:  # sumolib raises plain SAX/XML errors
-        raise ScenarioError(net_file, f"not a readable SUMO network: {exc}") from None
-    if not net.getEdges():
-        raise ScenarioError(net_file, "not a readable SUMO network: it has no edges")
-    between: dict[tuple[str, str], str] = {}
-    for e in sorted(net.getEdges(), key=lambda e: natural_key(e.getID())):
-        pair = (e.getFromNode().getID(), e.getToNode().getID())
-        if pair in between:
-            raise ScenarioError(
-                net_file,
-                f"edges {between[pair]!r} and {e.getID()!r} both join {pair[0]!r} -> {pair[1]!r}; a scenario names routes "
-                "by their junctions, so parallel edges cannot be told apart",
-            )
-        between[pair] = e.getID()
+    net, _ = read_network(net_file, with_programs=True)
     for n in net.getNodes():
         if any(c.isspace() or c == "|" for c in n.getID()):
             raise ScenarioError(net_file, f"junction id {n.getID()!r} holds whitespace or '|', which od.csv uses as separators")

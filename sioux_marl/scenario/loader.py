@@ -41,6 +41,7 @@ from pathlib import Path
 from sioux_marl.errors import ScenarioError, UnknownScenarioError
 from sioux_marl.scenario.digest import files_digest
 from sioux_marl.scenario.model import OD, Edge, Phase, Route, Scenario, Signal, Vehicle, natural_key
+from sioux_marl.scenario.net_file import read_network
 from sioux_marl.scenario.relevance import relevance_graph
 from sioux_marl.scenario.route_agents import derive_route_agents
 from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H, read_number, read_rows
@@ -275,26 +276,17 @@ def _check_total_demand(file: Path, ods: list[OD], profiles, period_s: int) -> N
 
 def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
     """Load a bundled scenario by name (``sioux_falls``, ``paper_example``) or a scenario folder."""
-    import sumolib
-
     root = resolve(scenario)
     spec = _spec(root)
     files = {k: root / v for k, v in spec["files"].items()}
-    if not files["network"].is_file():
-        raise ScenarioError(files["network"], "file not found")
-    try:
-        net = sumolib.net.readNet(str(files["network"]))
-    except Exception as exc:  # sumolib raises plain SAX/XML errors
-        raise ScenarioError(files["network"], f"not a readable SUMO network: {exc}") from None
+    net, edge_between = read_network(files["network"])
     nodes = {n.getID(): n.getCoord()[:2] for n in net.getNodes()}
-    edges = {}
-    edge_between: dict[tuple[str, str], str] = {}
-    for e in net.getEdges():
-        pair = (e.getFromNode().getID(), e.getToNode().getID())
-        if pair in edge_between:
-            raise ScenarioError(files["network"], f"two edges join {pair[0]!r} -> {pair[1]!r}; node paths would be ambiguous")
-        edge_between[pair] = e.getID()
-        edges[e.getID()] = Edge(e.getID(), *pair, e.getLength(), tuple(lane.getID() for lane in e.getLanes()))
+    edges = {
+        e.getID(): Edge(
+            e.getID(), e.getFromNode().getID(), e.getToNode().getID(), e.getLength(), tuple(lane.getID() for lane in e.getLanes())
+        )
+        for e in net.getEdges()
+    }
     signals = _signals(files["signals"], net, spec.get("uncontrolled_signals", []), root / "scenario.json")
     profiles = _profiles(files["profiles"], spec["horizon_s"] // spec["period_s"])
     ods = _ods(files["demand"], nodes, edge_between, profiles, spec["period_s"], spec["vehicle_types"])
