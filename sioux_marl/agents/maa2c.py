@@ -51,6 +51,9 @@ from sioux_marl.agents.batch import Batch
 from sioux_marl.agents.evaluation import policy_about
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RUN_SEEDS, Args
+from sioux_marl.agents.maa2c_nets import build_model as build_model  # re-exported: the nets' API as of 0.3.0
+from sioux_marl.agents.maa2c_nets import build_optimizer as build_optimizer
+from sioux_marl.agents.maa2c_nets import entropy_coefs as entropy_coefs
 from sioux_marl.agents.maa2c_nets import learner, load_policy, resume_state, torch_device
 from sioux_marl.agents.networks import ActorCritic, State
 from sioux_marl.agents.pipeline import EnvGroups
