@@ -184,7 +184,7 @@ def test_a_policy_of_another_env_version_or_scenario_content_is_refused(exported
             load_pretrained("tiny", root=copy.parent)
 
 
-# The policies this version ships: each must play
+# The policies this version ships (none: their weights are over the repository's size limit): each must play
 # held-out episode 0 exactly as its about.json records, on the package's own env.
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(available()))
