@@ -1,5 +1,5 @@
 """Train MAA2C signal and routing agents on Sioux Falls, then compare them on held-out seeds with
-the fixed-time plan, max-pressure and the shipped joint policy (where this version ships one).
+the fixed-time plan, max-pressure and the shipped joint policy (full budget, seed 0).
 
     python examples/train_maa2c.py                          # short demo: 10 episodes, 2 envs
     python examples/train_maa2c.py --total-steps 500000     # the paper's budget (695 episodes)
@@ -22,7 +22,6 @@ import dataclasses
 from functools import partial
 
 import sioux_marl
-from sioux_marl.agents import pretrained
 from sioux_marl.agents.maa2c import Args, load_policy, train
 from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
 from sioux_marl.benchmark.spec import resolve
@@ -30,7 +29,11 @@ from sioux_marl.envs.config import MODES
 from sioux_marl.errors import SiouxMarlError
 from sioux_marl.experiments import plots
 
-BESIDE = {"fixed-time plan": "baseline:fixed_time", "max-pressure": "baseline:max_pressure"}
+BESIDE = {
+    "fixed-time plan": "baseline:fixed_time",
+    "max-pressure": "baseline:max_pressure",
+    "shipped joint policy": "pretrained:joint",  # load_pretrained("joint"): Table 2's full-budget run, seed 0
+}
 
 
 def main() -> None:
@@ -85,11 +88,7 @@ def main() -> None:
     )
 
     # 3. The same episodes under other policies, each in the env mode it needs.
-    beside = dict(BESIDE)
-    shipped = pretrained.available().get("joint")
-    if shipped:
-        beside["shipped joint policy"] = shipped
-    for name, spec in beside.items():
+    for name, spec in BESIDE.items():
         other = resolve(spec, greedy=a.greedy)
         make_env = partial(sioux_marl.parallel_env, args.scenario, mode=other.mode, **other.settings)
         table[name] = summarise(evaluate(other.policy, make_env, seeds, workers=workers))
@@ -97,8 +96,6 @@ def main() -> None:
     title = f"{args.scenario}, {len(seeds)} held-out episodes (seeds {seeds[0]}..{seeds[-1]}; Table 2 uses 10), mean ± 95% CI"
     (run_dir / "comparison.md").write_text(f"## {title}\n\n{markdown_table(table)}")
     print(f"\n{title}:\n\n{markdown_table(table)}")
-    if not shipped:
-        print("No pretrained policy is shipped in this version, so the table has no row for one.")
     try:
         plots.bars_with_ci(
             {k: {m: (v["mean"], v["ci95"] or 0.0) for m, v in s.items()} for k, s in table.items()},

@@ -7,15 +7,17 @@
 A shipped policy is one folder, ``<root>/<name>/``, of ``assets/pretrained/`` (carried into the
 wheel with the scenarios; :func:`default_root`):
 
-``policy.pt``
-    The policy nets' weights only (no value nets, no optimiser), as float16: 2 bytes per parameter,
-    about a twelfth of the run's checkpoint (both towers' weights and Adam's two moments, 4 bytes
-    each). They load back as float32, so the shipped policy is the trained one with each weight
-    rounded to float16 (relative error <= 2**-11).
+``nets/<agent>.pt``
+    One file per agent: that agent's policy net only (no value net, no optimiser), as float16, 2
+    bytes per parameter (about 0.5 MB for a Sioux Falls agent); in all about a twelfth of the run's
+    checkpoint (both towers' weights and Adam's two moments, 4 bytes each). They load back as
+    float32, so the shipped policy is the trained one with each weight rounded to float16 (relative
+    error <= 2**-11). One file per agent, rather than the stacked tensors the trainer keeps, keeps
+    each file small and lets one agent's net be read alone.
 ``about.json``
     What the nets were trained on (``identity``: env id and scenario content hash), their scenario,
-    mode, env settings and net widths, the training run they come from, the sha256 of
-    ``policy.pt``, and ``figure``: held-out episode 0 (seed ``EVAL_SEED_BASE``, greedy actions)
+    mode, env settings and net widths, the training run they come from, the sha256 of each agent's
+    file, and ``figure``: held-out episode 0 (seed ``EVAL_SEED_BASE``, greedy actions)
     played by the policy loaded from these files, through the benchmark protocol. Loading the
     folder and playing that episode again gives the figure exactly, on the same kind of CPU: a test
     checks every shipped policy.
@@ -45,13 +47,14 @@ import sioux_marl
 from sioux_marl.agents.evaluation import MAA2CPolicy
 from sioux_marl.agents.maa2c_args import Args
 from sioux_marl.agents.maa2c_nets import model_for
+from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.agents.rundir import load_checkpoint, why
 from sioux_marl.errors import ConfigError, PretrainedError
 from sioux_marl.scenario.identity import env_identity, require_same_task
 from sioux_marl.scenario.loader import assets_root, available_scenarios
 
-FORMAT = 1  # of about.json and policy.pt; a reader of another format refuses the folder
-WEIGHTS, ABOUT = "policy.pt", "about.json"
+FORMAT = 2  # of about.json and nets/ (1: one policy.pt of stacked tensors); a reader of another format refuses the folder
+NETS, ABOUT = "nets", "about.json"
 STORED = torch.float16  # more mantissa than bfloat16, and trained weights lie far inside its range
 NET_FIELDS = ("signal_hidden", "route_hidden", "lstm_size")  # the Args fields that shape the policy nets
 _NAME = re.compile(r"[A-Za-z0-9_-]+")  # a folder name and the rest of a spec: no path, no ':'
@@ -96,39 +99,54 @@ def export_pretrained(run_dir: str | Path, name: str, root: str | Path | None = 
         raise ConfigError(
             "scenario", args.scenario, f"a bundled scenario {list(available_scenarios())}: a scenario folder is not shipped"
         )
-    root = Path(root) if root is not None else default_root()
-    target = root / name
-    if target.exists() and not overwrite:
-        raise ConfigError("name", name, f"a name not in {root} (it holds {target}), or overwrite=True (--overwrite)")
     weights = {k.removeprefix("policy."): v for k, v in state["model"].items() if k.startswith("policy.")}
+    about = {
+        "name": name,
+        "identity": env_identity(args.scenario),
+        "scenario": args.scenario,
+        "mode": args.mode,
+        "env_config": args.env_config(),
+        "nets": {f: getattr(args, f) for f in NET_FIELDS},
+        "trained_steps": int(state["global_step"]),
+        "trained_episodes": int(state["episode"]),
+        "run": {"name": Path(run_dir).resolve().name, "checkpoint": path.name, "seed": args.seed},
+    }
+    root = Path(root) if root is not None else default_root()
+    return _write(weights, about, root / name, overwrite)
+
+
+def _write(weights: dict[str, torch.Tensor], about: dict[str, Any], target: Path, overwrite: bool) -> Path:
+    """The policy folder ``target`` from the policy tower's stacked weights (the trainer's layout),
+    one float16 file per agent, with ``about`` (the fields before ``weights``) completed by the
+    files' sha256 and the figure, played from the written files."""
+    if target.exists() and not overwrite:  # before the figure's episode is played
+        taken = f"a name not in {target.parent} (it holds {target}), or overwrite=True (--overwrite)"
+        raise ConfigError("name", target.name, taken)
     stored = {k: v.to(STORED) for k, v in weights.items()}
     beyond = [k for k, v in stored.items() if not torch.isfinite(v).all()]
     if beyond:
-        raise ConfigError("run_dir", str(run_dir), f"a policy whose weights fit float16; {beyond} do not (or are not finite)")
-    root.mkdir(parents=True, exist_ok=True)
-    tmp = _aside(root, name, "new")
+        raise ConfigError("weights", target.name, f"a policy whose weights fit float16; {beyond} do not (or are not finite)")
+    model, agents = _nets(about, target.name, target / ABOUT)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = _aside(target.parent, target.name, "new")
     try:
-        torch.save(stored, tmp / WEIGHTS)
+        (tmp / NETS).mkdir()
+        files = {}
+        for agent, part in _split(model.policy, agents, stored).items():
+            torch.save(part, tmp / NETS / f"{agent}.pt")
+            files[agent] = hashlib.sha256((tmp / NETS / f"{agent}.pt").read_bytes()).hexdigest()
         about = {
             "format": FORMAT,
-            "name": name,
-            "identity": env_identity(args.scenario),
-            "scenario": args.scenario,
-            "mode": args.mode,
-            "env_config": args.env_config(),
-            "nets": {f: getattr(args, f) for f in NET_FIELDS},
-            "trained_steps": int(state["global_step"]),
-            "trained_episodes": int(state["episode"]),
-            "run": {"name": Path(run_dir).resolve().name, "checkpoint": path.name, "seed": args.seed},
+            **about,
             "weights": {
                 "dtype": str(STORED).removeprefix("torch."),
                 "parameters": sum(v.numel() for v in stored.values()),
-                "sha256": hashlib.sha256((tmp / WEIGHTS).read_bytes()).hexdigest(),
+                "sha256": files,
             },
             "figure": None,
         }
         _write_about(tmp, about)
-        about["figure"] = _figure(_load(tmp, True, name))
+        about["figure"] = _figure(_load(tmp, True, target.name))
         _write_about(tmp, about)
         _replace(tmp, target)
     finally:
@@ -156,26 +174,61 @@ def read_about(folder: str | Path) -> dict[str, Any]:
     return about
 
 
-def _load(folder: Path, greedy: bool, name: str) -> MAA2CPolicy:
-    about = read_about(folder)
-    require_same_task(about["identity"], about["scenario"], folder / ABOUT)  # EnvVersionError: nets of another task
-    path = folder / WEIGHTS
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise PretrainedError(name, path, f"cannot be read ({why(exc)})", _FIX) from None
-    if hashlib.sha256(data).hexdigest() != about["weights"].get("sha256"):
-        raise PretrainedError(name, path, f"is not the file its {ABOUT} records (sha256 differs: truncated or changed)", _FIX)
+def _nets(about: dict[str, Any], name: str, path: Path) -> tuple[ActorCritic, list[str]]:
+    """Blank nets of the widths ``about`` (read from ``path``) records, for the agents of its
+    scenario and mode."""
     try:
         nets = Args(scenario=about["scenario"], mode=about["mode"], **about["nets"])
     except (ConfigError, TypeError) as exc:
-        raise PretrainedError(name, folder / ABOUT, f"records invalid net settings ({exc})", _FIX) from None
-    model, agents = model_for(nets, about["env_config"])
+        raise PretrainedError(name, path, f"records invalid net settings ({exc})", _FIX) from None
+    return model_for(nets, about["env_config"])
+
+
+def _split(tower: torch.nn.Module, agents: list[str], stacked: dict[str, torch.Tensor]) -> dict[str, dict[str, torch.Tensor]]:
+    """Agent -> its slice of each stacked parameter (a copy: saving a view would save the whole stack)."""
+    parts: dict[str, dict[str, torch.Tensor]] = {a: {} for a in agents}
+    for key, ids in _slices(tower):
+        for j, i in enumerate(ids.tolist()):
+            parts[agents[i]][key] = stacked[key][j].clone()
+    return parts
+
+
+def _join(tower: torch.nn.Module, agents: list[str], parts: dict[str, dict[str, torch.Tensor]]) -> dict[str, torch.Tensor]:
+    """The stacked parameters from each agent's slices (:func:`_split` undone)."""
+    return {key: torch.stack([parts[agents[i]][key] for i in ids.tolist()]) for key, ids in _slices(tower)}
+
+
+def _slices(tower: torch.nn.Module) -> list[tuple[str, torch.Tensor]]:
+    """Each stacked parameter's name with the agent index of each slice along its first axis."""
+    names = {id(p): k for k, p in tower.named_parameters()}
+    return [(names[id(p)], ids) for p, ids in tower.agent_params()]
+
+
+def _load(folder: Path, greedy: bool, name: str) -> MAA2CPolicy:
+    about = read_about(folder)
+    require_same_task(about["identity"], about["scenario"], folder / ABOUT)  # EnvVersionError: nets of another task
+    model, agents = _nets(about, name, folder / ABOUT)
+    files = about["weights"].get("sha256")
+    if not isinstance(files, dict) or sorted(files) != sorted(agents):
+        raise PretrainedError(name, folder / ABOUT, f"records no weights file for each agent of {about['mode']} control", _FIX)
+    parts = {}
+    for agent in agents:
+        path = folder / NETS / f"{agent}.pt"
+        try:
+            data = path.read_bytes()
+        except OSError as exc:
+            raise PretrainedError(name, path, f"cannot be read ({why(exc)})", _FIX) from None
+        if hashlib.sha256(data).hexdigest() != files[agent]:
+            raise PretrainedError(name, path, f"is not the file its {ABOUT} records (sha256 differs: truncated or changed)", _FIX)
+        try:
+            parts[agent] = torch.load(io.BytesIO(data), weights_only=True, map_location="cpu")  # the bytes checked
+        except Exception as exc:  # torch.load raises many types for a garbled file
+            raise PretrainedError(name, path, f"is not a weights file ({why(exc)})", _FIX) from None
     try:
-        stored = torch.load(io.BytesIO(data), weights_only=True, map_location="cpu")  # the bytes whose sha256 was checked
-        model.policy.load_state_dict({k: v.float() for k, v in stored.items()})
-    except Exception as exc:  # torch.load raises many types for a garbled file; load_state_dict for misfit tensors
-        raise PretrainedError(name, path, f"holds no policy nets that fit {ABOUT}'s settings ({why(exc)})", _FIX) from None
+        model.policy.load_state_dict({k: v.float() for k, v in _join(model.policy, agents, parts).items()})
+    except (KeyError, RuntimeError) as exc:  # a slice missing, or tensors of other shapes
+        misfit = f"holds no policy nets that fit {ABOUT}'s settings ({why(exc)})"
+        raise PretrainedError(name, folder / NETS, misfit, _FIX) from None
     del model.value  # not shipped: a call that needs values fails, rather than read the initialisation's
     return MAA2CPolicy(
         model,

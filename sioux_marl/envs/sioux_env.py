@@ -79,7 +79,7 @@ Version history
     scheduled demand.
     v1 (0.3.0): the same task (results of 0.2.0 compare); the metrics come with the last step's
     infos only, unless ``info_metrics="step"``.
-    v1 (0.3.1): the same task.
+    v1 (0.3.1, 0.3.2): the same task.
 """
 
 from __future__ import annotations

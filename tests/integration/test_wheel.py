@@ -21,9 +21,12 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
         for f in ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv"):
             assert f"sioux_marl/assets/{scenario}/{f}" in names
     shipped = sorted(p.parent.name for p in (ROOT / "assets" / "pretrained").glob("*/about.json"))
+    assert shipped == ["joint", "routing", "signal"]
     for name in shipped:
-        for f in ("about.json", "policy.pt"):
-            assert f"sioux_marl/assets/pretrained/{name}/{f}" in names
+        files = sorted(p.relative_to(ROOT / "assets").as_posix() for p in (ROOT / "assets" / "pretrained" / name).rglob("*.pt"))
+        assert len(files) == {"joint": 29, "signal": 17, "routing": 12}[name]
+        for f in (f"pretrained/{name}/about.json", *files):
+            assert f"sioux_marl/assets/{f}" in names
     target = tmp_path / "site"
     subprocess.run(
         [sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "--target", str(target), str(wheel)],
@@ -34,9 +37,9 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
         "import sioux_marl, sys; s = sioux_marl.load_scenario('sioux_falls');"
         "assert sioux_marl.__file__.startswith(sys.argv[1]), sioux_marl.__file__;"
         "assert str(s.root).startswith(sys.argv[1]), s.root;"
-        "from sioux_marl.agents.pretrained import available, default_root;"
+        "from sioux_marl.agents.pretrained import available, default_root, load_pretrained;"
         "assert str(default_root()).startswith(sys.argv[1]), default_root();"
-        "print(len(s.signals), len(s.route_agents), *available())"
+        "print(len(s.signals), len(s.route_agents), len(load_pretrained('routing').agents), *available())"
     )
     out = subprocess.run(
         [sys.executable, "-c", code, str(target)],
@@ -46,4 +49,4 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
         cwd=tmp_path,
         env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"},
     )
-    assert out.stdout.split() == ["17", "12", *shipped]
+    assert out.stdout.split() == ["17", "12", "12", *shipped]

@@ -1,6 +1,7 @@
 """Shipped policies: a tiny run exported and loaded back (policy nets only, float16, its figure
 reproduced exactly), the spec and the CLI, every refusal, and each policy the package ships."""
 
+import hashlib
 import json
 import shutil
 from dataclasses import replace
@@ -55,15 +56,19 @@ def about(folder):
     return json.loads((folder / "about.json").read_text())
 
 
-def test_the_export_holds_the_policy_nets_only_as_float16_and_says_what_they_are(exported):
+def test_the_export_holds_each_agents_policy_net_only_as_float16_and_says_what_they_are(exported):
     run, folder = exported
     state = read_checkpoint(run)
-    stored = torch.load(folder / "policy.pt", weights_only=True)
-    assert sorted(stored) == sorted(k.removeprefix("policy.") for k in state["model"] if k.startswith("policy."))
-    assert all(isinstance(v, torch.Tensor) and v.dtype == torch.float16 for v in stored.values())  # no optimiser state
-    n = sum(v.numel() for v in stored.values())
-    assert (folder / "policy.pt").stat().st_size < (run / "checkpoint.pt").stat().st_size / 10
-    assert (folder / "policy.pt").stat().st_size < 2 * n + 64 * 1024  # 2 bytes a parameter, plus the zip's headers
+    env = sioux_marl.parallel_env("paper_example", mode="joint")
+    files = sorted((folder / "nets").iterdir())
+    assert [p.name for p in files] == sorted(f"{a}.pt" for a in env.possible_agents)
+    parts = [torch.load(p, weights_only=True) for p in files]
+    assert all(isinstance(v, torch.Tensor) and v.dtype == torch.float16 for part in parts for v in part.values())
+    n = sum(v.numel() for part in parts for v in part.values())
+    assert n == sum(v.numel() for k, v in state["model"].items() if k.startswith("policy."))  # the policy nets, no more
+    size = sum(p.stat().st_size for p in files)
+    assert size < (run / "checkpoint.pt").stat().st_size / 10
+    assert size < 2 * n + len(files) * 64 * 1024  # 2 bytes a parameter, plus each zip's headers
     a = about(folder)
     assert a["identity"] == env_identity("paper_example") and (a["scenario"], a["mode"]) == ("paper_example", "joint")
     assert a["env_config"] == {"horizon_s": 200}
@@ -71,6 +76,7 @@ def test_the_export_holds_the_policy_nets_only_as_float16_and_says_what_they_are
     assert (a["trained_steps"], a["trained_episodes"]) == (state["global_step"], state["episode"]) == (120, 3)
     assert a["run"] == {"name": "tiny_run", "checkpoint": "checkpoint.pt", "seed": 0}
     assert a["weights"]["parameters"] == n and a["weights"]["dtype"] == "float16"
+    assert sorted(a["weights"]["sha256"]) == sorted(env.possible_agents)
     assert a["figure"]["greedy"] is True and a["figure"]["episode"]["seed"] == eval_seeds(1)[0]
     assert sorted(p.name for p in folder.parent.iterdir()) == ["tiny"]  # no temporary folder left behind
     assert available(folder.parent) == {"tiny": "pretrained:tiny"}
@@ -127,7 +133,7 @@ def test_export_refuses_a_taken_name_or_a_bad_one_and_overwrite_replaces(exporte
         export_pretrained(run, "tiny", root=root)
     (root / "tiny" / "stale").write_text("from the policy this one replaces")
     assert export_pretrained(run, "tiny", root=root, overwrite=True) == root / "tiny"
-    assert sorted(p.name for p in (root / "tiny").iterdir()) == ["about.json", "policy.pt"]
+    assert sorted(p.name for p in (root / "tiny").iterdir()) == ["about.json", "nets"]
     assert about(root / "tiny") == about(folder) and sorted(p.name for p in root.iterdir()) == ["tiny"]
     for bad in ("a/b", "../up", "", "x:y"):
         with pytest.raises(ConfigError, match="'name'"):
@@ -135,21 +141,26 @@ def test_export_refuses_a_taken_name_or_a_bad_one_and_overwrite_replaces(exporte
 
 
 def corrupt(folder, how):
+    one = folder / "nets" / "route_1.pt"
     if how == "truncated weights":
-        data = (folder / "policy.pt").read_bytes()
-        (folder / "policy.pt").write_bytes(data[: len(data) // 2])
+        one.write_bytes(one.read_bytes()[: one.stat().st_size // 2])
     elif how == "missing weights":
-        (folder / "policy.pt").unlink()
+        one.unlink()
     elif how == "garbled about":
-        (folder / "about.json").write_text('{"format": 1, "identity"')
+        (folder / "about.json").write_text('{"format": 2, "identity"')
     else:
         a = about(folder)
         if how == "other nets":
             a["nets"]["lstm_size"] = 64
         elif how == "other format":
-            a["format"] = 2
+            a["format"] = 1
         elif how == "no figure":
             del a["figure"]
+        elif how == "an agent unlisted":
+            del a["weights"]["sha256"]["signal_2"]
+        elif how == "garbled weights":
+            one.write_bytes(b"not a zip" * 100)
+            a["weights"]["sha256"]["route_1"] = hashlib.sha256(one.read_bytes()).hexdigest()
         (folder / "about.json").write_text(json.dumps(a))
 
 
@@ -160,8 +171,10 @@ def corrupt(folder, how):
         ("missing weights", "cannot be read"),
         ("garbled about", "is not readable JSON"),
         ("other nets", "holds no policy nets that fit about.json's settings"),
-        ("other format", "is of format 2; this version reads format 1"),
+        ("other format", "is of format 1; this version reads format 2"),
         ("no figure", "lacks ['figure']"),
+        ("an agent unlisted", "records no weights file for each agent of joint control"),
+        ("garbled weights", "is not a weights file"),
     ],
 )
 def test_a_corrupt_folder_is_a_pretrained_error_naming_the_file(exported, tmp_path, how, message):
@@ -184,10 +197,12 @@ def test_a_policy_of_another_env_version_or_scenario_content_is_refused(exported
             load_pretrained("tiny", root=copy.parent)
 
 
-# The policies this version ships (none: their weights are over the repository's size limit): each must play
-# held-out episode 0 exactly as its about.json records, on the package's own env.
+# The policies this version ships (the full-budget seed-0 runs of Table 2): each must play held-out episode 0
+# exactly as its about.json records, on the package's own env.
 @pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(available()))
+@pytest.mark.parametrize("name", ["joint", "signal", "routing"])
 def test_each_shipped_policy_plays_its_recorded_figure(name):
+    assert available() == {n: f"pretrained:{n}" for n in ("joint", "routing", "signal")}
     policy = load_pretrained(name)
+    assert (policy.mode, policy.trained_steps, policy.env_config) == (name, 500_400, {})
     assert held_out_episode_0(policy) == about(pretrained.default_root() / name)["figure"]["episode"]

@@ -101,3 +101,22 @@ def test_the_spec_names_shipped_policies_only(tmp_path, monkeypatch):
         parse("pretrained:joint")
     policy_folder(tmp_path, "joint")
     assert parse("pretrained:joint") == ("pretrained", "joint")
+
+
+def test_each_agent_file_holds_that_agents_slices_only_and_the_stack_comes_back_exactly(tmp_path):
+    args = Args(scenario="paper_example", mode="joint", **SMALL)
+    env = sioux_marl.parallel_env(args.scenario, mode="joint")
+    tower = build_model(args, env.possible_agents, env.observation_layout, env.action_spaces).policy
+    stacked = {k: torch.randn_like(v) for k, v in tower.state_dict().items()}  # every slice differs from the others
+    parts = pretrained._split(tower, env.possible_agents, stacked)
+    assert sorted(parts) == sorted(env.possible_agents)
+    signal, route = (next(a for a in env.possible_agents if a.startswith(k)) for k in ("signal_", "route_"))
+    assert not any(k.endswith(".route.0.weight") for k in parts[signal]) and "fc.route.0.weight" in parts[route]
+    for agent, part in parts.items():
+        i = env.possible_agents.index(agent)
+        assert torch.equal(part["hh.weight"], stacked["hh.weight"][i]) and torch.equal(part["head.bias"], stacked["head.bias"][i])
+        torch.save(part, tmp_path / f"{agent}.pt")
+        stored = torch.load(tmp_path / f"{agent}.pt", weights_only=True)
+        assert sum(v.untyped_storage().nbytes() for v in stored.values()) == sum(v.nbytes for v in part.values())  # no whole stack
+    joined = pretrained._join(tower, env.possible_agents, parts)
+    assert sorted(joined) == sorted(stacked) and all(torch.equal(joined[k], v) for k, v in stacked.items())
