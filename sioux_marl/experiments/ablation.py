@@ -156,14 +156,13 @@ def ablation(
         rows = [{**r, "entropy_ratio": r["entropy"] / uniform} for r in logged[:episodes]]
         series[VARIANTS[name].label] = rows
         last = rows[-window:]
-        recorded = Args.load(run)
-        batches = -(-steps_per_episode(recorded) // recorded.n_steps)
+        batches = -(-steps_per_episode(args) // args.n_steps)  # a reused run was checked above to have args' settings
         summary[name] = {
             "label": VARIANTS[name].label,
             "run": str(run),
             **env_identity(args.scenario),
             "episodes": len(rows),
-            "updates": batches * (len(rows) if recorded.update_per_env or recorded.n_envs == 1 else len(rows) // recorded.n_envs),
+            "updates": batches * (len(rows) if args.update_per_env or args.n_envs == 1 else len(rows) // args.n_envs),
             **{f"{key}_last{window}": float(np.mean([r[key] for r in last])) for key, _ in SERIES},
             "arrived_sd_last": float(np.std([r["arrived"] for r in last], ddof=1)) if len(last) > 1 else 0.0,
             "wall_s": rows[-1]["wall_s"],
