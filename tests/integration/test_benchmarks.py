@@ -194,3 +194,16 @@ def test_train_throughput_bad_input_says_why():
     assert out.returncode == 2 and "must be at least 1" in out.stderr
     out = run_module("train_throughput", "--sumo-from", "t.json", timeout=60)
     assert out.returncode == 2 and "give --stand-in" in out.stderr
+
+
+def test_run_wall_splits_a_runs_logged_wall_time_into_phases(tmp_path):
+    run = tmp_path / "run"
+    run.mkdir()
+    rows = "".join(f"{e},{720 * (e + 1)},{w}\n" for e, w in enumerate([10, 30, 60, 72, 78]))
+    (run / "progress.csv").write_text("episode,global_step,wall_s\n" + rows)
+    out = run_module("run_wall", str(run), "--phases", "2", "--json", str(tmp_path / "w.json"))
+    assert out.returncode == 0, out.stderr
+    (r,) = json.loads((tmp_path / "w.json").read_text())
+    # episodes 0-1 took 10 s and 20 s; 2-4 took 30, 12 and 6 s
+    assert r["s_per_episode"] == {"0-1": 15.0, "2-4": 16.0} and (r["episodes"], r["steps"]) == (5, 3600)
+    assert r["wall_h"] == 78 / 3600 and "5 episodes, 3600 control steps, 0.02 h" in out.stdout
