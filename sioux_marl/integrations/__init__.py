@@ -9,11 +9,11 @@ module                      extra                         gives
 :mod:`.supersuit`           ``sioux-marl[supersuit]``     SuperSuit parameter-sharing vector envs
 :mod:`.torchrl_policy`      ``sioux-marl[torchrl]``       trained TorchRL/BenchMARL policy: ``Policy``
 :mod:`.rllib_policy`        ``sioux-marl[rllib]``         trained RLlib checkpoint: ``Policy``
-:mod:`.shared_policy`       (core)                        one shared model (SuperSuit): ``Policy``
+:mod:`.shared_policy`       (core; ``[sb3]`` for SB3)     one shared model (SuperSuit, SB3): ``Policy``
 ==========================  ============================  ==========================================
 
 Importing this package (or any of those modules) never imports ray, torchrl, tensordict,
-benchmarl or supersuit: each helper imports its library when called, and a missing one raises
+benchmarl, supersuit or stable_baselines3: each helper imports its library when called, and a missing one raises
 :class:`MissingExtraError` (a :class:`~sioux_marl.errors.SiouxMarlError`) naming the extra to install.
 """
 

@@ -21,8 +21,10 @@ appends each agent's one-hot index in its group to its observation (as
     policy = from_model(sb3_model, greedy=True)        # predict(obs, deterministic=True)
     evaluate(policy, partial(sioux_marl.parallel_env, "sioux_falls"), eval_seeds(10))
 
-As a policy spec, ``sioux_marl.integrations.shared_policy:from_file`` loads the ``torch.save``-d
-model named by ``$SIOUX_MARL_SHARED_POLICY``.
+As policy specs, ``sioux_marl.integrations.shared_policy:from_file`` loads the ``torch.save``-d
+model named by ``$SIOUX_MARL_SHARED_POLICY``, and ``sioux_marl.integrations.shared_policy:from_sb3``
+the Stable-Baselines3 ``.zip`` named by ``$SIOUX_MARL_SB3_MODEL`` (its class: ``$SIOUX_MARL_SB3_ALGO``,
+default ``PPO``; extra ``sioux-marl[sb3]``).
 """
 
 from __future__ import annotations
@@ -36,10 +38,12 @@ import numpy as np
 import torch
 
 from sioux_marl.errors import ConfigError
+from sioux_marl.integrations import require
 from sioux_marl.integrations.acting import PaddedGroups, path_from, seeded_torch
 from sioux_marl.integrations.padding import Groups
 
 ENV_VAR = "SIOUX_MARL_SHARED_POLICY"
+SB3_VAR, SB3_ALGO_VAR = "SIOUX_MARL_SB3_MODEL", "SIOUX_MARL_SB3_ALGO"
 
 
 class SharedPolicy:
@@ -100,3 +104,21 @@ def from_file(
     # weights_only=False: the file holds a pickled model object, so it must be trusted.
     model = torch.load(path, map_location="cpu", weights_only=False)
     return from_model(model, groups=groups, agent_id=agent_id, greedy=greedy, name=os.path.basename(path).split(".")[0])
+
+
+def from_sb3(
+    path: str | os.PathLike | None = None, algo: str | None = None, *, groups: Groups = "all", greedy: bool = False
+) -> SharedPolicy:
+    """The Stable-Baselines3 model saved at ``path`` (``model.save``; default ``$SIOUX_MARL_SB3_MODEL``)
+    as a :class:`SharedPolicy`, loaded by the algorithm class ``algo``: a name in ``stable_baselines3``
+    or ``module.Class`` such as ``sb3_contrib.MaskablePPO`` (default ``$SIOUX_MARL_SB3_ALGO``, else ``PPO``)."""
+    path = path_from(path, SB3_VAR, "a Stable-Baselines3 model's .zip (model.save)")
+    algo = algo or os.environ.get(SB3_ALGO_VAR) or "PPO"
+    module, _, name = algo.rpartition(".")
+    library = require(module or "stable_baselines3", "sb3", "loading a Stable-Baselines3 model")
+    cls = getattr(library, name, None)
+    if not callable(getattr(cls, "load", None)):
+        allowed = f"an algorithm class of {library.__name__} with load(), e.g. 'PPO' or 'sb3_contrib.MaskablePPO'"
+        raise ConfigError("algo", algo, allowed)
+    model = cls.load(path, device="cpu")
+    return from_model(model, groups=groups, greedy=greedy, name=os.path.basename(path).split(".")[0])

@@ -66,7 +66,31 @@ def vec_env(
     # over min(num_cpus, num_envs) processes, so num_cpus == num_envs gives one process per copy.
     venv = ss.concat_vec_envs_v1(markov, num_envs, num_cpus=cpus, base_class=base_class)
     _fix_proc_vec(getattr(venv, "venv", venv))  # the SB3 wrapper keeps SuperSuit's env in .venv
+    if base_class == "stable_baselines3":
+        _fix_sb3_seed(venv)
     return venv
+
+
+def _fix_sb3_seed(venv: Any) -> None:
+    """SuperSuit's SB3 wrapper (3.11) passes ``seed`` to an env that has no such method (an
+    AttributeError as soon as an SB3 model is given ``seed=``) and resets unseeded. As SB3's own
+    vector envs do, the seed is kept for the next ``reset``, which passes it on (copy ``i`` gets
+    seed ``s + i``); ``seed`` returns it once per sub-env."""
+
+    class _SB3VecEnvWrapper(type(venv)):  # same layout, two methods changed: safe to swap __class__
+        def seed(self, seed: int | None = None) -> list[int | None]:
+            self._next_seed = seed
+            return [seed] * self.num_envs
+
+        def reset(self, seed: int | None = None, options: dict | None = None):
+            if seed is not None:
+                self._next_seed = seed
+            observations, self.reset_infos = self.venv.reset(seed=self._next_seed, options=options)
+            self._next_seed = None
+            return observations
+
+    venv.__class__ = _SB3VecEnvWrapper
+    venv._next_seed = None
 
 
 def _fix_proc_vec(venv: Any) -> None:

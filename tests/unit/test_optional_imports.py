@@ -1,4 +1,4 @@
-"""The integrations stay optional: importing sioux_marl never imports ray/torchrl/supersuit/benchmarl,
+"""The integrations stay optional: importing sioux_marl never imports ray/torchrl/supersuit/benchmarl/SB3,
 and a missing library gives a SiouxMarlError that names the extra to install."""
 
 import json
@@ -6,7 +6,7 @@ import subprocess
 import sys
 import textwrap
 
-HEAVY = ["ray", "torchrl", "supersuit", "benchmarl", "tensordict"]
+HEAVY = ["ray", "torchrl", "supersuit", "benchmarl", "tensordict", "stable_baselines3"]
 
 
 def run_python(code: str) -> str:
@@ -20,7 +20,7 @@ def test_importing_the_package_and_integrations_imports_no_optional_library():
         import json, sys
         import sioux_marl, sioux_marl.integrations
         import sioux_marl.integrations.padding, sioux_marl.integrations.torchrl, sioux_marl.integrations.rllib
-        import sioux_marl.integrations.supersuit, sioux_marl.experiments.parallel
+        import sioux_marl.integrations.supersuit, sioux_marl.integrations.shared_policy, sioux_marl.experiments.parallel
         print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))
     """)
     )
@@ -36,7 +36,7 @@ def test_missing_libraries_raise_a_clear_error_naming_the_extra():
             sys.modules[name] = None  # `import name` now raises ImportError
         from sioux_marl.errors import SiouxMarlError
         from sioux_marl.integrations import MissingExtraError
-        from sioux_marl.integrations import rllib, supersuit, torchrl
+        from sioux_marl.integrations import rllib, shared_policy, supersuit, torchrl
         from sioux_marl.experiments.parallel import run_tasks
 
         calls = {{
@@ -48,6 +48,7 @@ def test_missing_libraries_raise_a_clear_error_naming_the_extra():
             "rllib_register": lambda: rllib.register(),
             "vec_env": lambda: supersuit.vec_env("paper_example"),
             "supersuit_padded": lambda: supersuit.supersuit_padded(None),
+            "from_sb3": lambda: shared_policy.from_sb3(sys.executable),  # any existing file: the import fails first
             "run_tasks_ray": lambda: run_tasks(abs, [1], ray_address="local", progress=False),
         }}
         out = {{}}
@@ -69,6 +70,7 @@ def test_missing_libraries_raise_a_clear_error_naming_the_extra():
         "rllib_register": "rllib",
         "vec_env": "supersuit",
         "supersuit_padded": "supersuit",
+        "from_sb3": "sb3",
         "run_tasks_ray": "rllib",
     }
     for name, extra in extras.items():

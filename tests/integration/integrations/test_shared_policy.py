@@ -10,8 +10,10 @@ from torch import nn  # noqa: E402
 
 import sioux_marl  # noqa: E402
 from sioux_marl.benchmark import Policy, eval_seeds, evaluate  # noqa: E402
+from sioux_marl.benchmark.spec import resolve  # noqa: E402
+from sioux_marl.errors import ConfigError  # noqa: E402
 from sioux_marl.integrations.acting import PaddedGroups  # noqa: E402
-from sioux_marl.integrations.shared_policy import ENV_VAR, from_file, from_model  # noqa: E402
+from sioux_marl.integrations.shared_policy import ENV_VAR, SB3_VAR, from_file, from_model, from_sb3  # noqa: E402
 from sioux_marl.integrations.supersuit import vec_env  # noqa: E402
 
 ENV = {"scenario": "paper_example", "mode": "joint", "horizon_s": 300}
@@ -102,3 +104,40 @@ def test_shared_actor_trained_on_supersuit_plays_held_out_episodes(tmp_path, che
     taken.clear()
     evaluate(from_model(predictor, greedy=True), make_env, eval_seeds(1))
     assert len(taken) == STEPS and predictor.masks_seen[0].shape == (n_agents, 4) and not predictor.masks_seen[0].all()
+
+
+def test_a_stable_baselines3_ppo_trained_on_the_vector_env_plays_held_out_episodes(
+    tmp_path, checked_env, monkeypatch, one_torch_thread
+):
+    sb3 = pytest.importorskip("stable_baselines3")
+    venv = vec_env(**ENV, num_envs=1, num_cpus=0, base_class="stable_baselines3")
+    try:
+        model = sb3.PPO("MlpPolicy", venv, n_steps=STEPS, batch_size=STEPS, n_epochs=2, seed=0, device="cpu")
+        model.learn(total_timesteps=2 * STEPS * venv.num_envs)  # two episodes of every agent
+        model.save(tmp_path / "ppo")
+        venv.seed(7)  # SB3's way to seed the next reset (SuperSuit's own wrapper fails on it)
+        obs = venv.reset()
+    finally:
+        venv.close()
+    env = sioux_marl.parallel_env(**ENV)
+    plain, _ = env.reset(seed=7)
+    np.testing.assert_array_equal(PaddedGroups(env, "all").batch("agents", plain), obs)
+    env.close()
+    loaded = sb3.PPO.load(tmp_path / "ppo", device="cpu")
+    make_env, taken = checked_env(**ENV)
+    for greedy in (True, False):
+        taken.clear()
+        (played,) = evaluate(from_model(loaded, greedy=greedy), make_env, eval_seeds(1))
+        assert len(taken) == STEPS and played["sim_time_s"] == ENV["horizon_s"]  # every action a real one
+    sampled = list(taken)
+    taken.clear()
+    evaluate(from_model(loaded, greedy=False), make_env, eval_seeds(1))
+    assert taken == sampled  # sampled actions are seeded by the episode
+
+    monkeypatch.setenv(SB3_VAR, str(tmp_path / "ppo.zip"))  # the spec factory loads the same model
+    spec = resolve("sioux_marl.integrations.shared_policy:from_sb3")
+    taken.clear()
+    evaluate(spec.policy, make_env, eval_seeds(1))
+    assert taken == sampled
+    with pytest.raises(ConfigError, match="'algo' = 'Nope'.*an algorithm class of stable_baselines3 with load"):
+        from_sb3(algo="Nope")

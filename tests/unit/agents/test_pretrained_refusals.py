@@ -117,6 +117,7 @@ def test_each_agent_file_holds_that_agents_slices_only_and_the_stack_comes_back_
         assert torch.equal(part["hh.weight"], stacked["hh.weight"][i]) and torch.equal(part["head.bias"], stacked["head.bias"][i])
         torch.save(part, tmp_path / f"{agent}.pt")
         stored = torch.load(tmp_path / f"{agent}.pt", weights_only=True)
-        assert sum(v.untyped_storage().nbytes() for v in stored.values()) == sum(v.nbytes for v in part.values())  # no whole stack
+        # each tensor saved alone, not the whole stack it was sliced from
+        assert sum(v.untyped_storage().nbytes() for v in stored.values()) == sum(v.nbytes for v in part.values())
     joined = pretrained._join(tower, env.possible_agents, parts)
     assert sorted(joined) == sorted(stacked) and all(torch.equal(joined[k], v) for k, v in stacked.items())
