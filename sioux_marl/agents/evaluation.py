@@ -25,7 +25,8 @@ class MAA2CPolicy:
 
     ``act`` carries the LSTM state through the episode, takes argmax (``greedy``) or sampled
     actions and passes the action probabilities to the env as next step's fingerprints.
-    ``trained_steps`` is the control steps the nets were trained for (None where unknown).
+    ``trained_steps`` is the control steps the nets were trained for, ``train_seed`` the run's seed
+    and ``trained_wall_s`` its training wall time (each None where unknown).
     """
 
     name = "maa2c"
@@ -40,10 +41,12 @@ class MAA2CPolicy:
         scenario: str,
         env_config: Mapping[str, Any] | None = None,
         trained_steps: int | None = None,
+        train_seed: int | None = None,
+        trained_wall_s: float | None = None,
     ):
         self.model, self.agents, self.greedy = model.eval(), list(agents), greedy
         self.mode, self.scenario, self.env_config = mode, scenario, dict(env_config or {})
-        self.trained_steps = trained_steps
+        self.trained_steps, self.train_seed, self.trained_wall_s = trained_steps, train_seed, trained_wall_s
 
     def reset(self, env, seed: int) -> None:
         if list(env.possible_agents) != self.agents:
@@ -68,4 +71,6 @@ def policy_about(policy: MAA2CPolicy, run_dir: str | Path) -> dict[str, Any]:
         "mode": policy.mode,
         "greedy": policy.greedy,
         "trained_steps": policy.trained_steps,
+        "train_seed": policy.train_seed,
+        "trained_wall_s": policy.trained_wall_s,
     }

@@ -138,4 +138,6 @@ def load_policy(run_dir: str | Path, greedy: bool = True) -> MAA2CPolicy:
         scenario=args.scenario,
         env_config=args.env_config(),
         trained_steps=int(state["global_step"]),
+        train_seed=args.seed,
+        trained_wall_s=float(state["wall_s"]),
     )

@@ -238,6 +238,7 @@ def _load(folder: Path, greedy: bool, name: str) -> MAA2CPolicy:
         scenario=about["scenario"],
         env_config=about["env_config"],
         trained_steps=about.get("trained_steps"),
+        train_seed=about.get("run", {}).get("seed"),
     )
 
 

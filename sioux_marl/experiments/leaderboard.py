@@ -37,6 +37,13 @@ DEFAULT_MAA2C = (
     *(Path(f"results/v1/leaderboard/maa2c_joint_7200_s{s}.json") for s in (0, 1, 2)),
     Path("results/v1/ablation/evaluations/v1_sampled.json"),
     Path("results/v1/ablation/evaluations/v1_greedy.json"),
+    # Table 2's full-budget runs: those of them that are trained and evaluated (write_leaderboard skips the rest)
+    *(
+        Path(f"results/v1/runs/{mode}_s{seed}/eval_{how}.json")
+        for mode in ("joint", "signal", "routing")
+        for how in ("sampled", "greedy")
+        for seed in (0, 1, 2)
+    ),
 )
 DEFAULT_ABLATION = Path("results/v1/ablation/ablation.json")
 COLUMNS = ("policy", "learner", "mode", "training (control steps)", "seeds", "episodes", "actions", "training steps/s")
@@ -150,8 +157,8 @@ def baseline_rows(path: Path) -> list[dict]:
 def maa2c_rows(paths: Iterable[Path], ablation: Path | None = None) -> list[dict]:
     """MAA2C rows from ``sioux-marl evaluate`` files: the runs of one mode, budget and action choice
     pooled into one row (their episodes, as the third-party learners' seeds are), a file without
-    episodes a row of its own; throughput from the ablation run that trained each, if given, else
-    from the run directory."""
+    episodes a row of its own; throughput and seed from the file's ``trained_wall_s`` and
+    ``train_seed``, else from the ablation run that trained each, if given, else from the run directory."""
     trained = {}  # run -> (wall_s, run seed)
     if ablation is not None and Path(ablation).is_file():
         record = json.loads(Path(ablation).read_text())
@@ -160,7 +167,10 @@ def maa2c_rows(paths: Iterable[Path], ablation: Path | None = None) -> list[dict
     groups: dict[tuple, list[tuple[dict, float | None, Any]]] = {}
     for path in paths:
         report = json.loads(Path(path).read_text())
-        wall, seed = trained.get(report.get("run_dir")) or _run_wall_and_seed(report.get("run_dir"))
+        if report.get("trained_wall_s") is not None:  # recorded by sioux-marl evaluate since 0.3.2
+            wall, seed = report["trained_wall_s"], report.get("train_seed", "?")
+        else:
+            wall, seed = trained.get(report.get("run_dir")) or _run_wall_and_seed(report.get("run_dir"))
         key = (json.dumps(_identity(report)), report.get("mode"), report.get("trained_steps"), report.get("greedy"))
         if not report.get("episodes"):
             key += (str(path),)
@@ -228,12 +238,13 @@ def leaderboard_markdown(rows: Sequence[dict], note: str = "") -> str:
 
 NOTE = """Means ± 95 % CI (Student t) over the held-out episodes (seeds 10 000 000 + i), one row per policy;
 a learner's seeds are pooled. **Budgets differ between rows**: every learner's is in its row. The
-third-party learners (BenchMARL MAPPO/IPPO, RLlib PPO) and MAA2C's joint-mode rows trained for the
-same control-step budget, far below the paper's 500 000 (what fits a shared 2-core machine; see
-`sioux_marl/experiments/third_party.py` for the third-party learners' common batch and epochs); the
-signal-only MAA2C rows are the ablation's 100-episode run (`results/v1/ablation/`, 4 envs); the
-baselines do not train. Training steps/s is control steps over training wall time, one value per seed
-in the seeds' order, on a 2-core CPU machine that other work shared (each third-party run's file
+third-party learners (BenchMARL MAPPO/IPPO, RLlib PPO, Stable-Baselines3 PPO) and MAA2C's 7 200-step
+joint-mode rows trained for the same control-step budget, far below the paper's 500 000 (what fits a
+shared 2-core machine; see `sioux_marl/experiments/third_party.py` for the third-party learners' common
+batch and epochs); the 500 400-step MAA2C rows are Table 2's full-budget runs (`results/v1/runs/`, one
+env), the 72 000-step signal-only rows the ablation's 100-episode run (`results/v1/ablation/`, 4 envs);
+the baselines do not train. Training steps/s is control steps over training wall time, one value per
+seed in the seeds' order, on a 2-core CPU machine that other work shared (each third-party run's file
 records its load average), so it compares libraries only roughly.
 Baseline and MAA2C commands: `results/README.md`; this file: `python -m sioux_marl.experiments.leaderboard table`.
 """

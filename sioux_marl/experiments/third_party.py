@@ -12,10 +12,13 @@ learner        what trains
 ``mappo``      BenchMARL MAPPO (critic over the global ``state``), one env in a worker process
 ``ippo``       BenchMARL IPPO (decentralised critics), one env in a worker process
 ``rllib_ppo``  RLlib PPO (new API stack), one module per group, one env runner process
+``sb3_ppo``    Stable-Baselines3 PPO, one model shared by every agent (SuperSuit's vector env, the
+               env in this process), no agent id: the padded observation alone tells agents apart
 =============  ==================================================================================
 
 Each trains over :func:`~sioux_marl.integrations.torchrl.torchrl_env` /
-:func:`~sioux_marl.integrations.rllib.ppo_config`'s padded groups (``signal``, ``route``) and
+:func:`~sioux_marl.integrations.rllib.ppo_config`'s padded groups (``signal``, ``route``), or
+:func:`~sioux_marl.integrations.supersuit.vec_env`'s one group of all agents (``sb3_ppo``), and
 returns its trained policy as a :class:`~sioux_marl.benchmark.policy.Policy` (the adapters of
 :mod:`sioux_marl.integrations`), with its artefacts (a BenchMARL run folder, an RLlib checkpoint)
 under ``run_dir``.
@@ -189,7 +192,50 @@ def train_rllib_ppo(spec: TrainSpec, run_dir: Path, num_env_runners: int = 1) ->
     )
 
 
-LEARNERS = ("mappo", "ippo", "rllib_ppo")
+def train_sb3_ppo(spec: TrainSpec, run_dir: Path) -> Trained:
+    """Stable-Baselines3 PPO over every agent at once (parameter sharing); its model in ``run_dir/model.zip``."""
+    sb3 = require("stable_baselines3", "sb3", "the sb3_ppo learner")
+    from sioux_marl.integrations.shared_policy import from_sb3
+    from sioux_marl.integrations.supersuit import vec_env
+
+    started = time.perf_counter()
+    venv = vec_env(spec.scenario, spec.mode, num_envs=1, num_cpus=0, base_class="stable_baselines3", **spec.env_config())
+    try:
+        agents = venv.num_envs  # one env copy: a sub-env per agent, all acting at each control step
+        # SB3 counts sub-env steps and rows: the batch's control steps times the agents, in MINIBATCHES parts.
+        model = sb3.PPO(
+            "MlpPolicy",
+            venv,
+            n_steps=spec.batch_steps,
+            batch_size=spec.batch_steps * agents // MINIBATCHES,
+            n_epochs=EPOCHS,
+            seed=spec.seed,
+            device="cpu",
+        )
+        setup = time.perf_counter() - started
+        started = time.perf_counter()
+        model.learn(total_timesteps=spec.total_steps * agents)
+        wall = time.perf_counter() - started
+        steps = int(model.num_timesteps) // agents
+    finally:
+        venv.close()
+    run_dir.mkdir(parents=True, exist_ok=True)
+    path = run_dir / "model.zip"
+    model.save(path)
+    hyper = {
+        "lr": model.learning_rate,
+        "gamma": model.gamma,
+        "batch_steps": spec.batch_steps,
+        "minibatch_agent_steps": model.batch_size,
+        "epochs": EPOCHS,
+        "model": "SB3 MlpPolicy default, shared by all agents",
+    }
+    policy = from_sb3(path)  # as the spec sioux_marl.integrations.shared_policy:from_sb3 loads it
+    policy.name = "sb3_ppo"
+    return Trained(policy, f"stable-baselines3 {version('stable-baselines3')}", steps, wall, setup, str(path), hyper)
+
+
+LEARNERS = ("mappo", "ippo", "rllib_ppo", "sb3_ppo")
 
 
 def train(learner: str, spec: TrainSpec, run_dir: Path) -> Trained:
@@ -203,4 +249,6 @@ def train(learner: str, spec: TrainSpec, run_dir: Path) -> Trained:
         return train_benchmarl(learner, spec, run_dir)
     if learner == "rllib_ppo":
         return train_rllib_ppo(spec, run_dir)
+    if learner == "sb3_ppo":
+        return train_sb3_ppo(spec, run_dir)
     raise ConfigError("learner", learner, f"one of {list(LEARNERS)}")

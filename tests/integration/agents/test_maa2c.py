@@ -244,6 +244,8 @@ def test_cli_train_resume_and_evaluate_write_reports(tmp_path, capsys):
     report = json.loads((tmp_path / "ev.json").read_text())
     assert report["summary"]["arrived"]["n"] == 2 and len(report["episodes"]) == 2
     assert report["episodes"][0]["seed"] == eval_seeds(1)[0]
+    assert (report["trained_steps"], report["train_seed"]) == (20, 0)
+    assert report["trained_wall_s"] == read_checkpoint(out)["wall_s"] == pytest.approx(float(rows(out)[-1]["wall_s"]), abs=1e-3)
     assert "| maa2c joint |" in (tmp_path / "ev.md").read_text()
 
 

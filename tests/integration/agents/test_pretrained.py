@@ -115,6 +115,7 @@ def test_the_spec_and_evaluate_pretrained_name_the_shipped_policy(exported, tmp_
     assert main(["evaluate", "--pretrained", "tiny", "--episodes", "1", "--no-progress"]) == 0
     report = json.loads((tmp_path / "evaluations" / "pretrained_tiny.json").read_text())
     assert report["policy"] == "pretrained:tiny" and "run_dir" not in report and report["greedy"] is True
+    assert (report["trained_steps"], report["train_seed"], report["trained_wall_s"]) == (120, 0, None)
     assert report["episodes"] == [about(folder)["figure"]["episode"]]
     for argv, message in (
         (["--pretrained", "tiny", "--policy", "baseline:fixed_time"], "or --pretrained NAME (one of them)"),

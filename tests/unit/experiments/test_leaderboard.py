@@ -147,6 +147,11 @@ def test_a_maa2c_run_without_an_ablation_record_takes_its_speed_and_seed_from_it
     (run / "progress.csv").unlink()
     (row,) = maa2c_rows([report])
     assert (row["seeds"], row["training steps/s"]) == ("?", "—")
+    # what sioux-marl evaluate records since 0.3.2: no run directory needed
+    recorded = json.loads(report.read_text()) | {"train_seed": 2, "trained_wall_s": 240.0}
+    report.write_text(json.dumps(recorded))
+    (row,) = maa2c_rows([report])
+    assert (row["seeds"], row["training steps/s"]) == ("2", "30.0")
 
 
 def test_maa2c_runs_of_one_mode_and_budget_pool_into_one_row(tmp_path):
