@@ -20,6 +20,14 @@ ENV = {"scenario": "paper_example", "mode": "joint", "horizon_s": 300}
 STEPS = ENV["horizon_s"] // 5  # 60 control steps an episode
 
 
+def assert_is_the_padded_reset(obs, seed):
+    """``obs`` is the batch the adapter builds from a plain env's ``reset(seed)``: what the model saw in training."""
+    env = sioux_marl.parallel_env(**ENV)
+    plain, _ = env.reset(seed=seed)
+    np.testing.assert_array_equal(PaddedGroups(env, "all").batch("agents", plain), obs)
+    env.close()
+
+
 def train_shared_actor(venv, steps: int, seed: int = 0) -> nn.Module:
     """REINFORCE with a learned baseline on the vector env: one actor for all agents, fed their one-hot id."""
     torch.manual_seed(seed)
@@ -82,13 +90,10 @@ def test_shared_actor_trained_on_supersuit_plays_held_out_episodes(tmp_path, che
         obs, _ = venv.reset(seed=7)
     finally:
         venv.close()
-    env = sioux_marl.parallel_env(**ENV)
-    plain, _ = env.reset(seed=7)
-    np.testing.assert_array_equal(PaddedGroups(env, "all").batch("agents", plain), obs)
-    env.close()
+    assert_is_the_padded_reset(obs, seed=7)
 
     make_env, taken = checked_env(**ENV)
-    n_agents = len(env.possible_agents)
+    n_agents = len(sioux_marl.parallel_env(**ENV).possible_agents)
     policy = from_model(actor, agent_id=True)
     assert isinstance(policy, Policy)
     (played,) = evaluate(policy, make_env, eval_seeds(1))
@@ -119,10 +124,7 @@ def test_a_stable_baselines3_ppo_trained_on_the_vector_env_plays_held_out_episod
         obs = venv.reset()
     finally:
         venv.close()
-    env = sioux_marl.parallel_env(**ENV)
-    plain, _ = env.reset(seed=7)
-    np.testing.assert_array_equal(PaddedGroups(env, "all").batch("agents", plain), obs)
-    env.close()
+    assert_is_the_padded_reset(obs, seed=7)
     loaded = sb3.PPO.load(tmp_path / "ppo", device="cpu")
     make_env, taken = checked_env(**ENV)
     for greedy in (True, False):
