@@ -53,9 +53,9 @@ from benchmarks.clock import Clock, cpu_seconds
 from benchmarks.env_step import run_raw
 from benchmarks.stand_in import against_sumo, measure_nets
 from sioux_marl.agents import PRECISIONS
+from sioux_marl.agents.checkpoints import read_checkpoint
 from sioux_marl.agents.maa2c import Args, run_episode, train_seed
 from sioux_marl.agents.maa2c_nets import learner, torch_device
-from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.envs.config import MODES
 from sioux_marl.envs.vector import VectorEnv
 from sioux_marl.envs.worker import allowed_cpus

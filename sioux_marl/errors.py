@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 
 class SiouxMarlError(Exception):
     """Base class of every error this package raises on purpose."""
@@ -87,6 +89,67 @@ class RunDirError(ConfigError):
         return (type(self), (self.path, self.problem, self.fix))
 
 
+class RunLockedError(RunDirError):
+    """A run directory that another live process holds (it trains, resumes or exports there):
+    ``holder`` is that process's pid (None where it could not be read)."""
+
+    def __init__(self, path: str, holder: int | None):
+        self.holder = holder
+        who = f"process {holder}" if holder is not None else "another process (pid unreadable)"
+        super().__init__(
+            path,
+            f"is in use by {who}, which holds its lock run.lock: two processes writing one run would corrupt it",
+            f"wait for it to end, or stop it (kill -TERM {holder if holder is not None else 'PID'}: it checkpoints and exits), "
+            "then try again",
+        )
+
+    def __reduce__(self):
+        return (type(self), (self.path, self.holder))
+
+
+class CheckpointWriteError(SiouxMarlError, OSError):
+    """A checkpoint could not be written: a full disk (``full``), an unwritable directory
+    (``unwritable``) or another fault of the device (``cause``). The temporary file is gone;
+    ``kept`` says whether the last good checkpoint is still in place."""
+
+    def __init__(self, path: str, cause: str, free_bytes: int, needed_bytes: int, full: bool, unwritable: bool, kept: bool):
+        self.path, self.cause, self.free_bytes, self.needed_bytes = str(path), cause, free_bytes, needed_bytes
+        self.full, self.unwritable, self.kept = full, unwritable, kept
+        if full:
+            what = (
+                f"no space left on the device: {free_bytes / 2**20:.0f} MiB free, a checkpoint needs about "
+                f"{needed_bytes / 2**20:.0f} MiB (and the previous one is kept beside it)"
+            )
+        else:
+            what = "the directory is not writable" if unwritable else "it could not be written"
+        stands = (
+            "the last good checkpoint is still in place: free space, then resume with 'sioux-marl train --resume "
+            f"{os.path.dirname(self.path)}'"
+            if kept
+            else "no checkpoint had been written yet: the run starts anew once the directory is writable"
+        )
+        OSError.__init__(self, f"writing {self.path} failed ({cause}): {what}; {stands}")
+
+    def __reduce__(self):
+        return (type(self), (self.path, self.cause, self.free_bytes, self.needed_bytes, self.full, self.unwritable, self.kept))
+
+
+class NonFiniteStateError(SiouxMarlError, FloatingPointError):
+    """Training diverged: a weight or optimiser moment is NaN or infinite, so no checkpoint of it is
+    written (``kept``: the last good one stays in place)."""
+
+    def __init__(self, path: str, part: str, tensor: str, what: str, episode: int, kept: bool):
+        self.path, self.part, self.tensor, self.what, self.episode, self.kept = str(path), part, tensor, what, episode, kept
+        stands = "the last good checkpoint stays in place" if kept else "no checkpoint had been written yet"
+        super().__init__(
+            f"not writing {self.path} at episode {episode}: {part} tensor '{tensor}' has {what} (training diverged); "
+            f"{stands}. Lower lr_policy / lr_value or max_grad_norm, then resume from it or start anew"
+        )
+
+    def __reduce__(self):
+        return (type(self), (self.path, self.part, self.tensor, self.what, self.episode, self.kept))
+
+
 class TrainingStopped(SiouxMarlError):
     """Training was asked to stop (SIGTERM, SIGINT) and did: at the end of the round of episodes it
     was in, with a checkpoint there (``saved``), so ``sioux-marl train --resume run_dir`` continues
@@ -130,6 +193,10 @@ class EnvWorkerError(SiouxMarlError, RuntimeError):
 class RecoveryWarning(UserWarning):
     """A run went on past a fault: an unreadable newest checkpoint (the previous one was used) or a
     dead or hung env worker (training restarted from the last checkpoint)."""
+
+
+class AlreadyTrainedWarning(UserWarning):
+    """``resume`` of a run that has already reached its ``total_steps``: there is nothing to train."""
 
 
 class PolicySpecError(SiouxMarlError, ValueError):

@@ -90,6 +90,7 @@ def _flag(parser, flag: str, name: str, value: object, default: object = None, d
 
 
 def _train(ns: argparse.Namespace) -> int:
+    from sioux_marl.agents.checkpoints import CHECKPOINT, PREVIOUS
     from sioux_marl.agents.maa2c import Args, train
     from sioux_marl.errors import TrainingStopped
 
@@ -107,11 +108,12 @@ def _train(ns: argparse.Namespace) -> int:
         print(f"sioux-marl: {stopped}", flush=True)
         return 0
     except KeyboardInterrupt:  # a second signal: no traceback, but say what stands
-        print(
-            f"sioux-marl: stopped at once; the work since the last checkpoint is lost: resume from it with: "
-            f"sioux-marl train --resume {args.resume or args.out}",
-            file=sys.stderr,
-        )
+        run = Path(args.resume or args.out)
+        if (run / CHECKPOINT).is_file() or (run / PREVIOUS).is_file():
+            stands = f"the work since the last checkpoint is lost: resume from it with: sioux-marl train --resume {run}"
+        else:
+            stands = f"no checkpoint had been written yet, so there is nothing to resume: start anew with --overwrite --out {run}"
+        print(f"sioux-marl: stopped at once; {stands}", file=sys.stderr)
         return 130
     print(f"run directory: {out} (progress.csv, checkpoint.pt{', evaluation.md' if args.eval_episodes else ''})")
     return 0
@@ -149,19 +151,30 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def _pretrained_list(ns: argparse.Namespace) -> int:
     from sioux_marl.agents.pretrained import available, default_root, read_about
+    from sioux_marl.errors import PretrainedError
 
     root = ns.root or default_root()
     names = available(root)
     if not names:
         print(f"no pretrained policies in {root}")
-    for name in names:
-        about = read_about(Path(root) / name)
-        episode = about["figure"]["episode"]
-        print(
-            f"{name}: {about['mode']} control of {about['scenario']}, {about['trained_steps']} control steps; held-out "
-            f"episode 0: total reward {episode['total_reward']:.1f}, arrived {episode['arrived']:g}"
-        )
-    return 0
+    bad = 0
+    for name in names:  # one bad folder is reported, and the others still listed
+        try:
+            about = read_about(Path(root) / name)
+            episode = about["figure"]["episode"]
+            line = (
+                f"{name}: {about['mode']} control of {about['scenario']}, {about['trained_steps']} control steps; held-out "
+                f"episode 0: total reward {episode['total_reward']:.1f}, arrived {episode['arrived']:g}"
+            )
+        except PretrainedError as exc:
+            bad += 1
+            print(f"{name}: unusable: {exc}", file=sys.stderr)
+        except (KeyError, TypeError, ValueError) as exc:
+            bad += 1
+            print(f"{name}: unusable: {Path(root) / name}/about.json has no usable figure ({exc!r})", file=sys.stderr)
+        else:
+            print(line)
+    return 1 if bad else 0
 
 
 def _pretrained_export(ns: argparse.Namespace) -> int:

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+import warnings
 from functools import partial
 from pathlib import Path
 
@@ -48,6 +49,7 @@ from tqdm import tqdm
 import sioux_marl
 from sioux_marl.agents import a2c
 from sioux_marl.agents.batch import Batch
+from sioux_marl.agents.checkpoints import PREVIOUS, load_checkpoint, save_checkpoint, set_aside_unreadable
 from sioux_marl.agents.evaluation import policy_about
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.maa2c_args import EPISODE_SEEDS, RUN_SEEDS, Args
@@ -57,26 +59,20 @@ from sioux_marl.agents.maa2c_nets import entropy_coefs as entropy_coefs
 from sioux_marl.agents.maa2c_nets import learner, load_policy, resume_state, torch_device
 from sioux_marl.agents.networks import ActorCritic, State
 from sioux_marl.agents.pipeline import EnvGroups
-from sioux_marl.agents.rundir import (
-    PREVIOUS,
-    RunLog,
-    claim_run_dir,
-    load_checkpoint,
-    save_checkpoint,
-    set_aside_unreadable,
-    write_run_record,
-)
+from sioux_marl.agents.rundir import RunLog, claim_run_dir, write_run_record
+from sioux_marl.agents.runlock import RunLock
 from sioux_marl.agents.stop import Restarts, StopSignals, WorkerLost
 from sioux_marl.agents.timing import Timer, no_timer
 from sioux_marl.benchmark import eval_seeds, evaluate, summarise, write_report
 from sioux_marl.envs.vector import VectorEnv
-from sioux_marl.errors import EnvWorkerError, TrainingStopped
+from sioux_marl.errors import AlreadyTrainedWarning, EnvWorkerError, TrainingStopped
 
 
 def train(args: Args) -> Path:
     """Train MAA2C as ``args`` says (or continue ``args.resume``); returns the run directory.
 
-    A fresh run refuses a directory that holds a run unless ``args.overwrite`` (RunDirError). SIGTERM
+    A fresh run refuses a directory that holds a run unless ``args.overwrite`` (RunDirError); a
+    directory that another process trains, resumes or exports in is refused (RunLockedError). SIGTERM
     or SIGINT stop it at the end of the current round of episodes with a checkpoint, raising
     :class:`~sioux_marl.errors.TrainingStopped` (see :class:`~sioux_marl.agents.stop.StopSignals`). A dead or hung env worker
     restarts it from its last checkpoint, up to ``args.worker_retries`` times (RecoveryWarning each).
@@ -84,35 +80,43 @@ def train(args: Args) -> Path:
     torch.set_num_threads(args.threads)
     device = torch_device(args)  # an unusable device fails before any worker starts
     out = Path(args.resume or args.out)
-    checkpoint, source = load_checkpoint(out) if args.resume else (None, None)  # a bad run dir fails before any worker starts
-    if not args.resume and not args.overwrite:
-        claim_run_dir(out, overwrite=False)  # an existing run is refused before any worker starts
-    # overwrite acts once, when the run starts: its record says False, so that neither a restart nor
-    # a copy of its Args (Args.load) clears the directory again
-    overwrite, args = args.overwrite, dataclasses.replace(args, overwrite=False)
     make_env = partial(sioux_marl.parallel_env, args.scenario, mode=args.mode, **args.env_config())
-    restarts, fresh = Restarts(out, args.worker_retries), not args.resume
-    with StopSignals() as stop:
-        while True:
-            try:
-                episode, step = _train_run(args, out, make_env, device, checkpoint, source, fresh, overwrite, stop)
-                break
-            except WorkerLost as lost:
-                checkpoint, source = restarts.restart(lost, stop)
-                fresh = False
-    if stop.name is not None and args.eval_episodes:  # trained to the end, but asked to stop: no evaluation now
-        raise TrainingStopped(str(out), episode, step, stop.name)
-    if args.eval_episodes:
-        policy = load_policy(out, greedy=args.greedy_eval)
-        results = evaluate(policy, make_env, eval_seeds(args.eval_episodes))
-        write_report(
-            summarise(results),
-            out / "evaluation.json",
-            results,
-            title=f"MAA2C, {args.mode} control, {args.scenario}",
-            label=f"maa2c {args.mode}",
-            about=policy_about(policy, out),
-        )
+    with RunLock(out, create=not args.resume):  # held to the end: no second process writes this run
+        checkpoint, source = load_checkpoint(out) if args.resume else (None, None)  # a bad run dir fails before any worker starts
+        if checkpoint is not None and checkpoint["global_step"] >= args.total_steps:
+            warnings.warn(
+                f"{source} is at {checkpoint['global_step']} control steps, already at total_steps = {args.total_steps} "
+                "or past it: nothing to train (raise --total-steps to train on)",
+                AlreadyTrainedWarning,
+                stacklevel=2,
+            )
+        if not args.resume and not args.overwrite:
+            claim_run_dir(out, overwrite=False)  # an existing run is refused before any worker starts
+        # overwrite acts once, when the run starts: its record says False, so that neither a restart nor
+        # a copy of its Args (Args.load) clears the directory again
+        overwrite, args = args.overwrite, dataclasses.replace(args, overwrite=False)
+        restarts, fresh = Restarts(out, args.worker_retries), not args.resume
+        with StopSignals() as stop:
+            while True:
+                try:
+                    episode, step = _train_run(args, out, make_env, device, checkpoint, source, fresh, overwrite, stop)
+                    break
+                except WorkerLost as lost:
+                    checkpoint, source = restarts.restart(lost, stop)
+                    fresh = False
+        if stop.name is not None and args.eval_episodes:  # trained to the end, but asked to stop: no evaluation now
+            raise TrainingStopped(str(out), episode, step, stop.name)
+        if args.eval_episodes:
+            policy = load_policy(out, greedy=args.greedy_eval)
+            results = evaluate(policy, make_env, eval_seeds(args.eval_episodes))
+            write_report(
+                summarise(results),
+                out / "evaluation.json",
+                results,
+                title=f"MAA2C, {args.mode} control, {args.scenario}",
+                label=f"maa2c {args.mode}",
+                about=policy_about(policy, out),
+            )
     return out
 
 

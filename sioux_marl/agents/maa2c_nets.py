@@ -14,11 +14,11 @@ import numpy as np
 import torch
 
 import sioux_marl
+from sioux_marl.agents.checkpoints import load_checkpoint, why
 from sioux_marl.agents.evaluation import MAA2CPolicy
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.maa2c_args import Args
 from sioux_marl.agents.networks import ActorCritic
-from sioux_marl.agents.rundir import load_checkpoint, why
 from sioux_marl.errors import ConfigError, RunDirError
 
 
@@ -102,7 +102,12 @@ def resume_state(
     saved = Args.from_dict(state["args"])
     changed = saved.differs(args)
     if changed:
-        raise ConfigError("resume", args.resume, f"the run's own settings; these differ from its checkpoint: {changed}")
+        raise RunDirError(
+            path,
+            "was trained with other settings than this resume asks for: "
+            + ", ".join(f"{k} = {getattr(saved, k)!r} (asked: {getattr(args, k)!r})" for k in changed),
+            "resume with the run's own settings (args.json), or train a new run with --out",
+        )
     try:
         model.load_state_dict(state["model"])
         optimizer.load_state_dict(state["optimizer"])

@@ -44,11 +44,12 @@ from typing import Any
 import torch
 
 import sioux_marl
+from sioux_marl.agents.checkpoints import load_checkpoint, why
 from sioux_marl.agents.evaluation import MAA2CPolicy
 from sioux_marl.agents.maa2c_args import Args
 from sioux_marl.agents.maa2c_nets import model_for
 from sioux_marl.agents.networks import ActorCritic
-from sioux_marl.agents.rundir import load_checkpoint, why
+from sioux_marl.agents.runlock import RunLock
 from sioux_marl.errors import ConfigError, PretrainedError
 from sioux_marl.scenario.identity import env_identity, require_same_task
 from sioux_marl.scenario.loader import assets_root, available_scenarios
@@ -90,10 +91,12 @@ def export_pretrained(run_dir: str | Path, name: str, root: str | Path | None = 
     """Write the policy of ``run_dir``'s checkpoint as ``<root>/<name>/`` (default root: the
     package's own, i.e. ship it) and return that folder. The figure in ``about.json`` is computed
     by loading the written files, so it is what the shipped weights do. The folder appears whole or
-    not at all; one already there is refused unless ``overwrite``."""
+    not at all; one already there is refused unless ``overwrite``. The run directory's lock is held
+    while its checkpoint is read (RunLockedError while it trains)."""
     if not isinstance(name, str) or not _NAME.fullmatch(name):
         raise ConfigError("name", name, "letters, digits, '_' and '-' (a folder name and a policy spec's rest)")
-    state, path = load_checkpoint(run_dir)  # refuses a checkpoint of another env version or scenario
+    with RunLock(run_dir):  # not while a training process rotates its checkpoints
+        state, path = load_checkpoint(run_dir)  # refuses a checkpoint of another env version or scenario
     args = Args.from_dict(state["args"])
     if args.scenario not in available_scenarios():
         raise ConfigError(

@@ -1,19 +1,17 @@
-"""A training run's directory: ``args.json``, ``env.json``, ``checkpoint.pt`` (atomic) with the one
-before it, ``checkpoint.prev.pt``, ``progress.csv`` and TensorBoard ``tb/``.
+"""A training run's directory: ``args.json``, ``env.json``, the checkpoints (``checkpoint.pt`` and
+``checkpoint.prev.pt``, each with its sha256: :mod:`~sioux_marl.agents.checkpoints`),
+``progress.csv``, TensorBoard ``tb/`` and the lock ``run.lock`` (:mod:`~sioux_marl.agents.runlock`:
+one process at a time trains, resumes or exports there).
 
 ``env.json`` and the checkpoint's ``identity`` record the env version and scenario content hash the
 run trained on (:func:`~sioux_marl.scenario.identity.env_identity`); ``args.json`` stays exactly
-the :class:`Args`, so ``Args.from_dict`` can stay strict. :func:`read_checkpoint` refuses a
-checkpoint of another identity with :class:`~sioux_marl.errors.EnvVersionError`, which stops both
-evaluation and ``resume`` of it; a checkpoint that records none predates versioning: ``sioux_marl_v0``.
+the :class:`Args`, so ``Args.from_dict`` can stay strict.
 
 What a kill at any moment leaves: every file is replaced whole (a temporary file renamed over it)
 or appended to one flushed row at a time, so a kill loses at most the row being written and the
-episodes since the last checkpoint. A checkpoint that is nevertheless unreadable (a full disk, a
-bad copy) is a :class:`~sioux_marl.errors.RunDirError` naming it, unless ``checkpoint.prev.pt`` is
-readable: then that one is used, with a :class:`~sioux_marl.errors.RecoveryWarning`. On resume,
-``progress.csv`` is cut to the checkpoint's episode (the later rows are trained again); a log that
-does not hold exactly the checkpoint's episodes before that is refused, saying what is wrong.
+episodes since the last checkpoint. On resume, ``progress.csv`` is cut to the checkpoint's episode
+(the later rows are trained again); a log that does not hold exactly the checkpoint's episodes
+before that is refused, saying what is wrong.
 """
 
 from __future__ import annotations
@@ -23,20 +21,18 @@ import io
 import json
 import os
 import shutil
-import warnings
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import torch
 
-from sioux_marl.agents.maa2c_args import Args
-from sioux_marl.errors import ConfigError, RecoveryWarning, RunDirError
-from sioux_marl.scenario.identity import env_identity, require_same_task
+from sioux_marl.agents.checkpoints import CHECKPOINT, CHECKSUM, PREVIOUS, UNREADABLE
+from sioux_marl.agents.checkpoints import FRESH_FIX as _FRESH_FIX
+from sioux_marl.errors import ConfigError, RunDirError
+from sioux_marl.scenario.identity import env_identity
 
 # Episode metrics logged per episode (the env's infos; Table 2's four first).
 METRICS = ("arrived", "average_delay_s", "average_speed_m_s", "average_queue_veh", "departed", "completion_rate", "teleports")
-CHECKPOINT, PREVIOUS, UNREADABLE = "checkpoint.pt", "checkpoint.prev.pt", "checkpoint.bad.pt"
 PROGRESS = "progress.csv"
 # Any of these in a directory means a run lives there, which a fresh run must not overwrite by accident.
 RUN_FILES = ("args.json", CHECKPOINT, PREVIOUS, PROGRESS)
@@ -45,14 +41,12 @@ WRITTEN = (
     *RUN_FILES,
     "env.json",
     UNREADABLE,
-    *(f"{name}.tmp" for name in (*RUN_FILES, "env.json")),
+    *(f"{name}{CHECKSUM}" for name in (CHECKPOINT, PREVIOUS, UNREADABLE)),
+    *(f"{name}.tmp" for name in (*RUN_FILES, "env.json", f"{CHECKPOINT}{CHECKSUM}", f"{PREVIOUS}{CHECKSUM}")),
     "evaluation.json",
     "evaluation.md",
     "tb",
 )
-# What a checkpoint holds; one lacking any of these was not written by save_checkpoint.
-STATE_KEYS = ("args", "model", "optimizer", "episode", "global_step", "wall_s", "torch_rng", "numpy_rng")
-_FRESH_FIX = "restore the file, or start the run anew with 'sioux-marl train --overwrite' (Args.overwrite=True)"
 
 
 def claim_run_dir(out: Path, overwrite: bool) -> None:
@@ -81,134 +75,6 @@ def write_run_record(out: Path, args: Any) -> None:
         tmp = out / f"{name}.tmp"  # renamed in whole: a kill never leaves half a file for resume to trip on
         tmp.write_text(json.dumps(record, indent=2))
         os.replace(tmp, out / name)
-
-
-def save_checkpoint(
-    out: Path,
-    args: Any,
-    model: torch.nn.Module,
-    optimizer: torch.optim.Optimizer,
-    rng: np.random.Generator,
-    episode: int,
-    step: int,
-    wall_s: float,
-) -> None:
-    """Everything a resumed run needs, written to a temporary file and renamed (never half-written);
-    the checkpoint it replaces becomes ``checkpoint.prev.pt``, the fallback if the new one is ever
-    found unreadable (one more checkpoint's worth of disk)."""
-    state = {
-        "args": args.to_dict(),
-        "identity": env_identity(args.scenario),
-        "model": model.state_dict(),
-        "optimizer": optimizer.state_dict(),
-        "episode": episode,
-        "global_step": step,
-        "wall_s": wall_s,
-        "torch_rng": torch.get_rng_state(),
-        "numpy_rng": rng.bit_generator.state,
-    }
-    tmp = out / f"{CHECKPOINT}.tmp"
-    torch.save(state, tmp)
-    if (out / CHECKPOINT).is_file():
-        _keep_previous(out)
-    os.replace(tmp, out / CHECKPOINT)
-
-
-def _keep_previous(out: Path) -> None:
-    """``checkpoint.pt`` also as ``checkpoint.prev.pt``, atomically. A hard link, not a rename: a
-    rename would leave no ``checkpoint.pt`` until the new one is renamed in, and a kill in between
-    would make the next resume fall back a checkpoint further than it needs to."""
-    tmp = out / f"{PREVIOUS}.tmp"
-    tmp.unlink(missing_ok=True)
-    try:
-        os.link(out / CHECKPOINT, tmp)
-    except OSError:  # a filesystem without hard links: a copy, renamed in as well
-        shutil.copyfile(out / CHECKPOINT, tmp)
-    os.replace(tmp, out / PREVIOUS)
-
-
-def read_checkpoint(run_dir: str | Path) -> dict[str, Any]:
-    """The checkpoint of a run directory (see :func:`load_checkpoint`)."""
-    return load_checkpoint(run_dir)[0]
-
-
-def load_checkpoint(run_dir: str | Path) -> tuple[dict[str, Any], Path]:
-    """The checkpoint of a run directory and the file it came from: ``checkpoint.pt``, or
-    ``checkpoint.prev.pt`` (with a RecoveryWarning) where the newest is missing or unreadable.
-
-    A directory with neither is a ConfigError naming it; unreadable ones a RunDirError naming the
-    file and what is wrong; one trained on another env version or scenario content an
-    EnvVersionError (see :func:`check_identity`), with no fallback, as the previous one shares it.
-    """
-    run_dir = Path(run_dir)
-    newest, previous = run_dir / CHECKPOINT, run_dir / PREVIOUS
-    if not newest.is_file() and not previous.is_file():
-        raise ConfigError("run_dir", str(run_dir), "a training run directory holding checkpoint.pt")
-    try:
-        state, path = _read_state(newest), newest
-    except RunDirError as bad:
-        if not previous.is_file():
-            raise
-        try:
-            state, path = _read_state(previous), previous
-        except RunDirError as also_bad:
-            raise RunDirError(
-                newest, f"{bad.problem}, and so is the previous checkpoint {previous}: {also_bad.problem}", _FRESH_FIX
-            ) from None
-        warnings.warn(
-            f"{bad}; using the previous checkpoint {previous} (episode {state['episode']}) instead: the episodes after "
-            "it are trained again",
-            RecoveryWarning,
-            stacklevel=2,
-        )
-    check_identity(state, path)
-    return state, path
-
-
-def set_aside_unreadable(run_dir: Path) -> None:
-    """After a resume fell back to ``checkpoint.prev.pt``: move the unreadable ``checkpoint.pt`` to
-    ``checkpoint.bad.pt`` (kept to look at), so that the next save does not rotate it over the good
-    previous one."""
-    if (run_dir / CHECKPOINT).exists():
-        os.replace(run_dir / CHECKPOINT, run_dir / UNREADABLE)
-
-
-def why(exc: BaseException) -> str:
-    """An exception as one line for an error message: its type and the first line of its text."""
-    text = str(exc).strip()
-    return f"{type(exc).__name__}: {text.splitlines()[0] if text else 'no detail'}"
-
-
-def _read_state(path: Path) -> dict[str, Any]:
-    if not path.is_file():
-        raise RunDirError(path, "is missing", _FRESH_FIX)
-    if path.stat().st_size == 0:
-        raise RunDirError(path, "is empty (0 bytes)", _FRESH_FIX)
-    try:
-        state = torch.load(path, weights_only=True, map_location="cpu")  # a GPU run's checkpoint loads anywhere
-    except Exception as exc:  # torch, zipfile and pickle raise many types for a truncated or garbled file
-        raise RunDirError(
-            path, f"is not a readable checkpoint (truncated or corrupt; torch.load says {why(exc)})", _FRESH_FIX
-        ) from None
-    missing = [k for k in STATE_KEYS if k not in state] if isinstance(state, dict) else list(STATE_KEYS)
-    if missing:
-        raise RunDirError(path, f"is not a sioux_marl training checkpoint: it lacks {missing}", _FRESH_FIX)
-    try:
-        Args.from_dict(state["args"])
-    except (ConfigError, TypeError) as exc:
-        raise RunDirError(path, f"records invalid training settings ({exc})", _FRESH_FIX) from None
-    for key in ("episode", "global_step"):
-        value = state[key]
-        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-            raise RunDirError(path, f"records {key} = {value!r}, not an integer >= 0", _FRESH_FIX)
-    return state
-
-
-def check_identity(state: dict[str, Any], path: str | Path) -> None:
-    """Refuse a checkpoint whose env id or scenario hash is not what its scenario gives today: its
-    nets were fitted to another task, so evaluating them would report that task's policy as this
-    one's, and resuming would mix the two (:func:`~sioux_marl.scenario.identity.require_same_task`)."""
-    require_same_task(state.get("identity"), state["args"]["scenario"], path)
 
 
 class RunLog:

@@ -10,7 +10,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
-from sioux_marl.agents.rundir import CHECKPOINT, PREVIOUS, load_checkpoint
+from sioux_marl.agents.checkpoints import CHECKPOINT, PREVIOUS, load_checkpoint
 from sioux_marl.errors import EnvWorkerError, RecoveryWarning, TrainingStopped
 
 

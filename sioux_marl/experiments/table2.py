@@ -68,7 +68,7 @@ def trained_steps(path: Path) -> int:
     because a run stopped between checkpoints logged episodes its checkpoint does not have."""
     if not (path / "checkpoint.pt").is_file():
         return 0
-    from sioux_marl.agents.rundir import read_checkpoint
+    from sioux_marl.agents.checkpoints import read_checkpoint
 
     return int(read_checkpoint(path)["global_step"])
 

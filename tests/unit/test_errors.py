@@ -24,3 +24,14 @@ def test_env_version_error_names_the_checkpoint_the_field_and_the_allowed_value(
         "b" * 64,
     )
     assert str(e).startswith("run/checkpoint.pt was trained on env sioux_marl_v1") and f"allowed: '{'b' * 64}'" in str(e)
+
+
+def test_the_run_directory_errors_survive_pickling_with_their_fields():
+    from sioux_marl.errors import CheckpointWriteError, NonFiniteStateError, RunLockedError
+
+    locked = pickle.loads(pickle.dumps(RunLockedError("runs/j", 42)))
+    assert (locked.path, locked.holder) == ("runs/j", 42) and "process 42" in str(locked)
+    full = pickle.loads(pickle.dumps(CheckpointWriteError("runs/j/checkpoint.pt", "OSError: full", 0, 2**21, True, False, True)))
+    assert (full.full, full.kept, full.needed_bytes) == (True, True, 2**21) and "2 MiB" in str(full)
+    nan = pickle.loads(pickle.dumps(NonFiniteStateError("runs/j/checkpoint.pt", "model", "w", "1 NaN", 7, False)))
+    assert (nan.tensor, nan.episode) == ("w", 7) and "no checkpoint had been written yet" in str(nan)

@@ -11,12 +11,12 @@ import pytest
 import torch
 
 import sioux_marl
+from sioux_marl.agents.checkpoints import read_checkpoint
 from sioux_marl.agents.maa2c import Args, load_policy, train, train_seed
-from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.benchmark import eval_seeds, evaluate, summarise
 from sioux_marl.benchmark.policy import RandomPolicy
 from sioux_marl.cli import main
-from sioux_marl.errors import ConfigError
+from sioux_marl.errors import ConfigError, RunDirError
 
 # Signal control of the 6-signal grid over 10 minutes: random phases waste every other step on a
 # transition, so the learned policy's gain is large; lr 3e-3 (not 2.5e-4) makes it show in 10 episodes.
@@ -109,7 +109,9 @@ def test_resume_equals_an_uninterrupted_run(tmp_path, n_envs):
 
 def test_resume_rejects_changed_run_settings_and_missing_checkpoints(tmp_path):
     run = train(replace(SHORT, total_steps=20, out=str(tmp_path / "run")))
-    with pytest.raises(ConfigError, match="lr_policy"):
+    with pytest.raises(
+        RunDirError, match=r"checkpoint.pt: was trained with other settings .*lr_policy = 0.00025 \(asked: 0.001\)"
+    ):
         train(replace(Args.load(run), resume=str(run), total_steps=40, lr_policy=1e-3))
     with pytest.raises(ConfigError, match="checkpoint.pt"):
         train(replace(SHORT, resume=str(tmp_path / "nowhere")))
@@ -216,7 +218,7 @@ def test_tensorboard_asked_for_but_missing_is_a_clear_error(tmp_path, monkeypatc
         (["train", "--mode", "bogus"], "invalid choice: 'bogus'"),
         (["train", "--total-steps", "-5"], "-5 is invalid; allowed: an integer >= 1"),
         (["train", "--n-envs", "zero"], "'zero' is not an integer"),
-        (["evaluate", "{tmp}/missing"], "a training run directory holding checkpoint.pt"),
+        (["evaluate", "{tmp}/missing"], "missing: does not exist; name a training run directory"),
         (["train", "--resume", "{tmp}/missing"], "a training run directory holding args.json"),
         (["train", "--precision", "float16"], "invalid choice: 'float16'"),
         (["train", "--torch-threads", "-1"], "-1 is invalid; allowed: an integer >= 0"),

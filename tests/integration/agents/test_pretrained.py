@@ -12,9 +12,9 @@ import torch
 
 import sioux_marl
 from sioux_marl.agents import pretrained
+from sioux_marl.agents.checkpoints import read_checkpoint
 from sioux_marl.agents.maa2c import Args, load_policy, train
 from sioux_marl.agents.pretrained import available, export_pretrained, load_pretrained
-from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.benchmark import eval_seeds, evaluate
 from sioux_marl.benchmark.spec import resolve
 from sioux_marl.cli import main

@@ -19,8 +19,9 @@ import pytest
 import torch
 
 from sioux_marl.agents import maa2c
+from sioux_marl.agents.checkpoints import read_checkpoint
 from sioux_marl.agents.maa2c import Args, load_policy, train
-from sioux_marl.agents.rundir import kept_rows, read_checkpoint
+from sioux_marl.agents.rundir import kept_rows
 from sioux_marl.cli import main
 from sioux_marl.envs.vector import VectorEnv
 from sioux_marl.errors import ConfigError, EnvWorkerError, RecoveryWarning, RunDirError

@@ -8,8 +8,8 @@ from dataclasses import replace
 import pytest
 import torch
 
+from sioux_marl.agents.checkpoints import read_checkpoint
 from sioux_marl.agents.maa2c import Args, load_policy, train
-from sioux_marl.agents.rundir import read_checkpoint
 from sioux_marl.cli import main
 from sioux_marl.envs.sioux_env import ENV_ID
 from sioux_marl.errors import ConfigError, EnvVersionError

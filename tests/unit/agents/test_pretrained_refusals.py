@@ -10,10 +10,10 @@ import torch
 
 import sioux_marl
 from sioux_marl.agents import pretrained
+from sioux_marl.agents.checkpoints import save_checkpoint
 from sioux_marl.agents.maa2c_args import Args
 from sioux_marl.agents.maa2c_nets import build_model
 from sioux_marl.agents.pretrained import available, export_pretrained, load_pretrained, read_about
-from sioux_marl.agents.rundir import save_checkpoint
 from sioux_marl.benchmark.spec import check, parse
 from sioux_marl.errors import ConfigError, PolicySpecError, PretrainedError
 
@@ -81,7 +81,7 @@ def test_an_about_json_this_version_cannot_read_is_refused(tmp_path, content, me
 def test_export_refuses_bad_names_missing_runs_scenario_folders_and_weights_beyond_float16(tmp_path, scenario_copy):
     with pytest.raises(ConfigError, match="'name' = 'a/b'"):
         export_pretrained(tmp_path, "a/b", root=tmp_path / "root")
-    with pytest.raises(ConfigError, match="a training run directory holding checkpoint.pt"):
+    with pytest.raises(ConfigError, match="nowhere: does not exist"):
         export_pretrained(tmp_path / "nowhere", "joint", root=tmp_path / "root")
     folder_run = checkpoint(tmp_path / "folder_run", scenario=scenario_copy())
     with pytest.raises(ConfigError, match="a scenario folder is not shipped"):

@@ -1,26 +1,12 @@
 """The run directory's files on their own (no SUMO): progress.csv checked and cut against the
-checkpoint, an existing run refused or cleared, checkpoints rotated, unreadable ones named, with a
-fallback to the previous one, and a broken args.json named (issue 21, items 1, 2 and 5)."""
-
-import warnings
+checkpoint, an existing run refused or cleared, and a broken args.json named."""
 
 import numpy as np
 import pytest
-import torch
 
 from sioux_marl.agents.maa2c_args import Args
-from sioux_marl.agents.rundir import (
-    PROGRESS,
-    RunLog,
-    claim_run_dir,
-    kept_rows,
-    load_checkpoint,
-    read_checkpoint,
-    save_checkpoint,
-    set_aside_unreadable,
-    write_run_record,
-)
-from sioux_marl.errors import ConfigError, RecoveryWarning, RunDirError
+from sioux_marl.agents.rundir import PROGRESS, RunLog, claim_run_dir, kept_rows
+from sioux_marl.errors import ConfigError, RunDirError
 
 AGENTS = ["signal_1", "route_1"]
 ARGS = Args(scenario="paper_example", total_steps=30, progress=False, tensorboard=False)
@@ -128,79 +114,6 @@ def test_an_existing_run_is_refused_and_overwrite_clears_only_the_runs_files(tmp
     (tmp_path / "tb" / "events").write_text("x")
     claim_run_dir(tmp_path, overwrite=True)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]
-
-
-@pytest.fixture
-def checkpointed(tmp_path):
-    """Two checkpoints of a tiny model (episodes 2, then 4): checkpoint.pt and checkpoint.prev.pt."""
-    model = torch.nn.Linear(2, 2)
-    optimizer = torch.optim.Adam(model.parameters())
-    rng = np.random.default_rng(0)
-    write_run_record(tmp_path, ARGS)
-    for episode in (2, 4):
-        save_checkpoint(tmp_path, ARGS, model, optimizer, rng, episode, 10 * episode, 1.0)
-    return tmp_path
-
-
-def test_each_save_keeps_the_previous_checkpoint(checkpointed):
-    assert read_checkpoint(checkpointed)["episode"] == 4
-    assert torch.load(checkpointed / "checkpoint.prev.pt", weights_only=True)["episode"] == 2
-    assert not list(checkpointed.glob("*.tmp")) and Args.load(checkpointed) == ARGS
-
-
-def truncate(path):
-    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
-
-
-@pytest.mark.parametrize(
-    "damage, message",
-    [
-        (truncate, "is not a readable checkpoint"),
-        (lambda p: p.write_bytes(b"\x00garbage" * 100), "is not a readable checkpoint"),
-        (lambda p: p.write_bytes(b""), r"is empty \(0 bytes\)"),
-        (lambda p: torch.save({"model": {}}, p), r"is not a sioux_marl training checkpoint: it lacks \['args'"),
-        (lambda p: torch.save([1, 2], p), "is not a sioux_marl training checkpoint"),
-        (lambda p: torch.save({**torch.load(p, weights_only=True), "episode": -1}, p), "records episode = -1"),
-        (
-            lambda p: torch.save({**torch.load(p, weights_only=True), "args": {"mode": "bogus"}}, p),
-            r"records invalid training settings",
-        ),
-    ],
-)
-def test_an_unreadable_checkpoint_falls_back_to_the_previous_one_or_is_named(checkpointed, damage, message):
-    newest = checkpointed / "checkpoint.pt"
-    damage(newest)
-    with pytest.warns(RecoveryWarning, match=message) as caught:
-        state, path = load_checkpoint(checkpointed)
-    assert (
-        state["episode"] == 2 and path.name == "checkpoint.prev.pt" and "using the previous checkpoint" in str(caught[0].message)
-    )
-    set_aside_unreadable(checkpointed)
-    assert (checkpointed / "checkpoint.bad.pt").is_file() and not newest.exists()
-    with pytest.warns(RecoveryWarning, match="is missing"):
-        assert read_checkpoint(checkpointed)["episode"] == 2
-    (checkpointed / "checkpoint.bad.pt").rename(newest)
-    (checkpointed / "checkpoint.prev.pt").unlink()  # no fallback: the newest is named with what is wrong
-    with pytest.raises(RunDirError, match=message) as refused:
-        read_checkpoint(checkpointed)
-    assert str(newest) in str(refused.value)
-
-
-def test_both_checkpoints_unreadable_is_one_error_naming_both(checkpointed):
-    truncate(checkpointed / "checkpoint.pt")
-    (checkpointed / "checkpoint.prev.pt").write_bytes(b"")
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        with pytest.raises(
-            RunDirError,
-            match=r"checkpoint.pt: is not a readable checkpoint.*and so is the previous checkpoint "
-            r".*checkpoint.prev.pt: is empty",
-        ):
-            read_checkpoint(checkpointed)
-    for name in ("checkpoint.pt", "checkpoint.prev.pt"):
-        (checkpointed / name).unlink()
-    with pytest.raises(ConfigError, match="a training run directory holding checkpoint.pt"):
-        read_checkpoint(checkpointed)
 
 
 @pytest.mark.parametrize(
