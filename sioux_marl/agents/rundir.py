@@ -158,7 +158,8 @@ def kept_rows(path: Path, columns: list[str], episodes: int, step: int | None = 
             _FRESH_FIX,
         )
     try:
-        text = path.read_text()
+        with path.open(newline="") as f:  # as written: csv's \r\n line ends kept, byte for byte
+            text = f.read()
     except (OSError, UnicodeDecodeError) as exc:
         raise RunDirError(path, f"cannot be read as text ({exc})", _FRESH_FIX) from None
     lines = text.splitlines(keepends=True)

@@ -6,6 +6,7 @@ the same progress.csv (every column but wall_s) and the same nets, Adam state an
 Tiny nets on paper_example (10 control steps per episode), so that many processes stay cheap."""
 
 import csv
+import json
 import os
 import shutil
 import signal
@@ -24,7 +25,7 @@ from sioux_marl.agents.maa2c import Args, load_policy, train
 from sioux_marl.agents.rundir import kept_rows
 from sioux_marl.cli import main
 from sioux_marl.envs.vector import VectorEnv
-from sioux_marl.errors import ConfigError, EnvWorkerError, RecoveryWarning, RunDirError
+from sioux_marl.errors import AlreadyTrainedWarning, ConfigError, EnvWorkerError, RecoveryWarning, RunDirError
 
 TINY_NETS = dict(signal_hidden=(8, 8, 8, 8), route_hidden=(8, 8, 8, 8), lstm_size=8)
 # 10 episodes of 10 control steps, checkpoints at episodes 2, 4, ... 10; one thread, as a resume is
@@ -249,11 +250,42 @@ def test_a_second_stop_signal_stops_at_once_without_a_traceback(driver, tmp_path
     time.sleep(0.05)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130 and "Traceback" not in err
-    assert (
-        f"stopped at once; the work since the last checkpoint is lost: resume from it with: sioux-marl train --resume {run}"
-        in err
-    )
+    assert proc.returncode == 130 and "Traceback" not in err and not (run / "checkpoint.pt.tmp").exists()
+    if (run / "checkpoint.pt").exists():
+        said = f"the work since the last checkpoint is lost: resume from it with: sioux-marl train --resume {run}"
+    else:  # the signals came before the first checkpoint landed: there is nothing to resume
+        said = f"no checkpoint had been written yet, so there is nothing to resume: start anew with --overwrite --out {run}"
+    assert f"stopped at once; {said}" in err
+
+
+def test_a_live_run_is_locked_against_resume_overwrite_export_and_a_second_fresh_run(driver, tmp_path, capsys):
+    run = tmp_path / "run"
+    proc = driver(*CLI, "--total-steps", "100000", "--out", str(run))  # long enough to be alive throughout
+    try:
+        assert wait_for(proc, lambda: (run / "checkpoint.pt").exists())
+        for argv in (
+            ["train", "--resume", str(run), "--no-progress"],
+            ["train", *CLI, "--overwrite", "--out", str(run)],
+            ["pretrained", "export", str(run), "--name", "x", "--root", str(tmp_path / "root")],
+        ):
+            assert main(argv) == 2
+            assert f"{run}: is in use by process {proc.pid}, which holds its lock run.lock" in capsys.readouterr().err
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0 and "checkpoint written" in err + _
+    assert_consistent(run, next(csv.reader(open(run / "progress.csv"))))
+    assert not (tmp_path / "root").exists()
+
+
+def test_two_fresh_runs_started_at_once_on_one_directory_one_trains_the_other_is_refused(driver, tmp_path, whole):
+    run = tmp_path / "run"
+    procs = [driver(*CLI, "--out", str(run)) for _ in range(2)]
+    results = [(p.wait(timeout=300), p.stderr.read()) for p in procs]
+    assert sorted(code for code, _ in results) == [0, 2]
+    refused = next(err for code, err in results if code == 2)
+    assert "is in use by process" in refused or "already holds a training run" in refused
+    assert_same_run(run, whole)
 
 
 @pytest.fixture
@@ -397,3 +429,20 @@ def test_cli_bad_step_timeout_is_a_clear_error(capsys, value, message):
     with pytest.raises(SystemExit) as caught:
         main(["train", "--step-timeout-s", value])
     assert caught.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_evaluate_refuses_a_checkpoint_that_is_not_its_runs_and_writes_nothing(copy, capsys):
+    record = json.loads((copy / "args.json").read_text())
+    (copy / "args.json").write_text(json.dumps({**record, "mode": "signal"}))  # a joint checkpoint in a signal run
+    (copy / "checkpoint.prev.pt").unlink()
+    assert main(["evaluate", str(copy), "--episodes", "1", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert f"{copy / 'checkpoint.pt'}: is not this run's checkpoint: it records mode 'joint' where args.json says 'signal'" in err
+    assert not (copy / "evaluation.json").exists()
+
+
+def test_a_resume_past_its_target_says_there_is_nothing_to_train(copy):
+    before = (copy / "progress.csv").read_bytes()
+    with pytest.warns(AlreadyTrainedWarning, match=r"is at 100 control steps, already at total_steps = 50 or past it"):
+        train(replace(Args.load(copy), resume=str(copy), total_steps=50))
+    assert (copy / "progress.csv").read_bytes() == before

@@ -42,13 +42,13 @@ def logged(tmp_path):
 
 def test_rows_after_the_checkpoint_are_cut_and_the_kept_ones_keep_every_byte(logged):
     path, cols = logged
-    lines = path.read_text().splitlines(keepends=True)
-    assert kept_rows(path, cols, 3, 30) == lines[1:4]
+    lines = path.read_bytes().decode().splitlines(keepends=True)  # csv's own \r\n line ends, as on disk
+    assert lines[1].endswith("\r\n") and kept_rows(path, cols, 3, 30) == lines[1:4]
     path.write_text("".join(lines) + lines[1][:10])  # a partial row after the checkpoint, as a kill leaves it
     assert kept_rows(path, cols, 5, 50) == lines[1:6]
     log = RunLog(path.parent, AGENTS, 3, False, 30)  # resume at episode 3: rewritten whole, then appended to
     log.close()
-    assert path.read_text() == "".join(lines[:4]) and not (path.parent / f"{PROGRESS}.tmp").exists()
+    assert path.read_bytes().decode() == "".join(lines[:4]) and not (path.parent / f"{PROGRESS}.tmp").exists()
 
 
 @pytest.mark.parametrize(
