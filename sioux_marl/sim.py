@@ -17,7 +17,10 @@ network counters (:class:`Stretch`); trip averages come from SUMO's tripinfo sta
 
 from __future__ import annotations
 
+import contextlib
+import io
 import itertools
+import subprocess
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -153,14 +156,7 @@ class Simulation:
                 raise SimulationStartError(f"SUMO did not start: {exc} (command: {' '.join(cmd)})") from exc
             self.api, self.backend = libsumo, "libsumo"
         else:
-            import traci
-
-            label = f"sioux_marl_{next(_labels)}"
-            try:
-                traci.start(cmd, label=label)
-            except Exception as exc:
-                raise SimulationStartError(f"SUMO did not start: {exc} (command: {' '.join(cmd)})") from exc
-            self.api, self.backend = traci.getConnection(label), "traci"
+            self.api, self.backend = _start_traci(cmd), "traci"
         self._hot = _HotCalls(self.api)
         self._alive: dict[str, None] = {}  # departed, not arrived; a dict keeps a deterministic order
         self._arrived_total = 0
@@ -393,3 +389,21 @@ def install_program(
     logic = tl.Logic(program_id, 3 if actuated else 0, 0, [tl.Phase(d, s, lo, hi) for (d, s), (lo, hi) in zip(phases, spans)])
     tl.setProgramLogic(junction, logic)
     tl.setProgram(junction, program_id)
+
+
+def _start_traci(cmd: list[str]):
+    """A SUMO process behind a TraCI connection. Not ``traci.start``: it tries to connect before SUMO
+    listens, then prints "Retrying in 1 seconds" and sleeps a whole second, on every start. Here the
+    retries are 20 ms apart (for up to a minute, while SUMO loads a large network) and silent."""
+    import traci
+
+    port = traci.getFreeSocketPort()
+    proc = subprocess.Popen([*cmd, "--remote-port", str(port)])
+    try:
+        with contextlib.redirect_stdout(io.StringIO()):  # traci prints each failed try
+            return traci.connect(port, numRetries=3000, proc=proc, waitBetweenRetries=0.02, label=f"sioux_marl_{next(_labels)}")
+    except Exception as exc:  # TraCIException (SUMO exited), FatalTraCIError (no connection)
+        if proc.poll() is None:
+            proc.kill()
+        code = proc.wait()
+        raise SimulationStartError(f"SUMO did not start: {exc} (exit status {code}; command: {' '.join(cmd)})") from exc

@@ -6,6 +6,7 @@ from __future__ import annotations
 import gc
 import math
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -78,11 +79,14 @@ def live_env():
 # --------------------------------------------------------------------------- one libsumo per process
 
 
-def test_second_live_env_falls_back_to_traci_and_runs_independently():
+def test_second_live_env_falls_back_to_traci_and_runs_independently(capfd):
     first, second = make(info_metrics="step"), make(info_metrics="step")
     try:
         obs1, _ = first.reset(seed=3)
+        started = time.perf_counter()
         obs2, _ = second.reset(seed=3)
+        # TraCI connects without traci.start's "Retrying in 1 seconds" and its whole-second sleep
+        assert "Retrying" not in capfd.readouterr().out and time.perf_counter() - started < 1.0
         assert first._sim.backend == "libsumo"
         assert second._sim.backend == "traci"
         for agent in first.possible_agents:
