@@ -28,15 +28,17 @@ LOCK = "run.lock"
 class RunLock:
     """Holds ``run_dir``'s lock from ``__enter__`` to ``__exit__`` (not re-entrant: a second
     RunLock on the same directory, in this process or another, is refused). ``create``: make the
-    directory (with its parents) where it does not exist yet, as for a fresh run."""
+    directory (with its parents) where it does not exist yet, as for a fresh run; if nothing but
+    the lock is in it at the end (the run failed before it wrote a file), it is removed again."""
 
     def __init__(self, run_dir: str | Path, create: bool = False):
-        self.run_dir, self.create, self._fd = Path(run_dir), create, None
+        self.run_dir, self.create, self._fd, self._made = Path(run_dir), create, None, False
 
     def __enter__(self) -> RunLock:
         if fcntl is None:
             raise RunDirError(self.run_dir, "cannot be locked on this platform (no fcntl)", "run on Linux or macOS")
         if self.create:
+            self._made = not self.run_dir.exists()
             self.run_dir.mkdir(parents=True, exist_ok=True)
         elif not self.run_dir.is_dir():
             raise RunDirError(self.run_dir, "does not exist", "name a training run directory (one that holds checkpoint.pt)")
@@ -54,6 +56,9 @@ class RunLock:
 
     def __exit__(self, *exc: object) -> None:
         if self._fd is not None:
+            if self._made and [p.name for p in self.run_dir.iterdir()] == [LOCK]:  # made for a run that never started
+                os.unlink(self.run_dir / LOCK)
+                self.run_dir.rmdir()
             os.ftruncate(self._fd, 0)
             os.close(self._fd)  # closing the last descriptor of the open file releases the lock
             self._fd = None

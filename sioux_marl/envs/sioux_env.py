@@ -134,6 +134,7 @@ class SiouxParallelEnv(ParallelEnv):
             raise ConfigError("horizon_s", cfg.horizon_s, f"at most the scenario's horizon {self.scenario.horizon_s}")
         self.render_mode = render_mode
         sc = self.scenario
+        _require_agents(sc, cfg)
         self.possible_agents = [*(sc.signal_ids if cfg.controls_signals else ()), *(sc.route_ids if cfg.controls_routes else ())]
         self.cooperation = Cooperation(sc.relevance, sc.signals, sc.route_agents, self.possible_agents, cfg.coefficients)
         self.observation_layout = self.cooperation.layout
@@ -394,3 +395,20 @@ def raw_env(scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint"
 def env(scenario: str | Path | Scenario = "sioux_falls", mode: str = "joint", render_mode: str | None = None, **config):
     """The AEC form (``parallel_to_aec``, order enforced)."""
     return parallel_to_aec(parallel_env(scenario, mode, render_mode, **config))
+
+
+def _require_agents(sc: Scenario, cfg: EnvConfig) -> None:
+    """A mode whose agents the scenario lacks would run empty episodes: refuse it, saying which mode
+    the scenario does have agents for."""
+    lacking = [
+        what
+        for what, needed, have in (
+            ("traffic light a signal agent can control", cfg.controls_signals, sc.signal_ids),
+            ("routing agent (no OD with two or more routes)", cfg.controls_routes, sc.route_ids),
+        )
+        if needed and not have
+    ]
+    if lacking:
+        usable = [m for m, ok in (("signal", bool(sc.signal_ids)), ("routing", bool(sc.route_ids))) if ok]
+        has = f"it has no {' and no '.join(lacking)}; modes it can run: {usable or 'none'}"
+        raise ConfigError("mode", cfg.mode, f"a mode whose agents scenario {sc.name!r} has: {has}")

@@ -45,6 +45,7 @@ def _import(ns: argparse.Namespace) -> int:
         ods=[tuple(od) for od in ns.od or ()],
         exclude_signals=ns.exclude_signal or (),
         name=ns.name,
+        overwrite=ns.overwrite,
     )
     print(report_text(report))
     print(f"  report   {Path(ns.out) / REPORT}")
@@ -64,6 +65,7 @@ def register(sub) -> None:
     imp.add_argument("sources", nargs="+", metavar="FILE", help="NET.net.xml ROUTES.rou.xml [MORE.rou.xml ...], or CFG.sumocfg")
     imp.add_argument("--out", required=True, help="the scenario folder to write")
     imp.add_argument("--name", default=None, help="scenario name [the folder's name]")
+    imp.add_argument("--overwrite", action="store_true", help="replace the scenario folder at --out (only a scenario folder)")
     imp.add_argument("--begin", type=float, default=None, help="first second of demand [the sumocfg's, else the first departure]")
     imp.add_argument("--end", type=float, default=None, help="end of the demand window [the sumocfg's, else after the last]")
     imp.add_argument(

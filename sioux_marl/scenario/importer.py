@@ -28,7 +28,10 @@ What it infers, and what overrides it:
 Written: ``network.net.xml`` (the network byte for byte), ``signals.csv``, ``od.csv``,
 ``profiles.csv``, ``scenario.json``, and ``import_report.json``: what was imported and what was
 skipped, and why (not part of the scenario's content hash). Bad input raises a
-:class:`~sioux_marl.errors.ScenarioError` naming the file and the element.
+:class:`~sioux_marl.errors.ScenarioError` naming the file and the element, before anything is
+written: the loader's caps (peak flow per OD, vehicles per episode) are checked on the source.
+The folder is written aside and moved into place whole, so a failed import leaves nothing behind;
+a folder that is not empty is replaced only with ``overwrite``, and only if it holds a scenario.
 """
 
 from __future__ import annotations
@@ -36,17 +39,20 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import shutil
+import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.import_report import build_report, demand_report
-from sioux_marl.scenario.loader import MAX_HORIZON_S, load_scenario
+from sioux_marl.scenario.loader import MAX_EPISODE_VEHICLES, MAX_HORIZON_S, load_scenario
 from sioux_marl.scenario.model import natural_key
 from sioux_marl.scenario.net_file import read_network
 from sioux_marl.scenario.od_demand import Window, group_demand, route_sets, type_shares, used_types
 from sioux_marl.scenario.route_files import read_route_files
+from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H
 from sioux_marl.scenario.sumocfg import read_sumocfg
 from sioux_marl.scenario.tls_programs import common_transition_s, signal_plans
 
@@ -101,6 +107,38 @@ def _routed(demand, ods: Sequence[tuple[str, str]], routed_ods, route_paths) -> 
         return {tuple(od) for od in ods}
     busiest = sorted(demand, key=lambda key: (-demand[key].vehicles, key))
     return set(busiest if routed_ods == "all" else busiest[:routed_ods])
+
+
+def _check_out(out: Path, overwrite: bool) -> None:
+    if out.exists() and not out.is_dir():
+        raise ConfigError("out", str(out), "a folder to write the scenario into; this is a file")
+    if not out.exists() or not any(out.iterdir()):
+        out.parent.mkdir(parents=True, exist_ok=True)
+        return
+    if not overwrite:
+        raise ConfigError("out", str(out), "a new or empty folder, or overwrite=True (--overwrite) to replace the scenario there")
+    if not (out / "scenario.json").is_file():
+        raise ConfigError("out", str(out), "a scenario folder (with scenario.json) for overwrite to replace; this one holds none")
+
+
+def _check_limits(demand, sets, window: Window, route_paths) -> None:
+    """The loader's caps (od.csv's peak flow per OD, the episode's total), checked on the source
+    before anything is written, naming the source's elements."""
+    files = ", ".join(str(p) for p in route_paths)
+    for key in sets:
+        od = demand[key]
+        peak = float(od.counts.max()) * 3600 / window.period_s
+        if peak > MAX_PEAK_FLOW_VEH_H:
+            raise ScenarioError(
+                files,
+                f"the demand from edge {key[0]!r} to {key[1]!r} ({od.elements[0]} and {len(od.elements) - 1} more) peaks at "
+                f"{peak:.4g} veh/h in a {window.period_s} s period, above the {MAX_PEAK_FLOW_VEH_H:,.0f} veh/h a scenario allows",
+            )
+    total = math.fsum(float(demand[key].counts.sum()) for key in sets)
+    if total > MAX_EPISODE_VEHICLES:
+        raise ScenarioError(
+            files, f"the demand in the window, {total:.4g} vehicles, is above the {MAX_EPISODE_VEHICLES:,} an episode allows"
+        )
 
 
 def _check_options(k, period_s, routed_ods) -> None:
@@ -189,10 +227,15 @@ def import_network(
     ods: Sequence[tuple[str, str]] = (),
     exclude_signals: Iterable[str] = (),
     name: str | None = None,
+    overwrite: bool = False,
 ) -> dict:
     """Write a scenario folder at ``out`` from a network and route files (or a ``sumocfg`` naming
-    them); returns the import report, also written as ``out/import_report.json``."""
+    them); returns the import report, also written as ``out/import_report.json``. ``out`` must be
+    new or empty, or, with ``overwrite``, a scenario folder (one holding ``scenario.json``), which
+    is then replaced whole once the new one is complete."""
     _check_options(k, period_s, routed_ods)
+    out = Path(out)
+    _check_out(out, overwrite)
     cfg, net_file, route_paths = _inputs(net, routes, sumocfg)
     network = _read_net(net_file)
     exclude_signals = sorted(set(exclude_signals), key=natural_key)
@@ -203,12 +246,7 @@ def import_network(
     sets = route_sets(demand, network, rf.vtypes, _routed(demand, ods, routed_ods, route_paths), k, rf.skipped)
     if not sets:
         raise ScenarioError(route_paths[0], "no demand left to import (see the skipped reasons)")
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(net_file, out / FILES["network"])
-    signal_rows = [[p.junction, i, n, state, f"{g:g}"] for p in plans for i, (n, state, g) in enumerate(p.phases)]
-    _write_csv(out / FILES["signals"], ["junction", "phase", "name", "state", "green_s"], signal_rows)
-    _write_demand(out, network, demand, sets, window)
+    _check_limits(demand, sets, window, route_paths)
     options = {
         "period_s": period_s,
         "k": k,
@@ -219,9 +257,22 @@ def import_network(
     yellow_s = round(common_transition_s(plans), 3)
     types = used_types([demand[key] for key in sets], rf)
     spec = _spec(name or out.resolve().name, net_file, route_paths, window, yellow_s, types, uncontrolled, options)
-    (out / "scenario.json").write_text(json.dumps(spec, indent=2) + "\n", encoding="utf-8")
-    scenario = load_scenario(out)  # the folder must load as it is
-    report = build_report(scenario, out, cfg, (net_file, route_paths), (window, window_from), (plans, uncontrolled, yellow_s))
-    report.update(demand_report(demand, sets, rf, k))
-    (out / REPORT).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+    # Written aside and moved in whole: a failed import leaves no half-written folder behind.
+    work = Path(tempfile.mkdtemp(prefix=f".{out.name}.importing-", dir=out.parent))
+    try:
+        shutil.copyfile(net_file, work / FILES["network"])
+        signal_rows = [[p.junction, i, n, state, f"{g:g}"] for p in plans for i, (n, state, g) in enumerate(p.phases)]
+        _write_csv(work / FILES["signals"], ["junction", "phase", "name", "state", "green_s"], signal_rows)
+        _write_demand(work, network, demand, sets, window)
+        (work / "scenario.json").write_text(json.dumps(spec, indent=2) + "\n", encoding="utf-8")
+        scenario = load_scenario(work)  # the folder must load as it is
+        report = build_report(scenario, out, cfg, (net_file, route_paths), (window, window_from), (plans, uncontrolled, yellow_s))
+        report.update(demand_report(demand, sets, rf, k))
+        (work / REPORT).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+        if out.exists():
+            shutil.rmtree(out)
+        os.replace(work, out)
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
     return report

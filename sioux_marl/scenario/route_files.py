@@ -65,15 +65,18 @@ class RouteFiles:
     notes: list[str]
 
 
-def seconds(file, element: str, attr: str, text: str) -> float:
-    """A SUMO time: seconds, or ``[[D:]H:]M:S``."""
+def seconds(file, element: str, attr: str, text: str, negative: bool = False) -> float:
+    """A SUMO time: seconds, or ``[[D:]H:]M:S``; finite, and >= 0 unless ``negative``."""
     try:
         parts = [float(p) for p in text.split(":")]
     except ValueError:
         parts = []
     if not 1 <= len(parts) <= 4 or not all(math.isfinite(p) for p in parts):
         raise ScenarioError(file, f"{element}: {attr}={text!r} is not a time", field=attr)
-    return sum(p * f for p, f in zip(reversed(parts), (1, 60, 3600, 86_400)))
+    value = sum(p * f for p, f in zip(reversed(parts), (1, 60, 3600, 86_400)))
+    if value < 0 and not negative:
+        raise ScenarioError(file, f"{element}: {attr}={text!r} is negative; SUMO's times start at 0", field=attr)
+    return value
 
 
 def _number(file, element: str, el, attr: str, text: str | None = None) -> float:
@@ -207,9 +210,12 @@ def _item(file, el, defaults, defs: _Definitions, skipped: Skipped, notes: list[
         if depart is None:
             raise ScenarioError(file, f"{element}: no depart time", field="depart")
         try:
-            begin = end = seconds(file, element, "depart", depart)
+            begin = end = seconds(file, element, "depart", depart, negative=True)
         except ScenarioError:
             skipped.add(f"depart {depart!r} is not a time", element)
+            return None
+        if begin < 0:  # SUMO refuses such a vehicle; here it is counted among the skipped
+            skipped.add(f"depart {depart!r} is negative", element)
             return None
         count = 1.0
     nested = [c for c in el if c.tag in ("route", "routeDistribution")]

@@ -121,3 +121,17 @@ def test_each_agent_file_holds_that_agents_slices_only_and_the_stack_comes_back_
         assert sum(v.untyped_storage().nbytes() for v in stored.values()) == sum(v.nbytes for v in part.values())
     joined = pretrained._join(tower, env.possible_agents, parts)
     assert sorted(joined) == sorted(stacked) and all(torch.equal(joined[k], v) for k, v in stacked.items())
+
+
+def test_pretrained_list_reports_a_bad_folder_and_lists_the_rest(tmp_path, capsys):
+    from sioux_marl.cli import main
+
+    shipped = json.loads((pretrained.default_root() / "joint" / "about.json").read_text())
+    policy_folder(tmp_path, "good", shipped)
+    policy_folder(tmp_path, "broken", {"format": 2})
+    (policy_folder(tmp_path, "garbled") / "about.json").write_text("{not json")
+    assert main(["pretrained", "list", "--root", str(tmp_path)]) == 1
+    out, err = capsys.readouterr()
+    assert out.startswith("good: joint control of sioux_falls, 500400 control steps")
+    assert "broken: unusable: pretrained policy 'broken'" in err and "lacks ['identity'" in err
+    assert "garbled: unusable:" in err and "is not readable JSON" in err

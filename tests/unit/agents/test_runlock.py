@@ -60,6 +60,10 @@ def test_a_missing_directory_is_made_only_when_asked(tmp_path):
             pass
     with RunLock(tmp_path / "new" / "run", create=True):
         assert (tmp_path / "new" / "run" / LOCK).read_text() == f"{os.getpid()}\n"
+    assert not (tmp_path / "new" / "run").exists()  # nothing was written there: it goes again
+    with RunLock(tmp_path / "new" / "run", create=True):
+        (tmp_path / "new" / "run" / "args.json").write_text("{}")
+    assert (tmp_path / "new" / "run" / LOCK).is_file()
 
 
 def test_the_lock_file_is_not_a_run_and_overwrite_leaves_it(tmp_path):

@@ -181,3 +181,98 @@ def test_the_command_line_prints_and_writes_the_report(tmp_path, demand, capsys)
     report = json.loads((out / "import_report.json").read_text())
     assert report["routes"]["k"] == 2 and math.isclose(report["demand"]["vehicles_imported"], 92)
     assert main(["scenario", "import", str(NET), "--out", str(out)]) == 2  # a network alone
+
+
+def leftovers(folder):
+    return sorted(p.name for p in folder.iterdir() if ".importing-" in p.name)
+
+
+@pytest.mark.parametrize(
+    "element, message",
+    [
+        (
+            '<flow id="huge" begin="0" end="3600" number="1000000" from="O1_1" to="6_D1"/>',
+            r"from edge 'O1_1' to '6_D1' \(<flow id=\"huge\"> and 0 more\) peaks at 1e\+06 veh/h in a 300 s period, "
+            r"above the 100,000",
+        ),
+        (  # two ODs, each under the cap of one OD, together above it: that is allowed
+            '<flow id="a" begin="0" end="3600" vehsPerHour="90000" from="O1_1" to="6_D1"/>'
+            '<flow id="b" begin="0" end="3600" vehsPerHour="90000" from="O2_2" to="6_D1"/>',
+            None,
+        ),
+    ],
+)
+def test_the_loaders_caps_are_checked_on_the_source_and_nothing_is_written(tmp_path, element, message):
+    path = tmp_path / "big.rou.xml"
+    path.write_text(f"<routes>{element}</routes>")
+    out = tmp_path / "out"
+    if message is None:  # under the caps: it imports
+        import_network(NET, [path], out)
+        assert load_scenario(out).horizon_s == 3600 and leftovers(tmp_path) == []
+        return
+    with pytest.raises(ScenarioError, match=message) as err:
+        import_network(NET, [path], out)
+    assert err.value.file == str(path) and "od.csv" not in str(err.value)
+    assert not out.exists() and leftovers(tmp_path) == []
+
+
+def test_the_total_cap_is_checked_on_the_source(tmp_path, monkeypatch):
+    from sioux_marl.scenario import importer
+
+    monkeypatch.setattr(importer, "MAX_EPISODE_VEHICLES", 50)
+    path = tmp_path / "d.rou.xml"
+    path.write_text('<routes><flow id="f" begin="0" end="3600" number="60" from="O1_1" to="6_D1"/></routes>')
+    with pytest.raises(ScenarioError, match=r"the demand in the window, 60 vehicles, is above the 50 an episode allows"):
+        import_network(NET, [path], tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_failure_while_writing_leaves_no_folder_behind(tmp_path, demand, monkeypatch):
+    from sioux_marl.scenario import importer
+
+    def broken(folder):
+        raise ScenarioError(folder, "refused on purpose")
+
+    monkeypatch.setattr(importer, "load_scenario", broken)
+    with pytest.raises(ScenarioError, match="refused on purpose"):
+        imported(tmp_path, demand, folder="out")
+    assert not (tmp_path / "out").exists() and leftovers(tmp_path) == []
+
+
+def test_a_folder_that_is_not_empty_is_replaced_only_with_overwrite_and_only_if_it_is_a_scenario(tmp_path, demand, capsys):
+    out, _ = imported(tmp_path, demand, folder="out")
+    before = (out / "od.csv").read_text()
+    with pytest.raises(ConfigError, match=r"a new or empty folder, or overwrite=True \(--overwrite\)"):
+        imported(tmp_path, demand, folder="out", k=2)
+    assert (out / "od.csv").read_text() == before
+    (out / "mine.txt").write_text("replaced with the folder")
+    imported(tmp_path, demand, folder="out", k=2, overwrite=True)
+    assert json.loads((out / "import_report.json").read_text())["routes"]["k"] == 2 and not (out / "mine.txt").exists()
+    notes = tmp_path / "notes"
+    notes.mkdir()
+    (notes / "thesis.tex").write_text("not a scenario")
+    with pytest.raises(ConfigError, match="holds none"):
+        imported(tmp_path, demand, folder="notes", overwrite=True)
+    assert (notes / "thesis.tex").is_file()
+    (tmp_path / "empty").mkdir()
+    imported(tmp_path, demand, folder="empty")  # an empty folder is fine
+    argv = ["scenario", "import", str(NET), str(demand), "--out", str(out), "--end", str(T0 + 3600)]
+    assert main(argv) == 2 and "--overwrite" in capsys.readouterr().err
+    assert main([*argv, "--overwrite"]) == 0
+
+
+def test_a_network_without_controllable_lights_runs_routing_only(tmp_path, demand):
+    import sioux_marl
+
+    out, report = imported(tmp_path, demand, folder="dark", exclude_signals=["1", "2", "3", "4", "5", "6"])
+    assert report["agents"]["signal"] == 0 and report["agents"]["route"] > 0
+    for mode in ("signal", "joint"):
+        with pytest.raises(
+            ConfigError, match=r"has no traffic light a signal agent can control; modes it can run: \['routing'\]"
+        ):
+            sioux_marl.parallel_env(out, mode=mode)
+    assert sioux_marl.parallel_env(out, mode="routing").possible_agents == [
+        f"route_{i}" for i in range(1, report["agents"]["route"] + 1)
+    ]
+    cli = ["train", "--scenario", str(out), "--mode", "signal", "--out", str(tmp_path / "run"), "--no-progress"]
+    assert main(cli) == 2 and not (tmp_path / "run").exists()

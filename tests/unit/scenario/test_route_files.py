@@ -81,6 +81,9 @@ def test_what_is_skipped_and_why(parsed):
         ('<flow id="x" begin="0" end="9" route="main"/>', "needs vehsPerHour, period, probability or number"),
         ('<flow id="x" begin="0" end="9" vehsPerHour="-3" route="main"/>', "vehsPerHour='-3' is not a number >= 0"),
         ('<flow id="x" begin="soon" end="9" number="3" route="main"/>', "begin='soon' is not a time"),
+        ('<flow id="x" begin="-50" end="9" number="3" route="main"/>', "begin='-50' is negative; SUMO's times start at 0"),
+        ('<flow id="x" begin="nan" end="9" number="3" route="main"/>', "begin='nan' is not a time"),
+        ('<flow id="x" begin="0" end="inf" number="3" route="main"/>', "end='inf' is not a time"),
         ('<vehicle id="x" depart="1"><route edges=""/></vehicle>', "a route without edges"),
         ('<routeDistribution id="d"><route edges="a" probability="often"/></routeDistribution>', "probability='often'"),
         ('<vTypeDistribution id="d" vTypes="a b" probabilities="1 x"/>', "probabilities='x' is not a number"),
@@ -114,3 +117,17 @@ def test_sumo_times():
     assert seconds("f", "e", "depart", "7:00:00") == 25200.0 and seconds("f", "e", "depart", "1:0:0:0") == 86400.0
     with pytest.raises(ScenarioError, match="is not a time"):
         seconds("f", "e", "depart", "now")
+
+
+@pytest.mark.parametrize("depart, reason", [("-50", "is negative"), ("nan", "is not a time"), ("inf", "is not a time")])
+def test_a_vehicle_departing_before_0_or_at_no_finite_time_is_counted_among_the_skipped(tmp_path, depart, reason):
+    path = tmp_path / "d.rou.xml"
+    vehicles = f'<vehicle id="ok" depart="0" route="r"/><vehicle id="v" depart="{depart}" route="r"/>'
+    path.write_text(f'<routes><route id="r" edges="a b"/>{vehicles}</routes>')
+    parsed = read_route_files([path])
+    assert [i.element for i in parsed.items] == ['<vehicle id="ok">']
+    assert parsed.skipped.as_dict()[f"depart {depart!r} {reason}"] == {
+        "elements": 1,
+        "vehicles": 1.0,
+        "example": '<vehicle id="v">',
+    }
