@@ -446,3 +446,15 @@ def test_a_resume_past_its_target_says_there_is_nothing_to_train(copy):
     with pytest.warns(AlreadyTrainedWarning, match=r"is at 100 control steps, already at total_steps = 50 or past it"):
         train(replace(Args.load(copy), resume=str(copy), total_steps=50))
     assert (copy / "progress.csv").read_bytes() == before
+
+
+def test_a_run_from_before_checksums_resumes_bit_exact(tmp_path, whole):
+    run = train(replace(TINY, total_steps=40, out=str(tmp_path / "run")))
+    for name in ("checkpoint.pt", "checkpoint.prev.pt"):  # as 0.3.2 left them: no format field, no sum files
+        state = torch.load(run / name, weights_only=True)
+        del state["format"]
+        torch.save(state, run / name)
+        (run / f"{name}.sha256").unlink()
+    train(replace(Args.load(run), resume=str(run), total_steps=TINY.total_steps))
+    assert_same_run(run, whole)
+    assert (run / "checkpoint.pt.sha256").is_file()  # its new checkpoints have their sums
