@@ -80,6 +80,7 @@ Version history
     v1 (0.3.0): the same task (results of 0.2.0 compare); the metrics come with the last step's
     infos only, unless ``info_metrics="step"``.
     v1 (0.3.1, 0.3.2): the same task.
+    v1 (0.4.0): the same task; a mode whose agents the scenario lacks is refused (ConfigError).
 """
 
 from __future__ import annotations
