@@ -78,7 +78,9 @@ def resolve(spec: str, mode: str | None = None, greedy: bool = True) -> Resolved
     kind, rest = parse(spec)
     if kind == "baseline":
         fixed, settings, factory = BASELINES[rest]
-        resolved = ResolvedPolicy(factory(), fixed, dict(settings))
+        policy = factory()
+        policy.name = rest  # its name in reports: fixed_time and actuated share one class, predefined_route
+        resolved = ResolvedPolicy(policy, fixed, dict(settings))
     elif kind in ("maa2c", "pretrained"):
         from sioux_marl.agents.maa2c_nets import load_policy
         from sioux_marl.agents.pretrained import load_pretrained

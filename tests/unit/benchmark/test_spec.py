@@ -7,6 +7,7 @@ import pytest
 from gymnasium.spaces import Discrete
 
 from sioux_marl.benchmark import baselines as bl
+from sioux_marl.benchmark.registry import BASELINES
 from sioux_marl.benchmark.spec import CheckedPolicy, check, parse, resolve
 from sioux_marl.errors import PolicySpecError, SiouxMarlError
 
@@ -111,6 +112,11 @@ def test_a_baseline_runs_in_its_own_mode_and_settings():
     assert resolve("baseline:max_pressure", mode="signal").mode == "signal"
     raises("baseline:max_pressure", "runs in mode 'signal', not the 'joint' asked for", mode="joint")
     raises("baseline:max_pressure", "mode 'both' is invalid", mode="both")
+
+
+def test_each_baseline_is_reported_under_its_own_name():
+    for name in BASELINES:  # fixed_time and actuated share the predefined-route policy's class
+        assert resolve(f"baseline:{name}").policy.name == name
 
 
 def test_a_factory_policy_runs_in_the_mode_asked_for_joint_by_default(module):
