@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 
 from sioux_marl.agents import commands as agent_commands
@@ -50,7 +51,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = build_parser().parse_args(argv)
+    args.command_line = shlex.join(["sioux-marl", *argv])  # recorded by the commands that write results
     try:
         return args.func(args)
     except SiouxMarlError as exc:

@@ -10,7 +10,7 @@ becomes ``checkpoint.prev.pt``. A full disk or an unwritable directory is a
 temporary file is removed and the last good checkpoint left in place.
 
 Reading: a checkpoint that is missing, empty, unreadable, does not match its checksum, holds
-non-finite values or is not this run's (another mode or scenario than ``args.json`` records) is a
+non-finite values or is not this run's (another mode or seed than ``args.json`` records) is a
 :class:`~sioux_marl.errors.RunDirError` naming the file and what is wrong, unless
 ``checkpoint.prev.pt`` is good: then that one is used, with a
 :class:`~sioux_marl.errors.RecoveryWarning`. Checkpoints written before checksums existed (no
@@ -229,7 +229,7 @@ def _read_state(path: Path, record: dict | None) -> dict[str, Any]:
     if bad:
         raise RunDirError(path, f"holds non-finite values: {bad[0]} tensor '{bad[1]}' has {bad[2]}", FRESH_FIX)
     if record is not None:
-        differ = {k: (state["args"].get(k), record.get(k)) for k in ("mode", "scenario") if state["args"].get(k) != record.get(k)}
+        differ = {k: (state["args"].get(k), record.get(k)) for k in ("mode", "seed") if state["args"].get(k) != record.get(k)}
         if differ:
             said = ", ".join(f"{k} {mine!r} where args.json says {theirs!r}" for k, (mine, theirs) in differ.items())
             raise RunDirError(path, f"is not this run's checkpoint: it records {said}", FRESH_FIX)

@@ -40,6 +40,7 @@ def _table2(ns: argparse.Namespace) -> int:
             modes=tuple(MODES if ns.modes is None else ns.modes),
             baselines_from=Path(ns.baselines_from) if ns.baselines_from else None,
             baselines=ns.baselines,
+            command=ns.command_line,
         )
     else:
         report = table2(
@@ -56,6 +57,7 @@ def _table2(ns: argparse.Namespace) -> int:
             train=not ns.no_train,
             greedy=not ns.sampled,
             trainer=trainer,
+            command=ns.command_line,
             **parallel_kwargs(ns),
         )
     print((Path(ns.out) / "table2.md").read_text())

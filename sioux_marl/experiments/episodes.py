@@ -25,7 +25,9 @@ class EpisodeTask:
 
 
 def run_episode(task: EpisodeTask) -> dict:
-    """Run one full episode; returns the label, seed, swept values, Eq. 17 total reward and metrics."""
+    """Run one full episode; returns the label, seed, swept values, the episode's horizon, the
+    policy's actions and training (``greedy``, ``trained_steps``, ``trained_wall_s``; empty where
+    it has none), Eq. 17 total reward and metrics."""
     import torch
 
     import sioux_marl
@@ -35,6 +37,14 @@ def run_episode(task: EpisodeTask) -> dict:
     env = sioux_marl.parallel_env(task.scenario, mode=resolved.mode, **(resolved.settings | task.env))
     try:
         row = play_episode(resolved.policy, env, task.seed)
+        horizon_s = env.config.horizon_s
     finally:
         env.close()
-    return {"label": task.label, "policy": task.policy, "mode": resolved.mode, **task.extra, **row}
+    policy = resolved.policy
+    about = {  # what the row's policy was: its actions and training, where it says (a baseline does not)
+        "horizon_s": horizon_s,
+        "greedy": getattr(policy, "greedy", ""),
+        "trained_steps": getattr(policy, "trained_steps", None) or "",
+        "trained_wall_s": getattr(policy, "trained_wall_s", None) or "",
+    }
+    return {"label": task.label, "policy": task.policy, "mode": resolved.mode, **task.extra, **about, **row}

@@ -7,9 +7,10 @@ baselines, on held-out evaluation episodes; mean ± 95 % CI of arrived, delay, s
 Trains every (mode, seed) run that ``--runs`` does not already hold complete (a run with a
 checkpoint short of ``--total-steps`` is resumed), then evaluates every run and every baseline on
 the same held-out seeds, each episode a task for :func:`~sioux_marl.experiments.parallel.run_tasks`.
-MAA2C rows pool all seeds' episodes; their CI is also reported across training seeds (the
-spread that matters when comparing algorithms). Written to ``--out``: ``episodes.csv``,
-``table2.json``, ``table2.md`` (with the paper's numbers beside ours) and ``table2.png``.
+MAA2C rows are the mean over training seeds, with their CI across seeds (the spread that matters
+when comparing algorithms), and each seed's mean; the paper's targets are tested on the table
+(:mod:`~sioux_marl.experiments.table2_report`). Written to ``--out``: ``episodes.csv``,
+``table2.json``, ``table2.md`` and ``table2.png``.
 
 Runs that ``sioux-marl evaluate`` already evaluated need not be evaluated again:
 
@@ -27,25 +28,16 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from sioux_marl.benchmark.protocol import EVAL_SEED_BASE
 from sioux_marl.benchmark.registry import BASELINES
 from sioux_marl.benchmark.spec import check as check_spec
-from sioux_marl.benchmark.stats import markdown_table, summarise, t_quantile_975
-from sioux_marl.envs.config import MODES
+from sioux_marl.benchmark.spec import resolve as resolve_spec
+from sioux_marl.envs.config import MODES, EnvConfig
 from sioux_marl.errors import ConfigError
-from sioux_marl.experiments import plots
 from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
-from sioux_marl.scenario.identity import env_identity, require_same_task
-
-PAPER_TABLE_2 = """| paper (their network) | arrived (veh) | delay (s) | speed (m/s) | queue (veh) |
-|---|---|---|---|---|
-| Joint control | 3646 | 60.3 | 11.2 | 0.26 |
-| Signal control | 3412 | 67.7 | 10.5 | 0.43 |
-| Vehicle routing | 3157 | 86.6 | 8.6 | 0.73 |
-"""
+from sioux_marl.experiments.table2_report import write_report
+from sioux_marl.scenario.identity import require_same_task
 
 
 @dataclass(frozen=True)
@@ -75,11 +67,20 @@ def trained_steps(path: Path) -> int:
 
 def logged_steps(path: Path) -> int:
     """Control steps of a run's last logged episode (0 without ``progress.csv``)."""
+    return int(_last_logged(path, "global_step"))
+
+
+def logged_wall_s(path: Path) -> float:
+    """Training wall seconds of a run's last logged episode (0 without ``progress.csv``)."""
+    return _last_logged(path, "wall_s")
+
+
+def _last_logged(path: Path, column: str) -> float:
     log = path / "progress.csv"
     if not log.is_file():
-        return 0
+        return 0.0
     with log.open() as fh:
-        return max((int(row["global_step"]) for row in csv.DictReader(fh)), default=0)
+        return max((float(row[column]) for row in csv.DictReader(fh)), default=0.0)
 
 
 def train_task(task: TrainTask) -> str:
@@ -108,14 +109,6 @@ def train_task(task: TrainTask) -> str:
     return str(train(args))
 
 
-def seed_ci(rows: list[dict], key: str, seeds: list[int]) -> float | None:
-    """95 % CI half-width of a metric across training seeds (the mean of each seed's episodes)."""
-    means = [np.mean([r[key] for r in rows if r["train_seed"] == s]) for s in seeds]
-    if len(means) < 2:
-        return None
-    return float(t_quantile_975(len(means) - 1) * np.std(means, ddof=1) / np.sqrt(len(means)))
-
-
 def table2(
     scenario: str,
     runs: Path,
@@ -133,6 +126,7 @@ def table2(
     workers: int = 2,
     ray_address: str | None = None,
     trainer: dict | None = None,
+    command: str | None = None,
 ) -> dict:
     """``policies``: extra rows, label -> policy spec (:mod:`sioux_marl.benchmark.spec`), each in
     the mode it fixes or declares (joint otherwise); checked before any work.
@@ -145,8 +139,11 @@ def table2(
     taken = sorted(label for label in policies if label in baselines or label.startswith("maa2c "))
     if taken:
         raise ConfigError("policy", taken, "labels that are no baseline's and do not start with 'maa2c ' (MAA2C's rows)")
-    for policy_spec in policies.values():
+    for label, policy_spec in policies.items():
         check_spec(policy_spec)
+        declared = resolve_spec(policy_spec).settings.get("horizon_s") if not policy_spec.startswith("maa2c:") else None
+        if horizon_s is not None and declared is not None and declared != horizon_s:
+            raise ConfigError("horizon_s", horizon_s, f"the {declared} s that policy {label!r} ({policy_spec}) declares, or none")
     if train:
         trainer = dict(trainer or {})
         if trainer:
@@ -177,7 +174,7 @@ def table2(
     ]
     rows = run_tasks(run_episode, tasks, workers=workers, ray_address=ray_address, desc="evaluation episodes")
     write_episodes(rows, out)
-    return write_report(rows, out, scenario=scenario, seeds=seeds, total_steps=total_steps, greedy=greedy, modes=modes)
+    return write_report(rows, out, scenario=scenario, seeds=seeds, modes=modes, command=command)
 
 
 def write_episodes(rows: list[dict], out: Path) -> None:
@@ -229,7 +226,15 @@ def evaluation_rows(
                 raise ConfigError(
                     "from_evaluations", str(file), f"an evaluation with {kinds[1]} actions (it used {kinds[0]} actions)"
                 )
-            rows += [{"label": f"maa2c {m}", "policy": f"maa2c:{path}", "mode": m, "train_seed": s, **e} for e in episodes]
+            about = {
+                "horizon_s": (report.get("env_config") or args.env_config()).get("horizon_s", EnvConfig.horizon_s),
+                "greedy": report.get("greedy", greedy),
+                "trained_steps": steps,
+                "trained_wall_s": report.get("trained_wall_s") or logged_wall_s(path) or "",
+            }
+            rows += [
+                {"label": f"maa2c {m}", "policy": f"maa2c:{path}", "mode": m, "train_seed": s, **about, **e} for e in episodes
+            ]
     return rows
 
 
@@ -271,6 +276,7 @@ def table2_from_evaluations(
     modes: tuple[str, ...] = MODES,
     baselines_from: Path | None = None,
     baselines: list[str] | None = None,
+    command: str | None = None,
 ) -> dict:
     """Table 2 from evaluations already written, without training or simulating: every run's
     ``name`` file plus, from ``baselines_from``, the baseline episodes (all, or those named). Every
@@ -292,7 +298,7 @@ def table2_from_evaluations(
                 f"the held-out seeds of {first[0]} (train seed {int(first[1])}): {sorted(want)}",
             )
     write_episodes(rows, out)
-    return write_report(rows, out, scenario=scenario, seeds=seeds, total_steps=total_steps, greedy=greedy, modes=modes)
+    return write_report(rows, out, scenario=scenario, seeds=seeds, modes=modes, command=command)
 
 
 def read_episodes(path: Path) -> list[dict]:
@@ -306,70 +312,6 @@ def read_episodes(path: Path) -> list[dict]:
 
     with path.open() as fh:
         return [{k: value(v) for k, v in row.items()} for row in csv.DictReader(fh)]
-
-
-def write_report(
-    rows: list[dict],
-    out: Path,
-    *,
-    scenario: str,
-    seeds: list[int],
-    total_steps: int,
-    greedy: bool,
-    modes: tuple[str, ...] = MODES,
-) -> dict:
-    """table2.json, table2.md (ours beside the paper's) and table2.png from the episode rows."""
-    labels = list(dict.fromkeys(r["label"] for r in rows))
-    summary = {lab: summarise([r for r in rows if r["label"] == lab]) for lab in labels}
-    for m in modes:
-        mine = [r for r in rows if r["label"] == f"maa2c {m}"]
-        for key in summary[f"maa2c {m}"]:
-            summary[f"maa2c {m}"][key]["ci95_across_seeds"] = seed_ci(mine, key, seeds)
-    eval_seeds = sorted({int(r["seed"]) for r in rows})
-    episodes = len(eval_seeds)
-    # What this package's env is on the scenario today: a simulated table's runs were evaluated
-    # on it (load_policy refuses other checkpoints); one from evaluation files trusts those files.
-    report = {
-        **env_identity(scenario),
-        "scenario": scenario,
-        "train_seeds": seeds,
-        "total_steps": total_steps,
-        "episodes_per_policy": episodes,
-        "eval_seeds": eval_seeds,
-        "greedy": greedy,
-        "summary": summary,
-    }
-    (out / "table2.json").write_text(json.dumps(report, indent=2))
-    trained = (
-        f"MAA2C trained {total_steps} control steps per run, training seeds {seeds}, evaluated with "
-        f"{'argmax' if greedy else 'sampled'} actions; "
-        if modes
-        else "baselines only; "
-    )
-    note = (
-        f"{scenario} ({report['env']}); {trained}{episodes} held-out evaluation episodes (seeds {eval_seeds[0]}.."
-        f"{eval_seeds[-1]}) per run and per baseline; mean ± 95 % CI over episodes (Student t)."
-        + (" MAA2C rows pool their seeds' episodes." if modes else "")
-        + "\n"
-    )
-    across = "\n".join(
-        f"- maa2c {m}: CI across training seeds — "
-        + ", ".join(
-            f"{k} ± {v['ci95_across_seeds']:.3g}"
-            for k, v in summary[f"maa2c {m}"].items()
-            if v.get("ci95_across_seeds") is not None
-        )
-        for m in modes
-    )
-    (out / "table2.md").write_text(
-        f"## Table 2 (ours)\n\n{note}\n{markdown_table(summary)}\n{across}\n\n## Table 2 (paper)\n\n{PAPER_TABLE_2}"
-    )
-    plots.bars_with_ci(
-        {lab: {k: (v["mean"], v["ci95"] or 0.0) for k, v in s.items()} for lab, s in summary.items()},
-        out / "table2.png",
-        f"Table 2 on {scenario}: mean ± 95% CI",
-    )
-    return report
 
 
 def default_baselines() -> list[str]:

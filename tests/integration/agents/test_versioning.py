@@ -1,6 +1,7 @@
 """A run records the env id and scenario hash it trained on, and a checkpoint of another env
 version or scenario content is refused by evaluation and by resume (issue 17)."""
 
+import hashlib
 import json
 import shutil
 from dataclasses import replace
@@ -34,10 +35,12 @@ def run(trained, tmp_path):
 
 
 def tamper(run, change):
+    """Change the checkpoint as if it had been written so: its sum rewritten to match."""
     path = run / "checkpoint.pt"
     state = torch.load(path, weights_only=True)
     change(state)
     torch.save(state, path)
+    path.with_name("checkpoint.pt.sha256").write_text(f"{hashlib.sha256(path.read_bytes()).hexdigest()}  checkpoint.pt\n")
 
 
 def test_a_run_records_its_identity_beside_args_json_and_in_the_checkpoint(trained):
@@ -99,7 +102,7 @@ def test_a_changed_scenario_file_is_refused_and_a_copy_of_the_folder_is_not(run,
 
 def test_table2_json_records_the_env_and_scenario_hash(tmp_path):
     from sioux_marl.benchmark.stats import METRICS
-    from sioux_marl.experiments.table2 import write_report
+    from sioux_marl.experiments.table2_report import write_report
 
     rows = [
         {
@@ -111,6 +114,6 @@ def test_table2_json_records_the_env_and_scenario_hash(tmp_path):
         }
         for i in range(2)
     ]
-    write_report(rows, tmp_path, scenario="paper_example", seeds=[0], total_steps=1, greedy=True, modes=())
+    write_report(rows, tmp_path, scenario="paper_example", seeds=[0], modes=())
     report = json.loads((tmp_path / "table2.json").read_text())
     assert {k: report[k] for k in ("env", "scenario", "scenario_hash")} == env_identity("paper_example")

@@ -45,12 +45,16 @@ def test_table2_trains_evaluates_and_writes_table_and_plot(table):
     report = json.loads((table / "t2" / "table2.json").read_text())
     assert set(report["summary"]) == {"maa2c joint", "maa2c signal", "maa2c routing", "fixed_time", "max_pressure"}
     for summary in report["summary"].values():
-        assert summary["arrived"]["n"] in (2, 4) and summary["average_delay_s"]["mean"] >= 0
-    assert report["summary"]["maa2c joint"]["arrived"]["n"] == 4  # 2 seeds x 2 episodes
+        assert summary["arrived"]["n"] == 2 and summary["average_delay_s"]["mean"] >= 0
+    joint = report["summary"]["maa2c joint"]["arrived"]
+    assert joint["interval"] == "across seeds" and sorted(joint["per_seed"]) == ["0", "1"]  # 2 seeds of 2 episodes each
+    about = report["rows"]["maa2c joint"]
+    assert (about["actions"], about["train_seeds"], about["episodes"]) == ("argmax", [0, 1], 2) and about["trained_steps"] > 0
+    assert report["rows"]["fixed_time"]["actions"] == "rule" and report["horizon_s"] == about["horizon_s"]
     rows = list(csv.DictReader((table / "t2" / "episodes.csv").open()))
     assert len(rows) == 3 * 2 * 2 + 2 * 2
     md = (table / "t2" / "table2.md").read_text()
-    assert "| maa2c joint |" in md and "3646" in md  # ours next to the paper's
+    assert "| maa2c joint |" in md and "3646" not in md  # the paper's table sits beside Sioux Falls only
     assert (table / "t2" / "table2.png").stat().st_size > 10_000
     for mode in ("joint", "signal", "routing"):
         for seed in (0, 1):
@@ -135,9 +139,7 @@ def test_table2_from_evaluations_equals_the_simulated_table(evaluated):
         for key, stats in summary.items():
             assert stats["mean"] == pytest.approx(simulated[label][key]["mean"]), (label, key)
             assert stats["n"] == simulated[label][key]["n"]
-    assert reused["summary"]["maa2c joint"]["arrived"]["ci95_across_seeds"] == pytest.approx(
-        simulated["maa2c joint"]["arrived"]["ci95_across_seeds"]
-    )
+    assert reused["summary"]["maa2c joint"]["arrived"]["ci95"] == pytest.approx(simulated["maa2c joint"]["arrived"]["ci95"])
     assert (
         from_evaluations(
             evaluated, "t2d", "--baselines", "max_pressure", "--baselines-from", str(evaluated / "t2" / "episodes.csv")
