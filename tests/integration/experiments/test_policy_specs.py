@@ -21,6 +21,10 @@ class First:
 
     def act(self, observations, env):
         return {a: 0 for a in observations}
+
+
+class Declares(First):
+    env_config = {"horizon_s": 60}
 """
 
 
@@ -45,7 +49,16 @@ def test_table2_has_a_row_per_policy_spec_beside_the_baselines(here):
     assert set(summary) == {"fixed_time", "mine", "mp"} and summary["mine"]["arrived"]["n"] == 2
     modes = {r["label"]: r["mode"] for r in csv.DictReader((here / "t2" / "episodes.csv").open())}
     assert modes == {"fixed_time": "routing", "mine": "joint", "mp": "signal"}
-    assert "| mine |" in (here / "t2" / "table2.md").read_text()
+    md = (here / "t2" / "table2.md").read_text()
+    assert "| mine | spec_exp_policies:First |" in md and "baselines only" not in md and "Table 2 (paper)" not in md
+    report = json.loads((here / "t2" / "table2.json").read_text())
+    assert report["horizon_s"] == 30 and report["rows"]["mine"]["trained_steps"] is None and "total_steps" not in report
+    assert report["command"].startswith("sioux-marl experiment table2 --scenario paper_example")
+
+
+def test_table2_refuses_a_horizon_that_contradicts_the_policys_own(here, capsys):
+    assert table2(here, "--policy", "mine=spec_exp_policies:Declares") == 2
+    assert "config field 'horizon_s' = 30 is invalid; allowed: the 60 s that policy 'mine'" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(
