@@ -5,7 +5,9 @@
 * Fig. 8: total reward (Eq. 17) per episode of the joint runs;
 * Fig. 9: each agent's cumulative local reward per episode (joint, first seed);
 * Fig. 10: arrived vehicles and average delay per episode, joint vs signal vs routing.
-The data behind each figure is written next to it as CSV (mean over seeds per episode).
+With several seeds of a mode, each curve is the mean over its seeds with a band from the least to
+the greatest seed. The data behind each figure is written next to it as CSV (per episode: the mean
+over seeds, and the band's edges).
 """
 
 from __future__ import annotations
@@ -24,8 +26,19 @@ def read_progress(path: Path) -> list[dict[str, float]]:
 
 
 def mean_over_seeds(runs: list[list[dict[str, float]]], keys: list[str]) -> list[dict[str, float]]:
+    """Per episode (as far as every run went): each key's mean over the runs, and with two or more
+    runs its least and greatest value (``<key>_min``, ``<key>_max``), the band the figures draw."""
     n = min(len(r) for r in runs)
-    return [{"episode": i + 1, **{k: float(np.mean([r[i][k] for r in runs])) for k in keys}} for i in range(n)]
+    rows = []
+    for i in range(n):
+        row = {"episode": i + 1, "seeds": len(runs)}
+        for k in keys:
+            values = [r[i][k] for r in runs]
+            row[k] = float(np.mean(values))
+            if len(runs) > 1:
+                row[f"{k}_min"], row[f"{k}_max"] = float(min(values)), float(max(values))
+        rows.append(row)
+    return rows
 
 
 def _write(rows: list[dict[str, float]], path: Path) -> None:

@@ -58,16 +58,24 @@ def _smooth(y: np.ndarray, window: int) -> np.ndarray:
 def curves(
     series: Mapping[str, Sequence[Mapping[str, float]]], keys: Sequence[tuple[str, str]], path: Path, title: str, smooth: int = 5
 ) -> Path:
-    """Training curves: one panel per (column, axis label), one line per run label (x = episode)."""
+    """Training curves: one panel per (column, axis label), one line per run label (x = episode).
+    Rows with ``<column>_min`` and ``_max`` (several seeds) get a band between them, smoothed as
+    the line is; the label then says how many seeds."""
     fig, axes = _figure(len(keys), 1)
     for ax, (key, name) in zip(axes[0], keys):
         for i, (label, rows) in enumerate(series.items()):
             y = np.array([float(r[key]) for r in rows])
             if not len(y):
                 continue
-            ax.plot(np.arange(1, len(y) + 1), y, color=f"C{i}", alpha=0.25, linewidth=0.8)
             ys = _smooth(y, smooth)
-            ax.plot(np.arange(len(y) - len(ys) + 1, len(y) + 1), ys, color=f"C{i}", label=label)
+            x = np.arange(len(y) - len(ys) + 1, len(y) + 1)
+            if f"{key}_min" in rows[0]:
+                low, high = (_smooth(np.array([float(r[f"{key}_{edge}"]) for r in rows]), smooth) for edge in ("min", "max"))
+                ax.fill_between(x, low, high, color=f"C{i}", alpha=0.2, linewidth=0)
+                label = f"{label} (mean of {int(rows[0]['seeds'])} seeds, band: least to greatest)"
+            else:
+                ax.plot(np.arange(1, len(y) + 1), y, color=f"C{i}", alpha=0.25, linewidth=0.8)
+            ax.plot(x, ys, color=f"C{i}", label=label)
         ax.set_xlabel("episode")
         ax.set_ylabel(name)
         ax.legend(fontsize=8)
