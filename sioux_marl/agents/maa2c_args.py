@@ -131,10 +131,14 @@ class Args:
     """Arithmetic of the training forward/backward: ``float32``, or ``bfloat16`` for the FC layers and
     the LSTM input projection (mixed precision: float32 weights, recurrence, losses and Adam; CPUs
     with AMX run these GEMMs several times faster). Acting always runs in float32."""
-    torch_threads: int = 0
-    """Intra-op threads of the nets; 0: every core this process may use. A2C is synchronous (the env
-    workers wait while the nets learn), so updates can have the cores to themselves. A resume is
-    bit-exact with the same thread count."""
+    torch_threads: int = 1
+    """Intra-op threads of the nets; 0: every core this process may use. One is the default because
+    runs are trained side by side: each with every core, two runs on 2 cores took 3.6 times as long
+    per episode as one alone, and one thread each trains as fast as every core for one run of one
+    env (the nets are small; ``benchmarks.side_by_side`` measures it). With ``n_envs >= 2`` on a
+    machine of its own a run may gain from more: A2C is synchronous (the env workers wait while the
+    nets learn), so updates can have the cores to themselves. A resume is bit-exact with the same
+    thread count, so it keeps the run's own."""
     device: str = "cpu"
     """Torch device of the nets: ``cpu``, ``cuda`` or ``cuda:N`` (needs a CUDA build of torch and a
     GPU; the README's set-up installs the CPU build). The env workers, the action sampling (numpy's

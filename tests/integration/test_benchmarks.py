@@ -207,3 +207,15 @@ def test_run_wall_splits_a_runs_logged_wall_time_into_phases(tmp_path):
     # episodes 0-1 took 10 s and 20 s; 2-4 took 30, 12 and 6 s
     assert r["s_per_episode"] == {"0-1": 15.0, "2-4": 16.0} and (r["episodes"], r["steps"]) == (5, 3600)
     assert r["wall_h"] == 78 / 3600 and "5 episodes, 3600 control steps, 0.02 h" in out.stdout
+
+
+def test_side_by_side_reports_each_episodes_ratio_to_a_run_alone(tmp_path):
+    out = run_module(
+        "side_by_side", "--scenario", "paper_example", "--episodes", "2", "--horizon-s", "50", "--json", str(tmp_path / "r.json")
+    )
+    assert out.returncode == 0, out.stderr
+    (result,) = json.loads((tmp_path / "r.json").read_text())["results"]
+    assert result["torch_threads"] == 1 and len(result["alone_s"]) == 2 and len(result["together_s"]) == 2
+    for run, ratios in zip(result["together_s"], result["ratio"]):
+        assert ratios == pytest.approx([t / a for t, a in zip(run, result["alone_s"])])
+    assert "episode 1: alone" in out.stdout
