@@ -274,20 +274,13 @@ class Simulation:
                 out[i] = wait(vehicles[-1])  # SUMO lists a lane's vehicles back to front
         return out
 
-    def set_route(self, vehicle: str, edges: Sequence[str]) -> None:
-        """Give a vehicle a route by its edges (the first must be the one it is on)."""
-        self.api.vehicle.setRoute(vehicle, list(edges))
-
     def add_route(self, route_id: str, edges: Sequence[str]) -> None:
         """Register a route (its first edge is where vehicles switched to it must be)."""
         self.api.route.add(route_id, list(edges))
 
     def set_route_id(self, vehicle: str, route_id: str) -> None:
-        """Switch a vehicle to a registered route (cheaper than :meth:`set_route` with the edges)."""
+        """Switch a vehicle to a registered route (cheaper than sending its edges with ``setRoute``)."""
         self._hot.set_route_id(vehicle, route_id)
-
-    def route_of(self, vehicle: str) -> tuple[str, ...]:
-        return tuple(self.api.vehicle.getRoute(vehicle))
 
     def trip_stats(self) -> TripStats:
         """Read from SUMO only when a vehicle arrived since the last read (they change only then;

@@ -67,9 +67,6 @@ class LaneWatch:
         self.starts = bounds[:-1]
         self.slices = {s.agent_id: slice(int(a), int(b)) for s, a, b in zip(signals, bounds[:-1], bounds[1:])}
 
-    def split(self, values: np.ndarray) -> dict[str, np.ndarray]:
-        return {agent: values[sl] for agent, sl in self.slices.items()}
-
     def per_signal(self, values: np.ndarray) -> np.ndarray:
         """Sum over each signal's lanes (every signal has at least one approach lane)."""
         return np.add.reduceat(values, self.starts) if len(values) else np.zeros(0)

@@ -159,7 +159,7 @@ def test_rerouting_by_registered_id_once_per_choice_equals_sending_every_edge_li
     def send_every_edge_list(self, sim, actions):
         for i, a in enumerate(actions):
             for v in self._controlled(sim, i):
-                sim.set_route(v, self._tails[i][a])
+                sim.api.vehicle.setRoute(v, list(self._tails[i][a]))
         return 0
 
     monkeypatch.setattr(RouteBank, "apply", send_every_edge_list)
