@@ -20,7 +20,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
     scenario = load_scenario(args.scenario)
     result = simulate_fixed_time(
-        scenario, seed=args.seed, demand_scale=args.demand_scale, mode=args.departures, progress=not args.no_progress
+        scenario, seed=args.seed, demand_scale=args.demand_scale, departures=args.departures, progress=not args.no_progress
     )
     if args.json:
         print(json.dumps(result, indent=2))

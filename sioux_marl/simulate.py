@@ -16,11 +16,12 @@ def simulate_fixed_time(
     *,
     seed: int = 0,
     demand_scale: float = 1.0,
-    mode: str = "even",
+    departures: str = "even",
     backend: str = "auto",
     progress: bool = True,
 ) -> dict[str, float]:
-    """Run one episode of ``scenario.horizon_s`` seconds and return the episode metrics."""
+    """Run one episode of ``scenario.horizon_s`` seconds and return the episode metrics;
+    ``departures``: how vehicles depart within a period, ``even`` or ``poisson`` (the env's setting)."""
     from tqdm.auto import tqdm
 
     env = parallel_env(
@@ -29,7 +30,7 @@ def simulate_fixed_time(
         signal_program="fixed",
         horizon_s=scenario.horizon_s,
         demand_scale=demand_scale,
-        departures=mode,
+        departures=departures,
         backend=backend,
     )
     policy = PredefinedRoutePolicy()

@@ -1,4 +1,4 @@
-"""Time-varying demand (SPEC "Demand"): departures from fluctuation profiles, seeded.
+"""Time-varying demand (§5.1, Table B.2, Fig. B.1): departures from fluctuation profiles, seeded.
 
 Per OD, the flow in period p is ``ratio[p] * peak_flow * demand_scale`` (veh/h). ``even``
 departures place the k-th vehicle where the cumulative expected count reaches k - 1/2, so a
@@ -72,11 +72,12 @@ def _poisson_times(rates: np.ndarray, period_s: float, rng: np.random.Generator)
 
 
 def departures(
-    scenario: Scenario, seed: int, *, demand_scale: float = 1.0, mode: str = "even", compliance: float = 1.0
+    scenario: Scenario, seed: int, *, demand_scale: float = 1.0, spacing: str = "even", compliance: float = 1.0
 ) -> list[Departure]:
-    """All departures of one episode, sorted by time then vehicle id."""
-    if mode not in DEPARTURE_MODES:
-        raise ConfigError("departures", mode, f"one of {DEPARTURE_MODES}")
+    """All departures of one episode, sorted by time then vehicle id; ``spacing``: the env's
+    ``departures`` setting, ``even`` or ``poisson``."""
+    if spacing not in DEPARTURE_MODES:
+        raise ConfigError("departures", spacing, f"one of {DEPARTURE_MODES}")
     if not _real(demand_scale) or not demand_scale >= 0:
         raise ConfigError("demand_scale", demand_scale, "a finite number >= 0")
     if not _real(compliance) or not 0.0 <= compliance <= 1.0:
@@ -100,7 +101,9 @@ def departures(
     out = []
     for od in scenario.ods:
         rates = np.asarray(scenario.profiles[od.profile]) * od.peak_flow * demand_scale
-        times = _even_times(rates, scenario.period_s) if mode == "even" else _poisson_times(rates, scenario.period_s, demand_rng)
+        times = (
+            _even_times(rates, scenario.period_s) if spacing == "even" else _poisson_times(rates, scenario.period_s, demand_rng)
+        )
         types = _vehicle_types(od, len(times))
         out += [Departure(f"{od.index}.{k}", od.index, round(float(t), 2), False, types[k]) for k, t in enumerate(times)]
     out.sort(key=lambda d: (d.depart, d.od, d.vehicle))

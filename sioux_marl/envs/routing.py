@@ -1,4 +1,4 @@
-"""Routing agents (Eqs. 4-6, SPEC "Agents"): who is on the upstream edge, rerouting, arrivals.
+"""Routing agents (§3.3, Eqs. 4-6): who is on the upstream edge, rerouting, arrivals.
 
 Vehicle ids are ``<od>.<k>`` (see :mod:`.demand`), so a vehicle's OD is read off its id. At each
 control step every compliant vehicle of an RA's OD on its upstream edge gets the chosen route's

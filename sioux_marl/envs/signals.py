@@ -1,4 +1,4 @@
-"""Signal agents' phase machine (Eq. 2 and SPEC "Agents") and their lane measurements (Eqs. 1, 3).
+"""Signal agents' phase machine (§3.2, Eq. 2) and their lane measurements (Eqs. 1, 3).
 
 Choosing the phase already shown keeps it green. Choosing another runs the transition first:
 movements losing green show yellow, movements gaining green stay red, for ``transition_s``; the

@@ -198,7 +198,7 @@ class SiouxParallelEnv(ParallelEnv):
             self._seeds = np.random.default_rng(seed)
         deps = [
             d
-            for d in departures(sc, seed, demand_scale=cfg.demand_scale, mode=cfg.departures, compliance=cfg.compliance)
+            for d in departures(sc, seed, demand_scale=cfg.demand_scale, spacing=cfg.departures, compliance=cfg.compliance)
             if d.depart < cfg.horizon_s
         ]
         routes = write_routes(sc, deps, Path(self._tmp.name) / "routes.rou.xml")

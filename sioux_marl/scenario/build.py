@@ -10,7 +10,7 @@ attributes and optionally ``phase_design`` (:data:`~.phases.DESIGNS`; default ``
 authors' programs). Written: ``network.net.xml`` (with the fixed-time plan as its default program),
 ``signals.csv`` (phase sets and plan) and ``od.csv`` (routes as node sequences).
 
-Lane use (SPEC, ``overlap``): the right lane carries through and right turns, the left lane left
+Lane use (as the authors' network file has it, ``overlap``): the right lane carries through and right turns, the left lane left
 turns; at a signalized three-leg junction the main road's left lane carries through and left (the
 right lane through and right) and the side road turns right from both lanes, left from the left
 one. A lane left without a movement takes the other lane's, so that no lane is a dead end; the
@@ -58,7 +58,7 @@ def bearing_of(src: NetworkSource, junction: str, leg: str) -> float:
 
 
 def lane_connections(src: NetworkSource, design: str = "overlap") -> list[tuple[str, str, int, str]]:
-    """(from edge, to edge, lane, turn) of every connection, lanes per the SPEC's lane use."""
+    """(from edge, to edge, lane, turn) of every connection, lanes per that lane use."""
     if design not in DESIGNS:
         raise ValueError(f"design must be one of {DESIGNS}, got {design!r}")
     out = []

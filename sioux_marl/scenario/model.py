@@ -80,7 +80,7 @@ class OD:
 
 @dataclass(frozen=True)
 class RouteAgent:
-    """An RA (SPEC "Agents"): on the edge entering a fork of one OD's route set."""
+    """An RA (§3.3): on the edge entering a fork of one OD's route set."""
 
     k: int
     od: int

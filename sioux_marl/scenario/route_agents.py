@@ -1,4 +1,4 @@
-"""Route agents derived from route sets (SPEC "Agents"): one RA per fork of an OD's routes.
+"""Route agents derived from route sets (§3.3): one RA per fork of an OD's routes.
 
 The routes of an OD form a prefix tree over their edges; every tree node with two or more children
 is a fork. Its RA sits on the last shared edge (the *upstream* edge, at an origin fork the entry

@@ -28,8 +28,8 @@ def test_total_demand_and_scale(sf):
 
 
 def test_poisson_is_seeded_and_differs_between_seeds(sf):
-    a, b = departures(sf, 1, mode="poisson"), departures(sf, 1, mode="poisson")
-    assert a == b and a != departures(sf, 2, mode="poisson")
+    a, b = departures(sf, 1, spacing="poisson"), departures(sf, 1, spacing="poisson")
+    assert a == b and a != departures(sf, 2, spacing="poisson")
     assert abs(len(a) - len(departures(sf, 0))) < 4 * np.sqrt(len(a))
 
 

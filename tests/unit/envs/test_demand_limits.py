@@ -40,7 +40,7 @@ def test_demand_scale_within_the_config_bound_but_over_the_episode_cap(sf):
     EnvConfig(demand_scale=900)
     start = time.perf_counter()
     with pytest.raises(ConfigError, match=rf"demand_scale.*scenario 'sioux_falls' schedules .* at most {MAX_EPISODE_VEHICLES:,}"):
-        departures(sf, 0, demand_scale=900, mode="poisson")
+        departures(sf, 0, demand_scale=900, spacing="poisson")
     assert time.perf_counter() - start < 1.0
 
 
