@@ -52,7 +52,7 @@ def test_sorted_unique_ids_and_route_file(sf, tmp_path):
 
 @pytest.mark.parametrize(
     ("kw", "field"),
-    [({"mode": "burst"}, "departures"), ({"demand_scale": -1}, "demand_scale"), ({"compliance": 2}, "compliance")],
+    [({"spacing": "burst"}, "departures"), ({"demand_scale": -1}, "demand_scale"), ({"compliance": 2}, "compliance")],
 )
 def test_bad_arguments(sf, kw, field):
     with pytest.raises(ConfigError, match=field):
