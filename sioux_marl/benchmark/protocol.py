@@ -9,11 +9,12 @@ are always below ``EVAL_SEED_BASE``, so no learner ever trains on an evaluation 
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
+import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 
-import torch
 from tqdm import tqdm
 
 from sioux_marl.errors import ConfigError
@@ -36,14 +37,30 @@ def play_episode(policy, env, seed: int) -> dict[str, float]:
     return {"seed": seed, "total_reward": total, **env.episode_metrics()}
 
 
-def _episodes(policy, make_env: Callable, seeds: Sequence[int], progress: bool = False) -> list[dict[str, float]]:
+@contextlib.contextmanager
+def _one_torch_thread():
+    """One torch thread while episodes play (idle OpenMP threads spin against SUMO), then the
+    caller's count again. A policy that does not use torch has not imported it: nothing to set."""
+    torch = sys.modules.get("torch")
+    if torch is None:
+        yield
+        return
+    before = torch.get_num_threads()
     torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
+def _episodes(policy, make_env: Callable, seeds: Sequence[int], progress: bool = False) -> list[dict[str, float]]:
     env = make_env()
     try:
-        return [
-            play_episode(policy, env, seed)
-            for seed in tqdm(seeds, unit="ep", desc="evaluate", disable=not progress, dynamic_ncols=True)
-        ]
+        with _one_torch_thread():
+            return [
+                play_episode(policy, env, seed)
+                for seed in tqdm(seeds, unit="ep", desc="evaluate", disable=not progress, dynamic_ncols=True)
+            ]
     finally:
         env.close()
 

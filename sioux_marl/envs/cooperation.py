@@ -54,11 +54,12 @@ class Coefficients:
     alpha2: float = 1000.0
     """Reward per vehicle of its OD arrived, an RA's local reward (Eq. 6)."""
     beta_ss: float = 0.3
-    """Weight of a relevant SA's state and reward for an SA (Eqs. 7, 9)."""
+    """Weight of a relevant SA's local reward in an SA's reward (Eq. 9). Rewards only: the
+    observations pool the relevant agents' states unweighted (Eqs. 7-8)."""
     beta_sr: float = 0.3
-    """Weight of a relevant RA's state and reward for an SA, and of an SA's for an RA (Eqs. 7-10)."""
+    """Weight of a relevant RA's local reward in an SA's reward, times delta**d (Eqs. 9, 12)."""
     beta_rs: float = 0.1
-    """Weight of a relevant RA's state and reward for an RA (Eqs. 8, 10)."""
+    """Weight of a relevant SA's local reward in an RA's reward, times delta**d (Eqs. 10, 11)."""
     delta: float = 0.5
     """Agent-distance discount: a relevant agent d hops away weighs delta**d (Eqs. 11-12)."""
     sigma: float = 0.5
