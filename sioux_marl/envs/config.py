@@ -73,6 +73,11 @@ class EnvConfig(Coefficients):
     last step only (reading them costs a call per running vehicle), ``"step"`` at reset and every
     step (for tools that need the same info keys at every step). ``env.episode_metrics()`` gives
     them at any time."""
+    episode_log: str | None = None
+    """A CSV file the env appends one row to at the end of every episode: its control steps so far
+    (over all its episodes), the episode's index and seed, and its metrics
+    (:mod:`~sioux_marl.envs.episode_log`), so that any learner's training curve is recorded the same
+    way. ``None``: no log. Not part of the task: it changes no observation, reward or metric."""
 
     def __post_init__(self) -> None:
         def need(name: str, ok: bool, allowed: str) -> None:
@@ -130,6 +135,7 @@ class EnvConfig(Coefficients):
             )
             need(name, ok, "a pair (low, high) with low < high")
             object.__setattr__(self, name, (float(v[0]), float(v[1])))
+        need("episode_log", self.episode_log is None or isinstance(self.episode_log, str), "None or a file path (str)")
         need(
             "sumo_options",
             isinstance(self.sumo_options, tuple) and all(isinstance(o, str) for o in self.sumo_options),

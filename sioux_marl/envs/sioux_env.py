@@ -101,6 +101,7 @@ from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrappe
 from sioux_marl.envs.config import MAX_SEED, EnvConfig
 from sioux_marl.envs.cooperation import Cooperation
 from sioux_marl.envs.demand import departures, write_routes
+from sioux_marl.envs.episode_log import append_episode
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
 from sioux_marl.envs.routing import RouteBank
 from sioux_marl.envs.signals import LaneWatch, SignalBank, install_programs
@@ -160,6 +161,7 @@ class SiouxParallelEnv(ParallelEnv):
         lengths = {lane: e.length for e in sc.edges.values() for lane in e.lanes}
         self._lane_lengths = np.array([lengths[lane] for lane in self._watch.lanes])
         self._tmp = OwnedTempDir()  # also removes the folders of envs whose process was killed
+        self._steps_run = self._episodes_run = 0  # over all episodes: the episode log's x axis
         # Fingerprint pool: each listened-to agent's slice, and its position among the agents.
         self._fp_slices = fp = self.cooperation.fingerprint_slices
         self._fp_size = self.cooperation.pool_sizes()["fingerprint"]
@@ -215,7 +217,7 @@ class SiouxParallelEnv(ParallelEnv):
             install_programs(self._sim, sc, cfg.signal_program)
         self._routes.reset(self._sim, (d.vehicle for d in deps if not d.compliant))
         self._metrics = EpisodeMetrics()
-        self._t = 0
+        self._t, self._seed = 0, seed
         self.agents = list(self.possible_agents)
         self._agent_set = frozenset(self.agents)
         self._fingerprints = None
@@ -333,8 +335,13 @@ class SiouxParallelEnv(ParallelEnv):
         summary = summarise(self._metrics, sim) if done or cfg.info_metrics == "step" else {}
         agents = self.agents
         infos = {a: {"local_reward": r, **summary} for a, r in zip(agents, local.tolist())}
+        self._steps_run += 1
         if done:
             self.agents = []
+            if cfg.episode_log is not None:
+                self._episodes_run += 1
+                lead = {"control_steps": self._steps_run, "episode": self._episodes_run - 1, "seed": self._seed}
+                append_episode(cfg.episode_log, {**lead, **summary})
         return obs, rewards, dict.fromkeys(agents, False), dict.fromkeys(agents, done), infos
 
     def state(self) -> np.ndarray:

@@ -27,7 +27,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from sioux_marl.benchmark.stats import METRICS, format_cell, summarise, write_report
+from sioux_marl.benchmark.stats import METRICS, summarise, write_report
 from sioux_marl.envs.worker import allowed_cpus
 from sioux_marl.errors import ConfigError
 from sioux_marl.version import UNVERSIONED_ENV
@@ -46,7 +46,7 @@ DEFAULT_MAA2C = (
     ),
 )
 DEFAULT_ABLATION = Path("results/v1/ablation/ablation.json")
-COLUMNS = ("policy", "learner", "mode", "training (control steps)", "seeds", "episodes", "actions", "training steps/s")
+DEFAULT_BUDGET = 72_000  # the leaderboard's one budget: 100 episodes of 720 control steps
 
 
 def run_one(
@@ -79,6 +79,8 @@ def run_one(
         **trained.record(),
         "machine": load,  # training throughput depends on what else ran: load before and after training
     }
+    curve = _copy_curve(learner, runs_dir / name, out / f"{name}.curve.csv")
+    about["curve"] = curve.name if curve else None
     path, _ = write_report(
         summarise(episodes), out / f"{name}.json", episodes, title=f"{learner}, seed {spec.seed}", label=learner, about=about
     )
@@ -87,6 +89,38 @@ def run_one(
         writer.writeheader()
         writer.writerows(episodes)
     return path
+
+
+def _copy_curve(learner: str, run_dir: Path, target: Path) -> Path | None:
+    """The run's learning curve as ``control_steps,arrived`` rows beside its result (the run
+    directory may not be kept): MAA2C's ``progress.csv``, a third-party learner's episode log."""
+    source, step_key = (
+        (run_dir / "progress.csv", "global_step") if learner == "maa2c" else (run_dir / "episodes.csv", "control_steps")
+    )
+    if not source.is_file():
+        return None
+    with source.open(newline="") as fh:
+        points = [(int(float(r[step_key])), float(r["arrived"])) for r in csv.DictReader(fh)]
+    with target.open("w", newline="") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(["control_steps", "arrived"])
+        w.writerows(points)
+    return target
+
+
+def read_curve(path: Path) -> list[tuple[int, float]]:
+    with Path(path).open(newline="") as fh:
+        return [(int(r["control_steps"]), float(r["arrived"])) for r in csv.DictReader(fh)]
+
+
+def _per_seed(episodes_by_seed: dict[Any, list[dict]]) -> dict[str, dict[str, float]]:
+    """Each seed's mean of every metric over its episodes."""
+    keys = [k for k, _ in METRICS]
+    return {
+        str(seed): {k: sum(e[k] for e in eps) / len(eps) for k in keys if all(k in e for e in eps)}
+        for seed, eps in episodes_by_seed.items()
+        if eps
+    }
 
 
 def _identity(report: dict) -> tuple[str, str, str | None]:
@@ -98,12 +132,15 @@ def _actions(greedy: Any) -> str:
 
 
 def third_party_rows(paths: Iterable[Path]) -> list[dict]:
-    """One row per (learner, budget, env identity), the seeds' episodes pooled."""
+    """One row per (learner, budget, env identity): each seed's means, the seeds' episodes pooled,
+    and the seeds' learning curves where their files recorded one."""
     pooled: dict[tuple, list[dict]] = {}
     for path in paths:
         report = json.loads(Path(path).read_text())
         if "learner" in report:
             key = (report["learner"], report["budget_steps"], report["mode"], bool(report["greedy"]), _identity(report))
+            curve = Path(path).with_name(report["curve"]) if report.get("curve") else None
+            report["_curve"] = read_curve(curve) if curve is not None and curve.is_file() else None
             pooled.setdefault(key, []).append(report)
     rows = []
     for (learner, budget, mode, greedy, identity), reports in sorted(pooled.items(), key=lambda kv: str(kv[0])):
@@ -121,6 +158,9 @@ def third_party_rows(paths: Iterable[Path]) -> list[dict]:
                 "actions": _actions(greedy),
                 "training steps/s": " / ".join(f"{r['throughput_steps_s']:.1f}" for r in reports),  # in seed order
                 "summary": summarise(episodes),
+                "budget": budget,
+                "per_seed": _per_seed({r["seed"]: r["episodes"] for r in reports}),
+                "curves": [r["_curve"] for r in reports if r["_curve"]],
                 "commands": sorted({r["command"] for r in reports if r.get("command")}),
             }
         )
@@ -195,6 +235,8 @@ def maa2c_rows(paths: Iterable[Path], ablation: Path | None = None) -> list[dict
                 "actions": _actions(first.get("greedy")),
                 "training steps/s": " / ".join(rates),
                 "summary": summarise(pooled) if pooled else first["summary"],
+                "budget": steps,
+                "per_seed": _per_seed({seed: report.get("episodes", []) for report, _, seed in members}),
                 "commands": [],
             }
         )
@@ -212,41 +254,14 @@ def _run_wall_and_seed(run_dir: str | None) -> tuple[float | None, Any]:
     return (rows[-1]["wall_s"] if rows else None), json.loads((path / "args.json").read_text()).get("seed", "?")
 
 
-def leaderboard_markdown(rows: Sequence[dict], note: str = "") -> str:
-    """One Markdown table per env identity (env id, scenario, scenario hash) of ``rows``, then the commands."""
-    by_identity: dict[tuple, list[dict]] = {}
-    for row in rows:
-        by_identity.setdefault(row["identity"], []).append(row)
-    parts = ["# Leaderboard\n", note] if note else ["# Leaderboard\n"]
-    for (env, scenario, digest), group in sorted(by_identity.items(), key=lambda kv: str(kv[0])):
-        metrics = [(k, h) for k, h in METRICS if any(k in r["summary"] for r in group)]
-        header = list(COLUMNS) + [h for _, h in metrics]
-        lines = [
-            f"## env {env}, scenario {scenario} (scenario_hash {digest[:12] + '…' if digest else 'not recorded'})\n",
-            "| " + " | ".join(header) + " |",
-            "|---" * len(header) + "|",
-        ]
-        for row in group:
-            cells = [str(row[c]) for c in COLUMNS] + [format_cell(row["summary"].get(k)) for k, _ in metrics]
-            lines.append("| " + " | ".join(cells) + " |")
-        commands = sorted({c for row in group for c in row["commands"]})
-        if commands:
-            lines += ["", "Third-party rows made by:", "", "```bash", *commands, "```"]
-        parts.append("\n".join(lines) + "\n")
-    return "\n".join(parts)
-
-
-NOTE = """Means ± 95 % CI (Student t) over the held-out episodes (seeds 10 000 000 + i), one row per policy;
-a learner's seeds are pooled. **Budgets differ between rows**: every learner's is in its row. The
-third-party learners (BenchMARL MAPPO/IPPO, RLlib PPO, Stable-Baselines3 PPO) and MAA2C's 7 200-step
-joint-mode rows trained for the same control-step budget, far below the paper's 500 000 (what fits a
-shared 2-core machine; see `sioux_marl/experiments/third_party.py` for the third-party learners' common
-batch and epochs); the 500 400-step MAA2C rows are Table 2's full-budget runs (`results/v1/runs/`, one
-env), the 72 000-step signal-only rows the ablation's 100-episode run (`results/v1/ablation/`, 4 envs);
-the baselines do not train. Training steps/s is control steps over training wall time, one value per
-seed in the seeds' order, on a 2-core CPU machine that other work shared (each third-party run's file
-records its load average), so it compares libraries only roughly.
-Baseline and MAA2C commands: `results/README.md`; this file: `python -m sioux_marl.experiments.leaderboard table`.
+NOTE = """The held-out protocol of `docs/benchmark.md`: every policy plays the same held-out episodes
+(seeds 10 000 000 + i) with sampled actions unless its row says otherwise. A learner's cell is the
+mean over its training seeds of each seed's mean, ± 95 % CI across seeds (Student t); a baseline's
+(and a single seed's) is over its episodes. Every learner trains with the same batch (one episode)
+and epochs (`sioux_marl/experiments/third_party.py`). Training steps/s is control steps over
+training wall time, one value per seed in the seeds' order, on the 2-core CPU machine each result
+file records (with its load average), so it compares libraries only roughly. Baseline and MAA2C
+commands: `results/README.md`; this file: `python -m sioux_marl.experiments.leaderboard table`.
 """
 
 
@@ -256,20 +271,25 @@ def write_leaderboard(
     baselines: Path | None = DEFAULT_BASELINES,
     maa2c: Iterable[Path] = DEFAULT_MAA2C,
     ablation: Path | None = DEFAULT_ABLATION,
+    budget: int = DEFAULT_BUDGET,
 ) -> Path:
-    """Write ``md`` from the third-party result files ``results``, the baselines' ``table2.json`` and MAA2C's evaluations."""
+    """Write ``md`` (and its CSV and curves, :mod:`~sioux_marl.experiments.leaderboard_report`) from
+    the learners' result files ``results``, the baselines' ``table2.json`` and MAA2C's evaluations."""
+    from sioux_marl.experiments.leaderboard_report import write_report as write_tables
+
     rows = third_party_rows(results)
     rows += maa2c_rows([p for p in maa2c if Path(p).is_file()], ablation)
     if baselines is not None and Path(baselines).is_file():
         rows += baseline_rows(baselines)
-    md = Path(md)
-    md.parent.mkdir(parents=True, exist_ok=True)
-    md.write_text(leaderboard_markdown(rows, NOTE))
-    return md
+    return write_tables(rows, Path(md), budget, NOTE)
 
 
 def _result_files(folder: Path) -> list[Path]:
     return sorted(p for p in Path(folder).glob("*.json"))
+
+
+def result_path(out: Path, learner: str, seed: int) -> Path:
+    return Path(out) / f"{learner}_s{seed}.json"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -280,8 +300,10 @@ def add_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="train and evaluate learners, then write the table")
     run.add_argument("--learners", nargs="+", choices=LEARNERS, default=list(LEARNERS))
     run.add_argument("--seeds", type=int, nargs="+", default=[0])
-    run.add_argument("--total-steps", type=int, default=7200, help="control steps per run [7200 = 10 episodes]")
-    run.add_argument("--eval-episodes", type=int, default=3, help="held-out episodes per run [3]")
+    run.add_argument(
+        "--total-steps", type=int, default=DEFAULT_BUDGET, help=f"control steps per run [{DEFAULT_BUDGET} = 100 episodes]"
+    )
+    run.add_argument("--eval-episodes", type=int, default=10, help="held-out episodes per run [10]")
     run.add_argument("--scenario", default="sioux_falls")
     run.add_argument("--mode", default="joint")
     run.add_argument("--greedy", action="store_true", help="argmax actions in evaluation (default: sampled, as trained)")
@@ -289,8 +311,12 @@ def add_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
     run.add_argument("--batch-steps", type=int, default=720, help="control steps per training iteration [720]")
     run.add_argument("--runs-dir", type=Path, default=Path("runs/leaderboard"), help="training artefacts [runs/leaderboard]")
     run.add_argument("--out", type=Path, default=Path("results/v1/leaderboard"), help="result files [results/v1/leaderboard]")
+    run.add_argument("--redo", action="store_true", help="train again the (learner, seed) whose result file --out holds")
     table = sub.add_parser("table", help="only write the table from result files")
     table.add_argument("--results", type=Path, default=Path("results/v1/leaderboard"), help="third-party result files")
+    table.add_argument(
+        "--budget", type=int, default=DEFAULT_BUDGET, help=f"the budget of the one-budget table [{DEFAULT_BUDGET}]"
+    )
     for sp in (run, table):
         sp.add_argument("--md", type=Path, default=Path("results/leaderboard.md"))
         sp.add_argument("--baselines", type=Path, default=DEFAULT_BASELINES, help="a table2.json with the baselines")
@@ -308,11 +334,16 @@ def run_command(ns: argparse.Namespace) -> int:
         command = ns.command_line or shlex.join(["sioux-marl", *sys.argv[1:]])
         for seed in ns.seeds:
             for learner in ns.learners:
+                done = result_path(ns.out, learner, seed)
+                if done.is_file() and not ns.redo:  # a sweep stopped part-way goes on where it stopped
+                    print(f"kept: {done} (--redo to train it again)", flush=True)
+                    continue
                 spec = TrainSpec(ns.scenario, ns.mode, seed, ns.total_steps, ns.batch_steps, ns.horizon_s)
                 path = run_one(learner, spec, ns.runs_dir, ns.out, ns.eval_episodes, ns.greedy, command)
                 print(f"written: {path}", flush=True)
     folder = ns.out if ns.leaderboard_command == "run" else ns.results
-    md = write_leaderboard(ns.md, _result_files(folder), ns.baselines, ns.maa2c, ns.ablation)
+    budget = ns.total_steps if ns.leaderboard_command == "run" else ns.budget
+    md = write_leaderboard(ns.md, _result_files(folder), ns.baselines, ns.maa2c, ns.ablation, budget)
     print(md.read_text())
     return 0
 

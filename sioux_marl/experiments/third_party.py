@@ -9,6 +9,7 @@ training alone (sampling and updates, not building the learner), so it compares 
 =============  ==================================================================================
 learner        what trains
 =============  ==================================================================================
+``maa2c``      the bundled MAA2C, the paper's settings, one env (resumed where its run was stopped)
 ``mappo``      BenchMARL MAPPO (critic over the global ``state``), one env in a worker process
 ``ippo``       BenchMARL IPPO (decentralised critics), one env in a worker process
 ``rllib_ppo``  RLlib PPO (new API stack), one module per group, one env runner process
@@ -27,11 +28,12 @@ under ``run_dir``.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from importlib.metadata import version
 from pathlib import Path
 from typing import Any
 
+import sioux_marl
 from sioux_marl.errors import ConfigError
 from sioux_marl.integrations import require
 
@@ -47,6 +49,7 @@ class TrainSpec:
     total_steps: int = 7200
     batch_steps: int = 720
     horizon_s: int | None = None  # None: the scenario's (3600 s, 720 control steps)
+    episode_log: str | None = None  # the training env's episode log (its learning curve), see sioux_marl.envs.episode_log
 
     def __post_init__(self) -> None:
         for name, low in (("total_steps", 1), ("batch_steps", MINIBATCHES), ("seed", 0)):
@@ -57,7 +60,11 @@ class TrainSpec:
             raise ConfigError("batch_steps", self.batch_steps, f"a multiple of {MINIBATCHES} (the minibatches per epoch)")
 
     def env_config(self) -> dict[str, Any]:
-        return {} if self.horizon_s is None else {"horizon_s": self.horizon_s}
+        """The training env's settings (the evaluation env takes only the horizon: it logs nothing)."""
+        return {
+            **({} if self.horizon_s is None else {"horizon_s": self.horizon_s}),
+            **({} if self.episode_log is None else {"episode_log": self.episode_log}),
+        }
 
 
 @dataclass
@@ -235,16 +242,50 @@ def train_sb3_ppo(spec: TrainSpec, run_dir: Path) -> Trained:
     return Trained(policy, f"stable-baselines3 {version('stable-baselines3')}", steps, wall, setup, str(path), hyper)
 
 
-LEARNERS = ("mappo", "ippo", "rllib_ppo", "sb3_ppo")
+def train_maa2c(spec: TrainSpec, run_dir: Path) -> Trained:
+    """The bundled MAA2C (one env, the paper's settings) at the same budget; its learning curve is
+    its own ``progress.csv``. A run already in ``run_dir`` is resumed (or, when complete, kept)."""
+    from sioux_marl.agents.maa2c import Args
+    from sioux_marl.agents.maa2c import train as train_run
+    from sioux_marl.agents.maa2c_nets import load_policy
+    from sioux_marl.experiments.table2 import logged_wall_s, trained_steps
+
+    started = time.perf_counter()
+    kept = trained_steps(run_dir)
+    if kept >= spec.total_steps:
+        args = Args.load(run_dir)
+    elif kept:
+        args = replace(Args.load(run_dir), resume=str(run_dir), total_steps=spec.total_steps)
+    else:
+        args = Args(scenario=spec.scenario, mode=spec.mode, seed=spec.seed, total_steps=spec.total_steps, out=str(run_dir))
+        args = replace(args, horizon_s=spec.horizon_s, torch_threads=1, progress=False, tensorboard=False, overwrite=True)
+    if kept < spec.total_steps:
+        train_run(args)
+    policy = load_policy(run_dir, greedy=False)
+    wall = logged_wall_s(run_dir)
+    hyper = {f: getattr(args, f) for f in ("n_steps", "gamma", "lr_policy", "lr_value", "entropy_signal", "entropy_route")}
+    setup = time.perf_counter() - started - wall if kept < spec.total_steps else 0.0
+    return Trained(
+        policy, f"sioux_marl MAA2C {sioux_marl.__version__}", policy.trained_steps, wall, max(setup, 0.0), str(run_dir), hyper
+    )
+
+
+LEARNERS = ("maa2c", "mappo", "ippo", "rllib_ppo", "sb3_ppo")
 
 
 def train(learner: str, spec: TrainSpec, run_dir: Path) -> Trained:
-    """Train ``learner`` (one of :data:`LEARNERS`) as ``spec`` says, on one torch thread in this process."""
+    """Train ``learner`` (one of :data:`LEARNERS`) as ``spec`` says, on one torch thread in this
+    process; a third-party learner's training env logs its episodes to ``run_dir/episodes.csv``."""
     import torch
 
     # As MAA2C's runs (--torch-threads 1): on a few shared cores, more threads only contend with
     # the env processes (10x slower updates measured on 2 cores with the default).
     torch.set_num_threads(1)
+    if learner == "maa2c":
+        return train_maa2c(spec, run_dir)
+    log = Path(run_dir).resolve() / "episodes.csv"
+    log.unlink(missing_ok=True)  # a third-party run starts anew: an earlier attempt's rows are not its curve
+    spec = replace(spec, episode_log=str(log))
     if learner in ("mappo", "ippo"):
         return train_benchmarl(learner, spec, run_dir)
     if learner == "rllib_ppo":

@@ -88,22 +88,69 @@ def test_leaderboard_pools_seeds_and_never_mixes_env_versions(tmp_path, files, c
     sections = text.split("## env ")[1:]
     assert [s.split(",")[0] for s in sections] == ["sioux_marl_v0", "sioux_marl_v1"]
     v0, v1 = sections
-    assert "| ippo |" in v0 and "mappo" not in v0 and "max_pressure" not in v0
+    assert "| ippo, sampled |" in v0 and "mappo" not in v0 and "max_pressure" not in v0
     rows = {
         line.split(" | ")[0].strip("| "): line.split(" | ")
         for line in v1.splitlines()
         if line.startswith("| ") and "---" not in line
     }
-    assert set(rows) == {"policy", "mappo", "maa2c (v1)", "max_pressure"}  # table2's MAA2C key is not a baseline
+    assert set(rows) == {
+        "policy",
+        "mappo, sampled",
+        "maa2c (v1), sampled",
+        "max_pressure",
+    }  # table2's MAA2C key is not a baseline
     header = rows["policy"]
     col = {name.strip("| "): i for i, name in enumerate(header)}
-    mappo, maa2c_row, baseline = rows["mappo"], rows["maa2c (v1)"], rows["max_pressure"]
-    assert mappo[col["seeds"]] == "0 1" and mappo[col["episodes"]] == "4" and mappo[col["training steps/s"]] == "20.0 / 10.0"
-    assert mappo[col["training (control steps)"]] == "7 200" and mappo[col["arrived (veh)"]].startswith("3150 ± ")
-    assert maa2c_row[col["mode"]] == "signal" and maa2c_row[col["training steps/s"]] == "40.0"  # 72 000 steps / 1800 s
-    assert maa2c_row[col["arrived (veh)"]] == "2830 ± 0.5" and maa2c_row[col["seeds"]] == "0"
-    assert baseline[col["mode"]] == "signal" and baseline[col["training (control steps)"]] == "—"
-    assert "python -m sioux_marl.experiments.leaderboard run" in v1 and "Budgets differ" in text
+    mappo, maa2c_row, baseline = rows["mappo, sampled"], rows["maa2c (v1), sampled"], rows["max_pressure"]
+    assert mappo[col["seeds"]] == "0 1" and mappo[col["training steps/s"]].strip("| ") == "20.0 / 10.0"
+    # the seeds' means 3050 and 3250: 3150 ± t(0.975, 1) * 100 = 12.706 * 100
+    assert mappo[col["budget (control steps)"]] == "7,200" and mappo[col["arrived (veh)"]] == "3150 ± 1271"
+    assert maa2c_row[col["training steps/s"]].strip("| ") == "40.0"  # 72 000 steps / 1800 s
+    assert maa2c_row[col["arrived (veh)"]] == "2830.00 ± 0.50" and maa2c_row[col["seeds"]] == "0"
+    assert baseline[col["budget (control steps)"]] == "—" and "### Baselines" in v1 and "### Other budgets" in v1
+    assert "python -m sioux_marl.experiments.leaderboard run" in v1
+    csv_rows = (tmp_path / "leaderboard_sioux_marl_v1_sioux_falls.csv").read_text().splitlines()
+    assert csv_rows[0].startswith("env,scenario,policy,learner,mode,budget,seeds,actions,interval,arrived,arrived_ci95")
+    assert any(
+        r.startswith("sioux_marl_v1,sioux_falls,mappo,lib of mappo,joint,7200,0 1,sampled,across seeds,3150.0,") for r in csv_rows
+    )
+
+
+def test_the_one_budget_table_says_who_beats_the_baselines_with_curves(tmp_path):
+    pytest.importorskip("scipy")
+    pytest.importorskip("matplotlib")
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    for learner, base in (("maa2c", 3500), ("ippo", 3300), ("mappo", 3000)):
+        for seed in (0, 1, 2):
+            third_party(runs / f"{learner}_s{seed}.json", learner, seed, V1, [base + 10 * seed, base + 10 * seed + 2], 20.0)
+            report = json.loads((runs / f"{learner}_s{seed}.json").read_text()) | {"budget_steps": 72000}
+            (runs / f"{learner}_s{seed}.curve.csv").write_text("control_steps,arrived\n720,2000\n1440,2500\n")
+            (runs / f"{learner}_s{seed}.json").write_text(json.dumps(report | {"curve": f"{learner}_s{seed}.curve.csv"}))
+    table2 = tmp_path / "table2.json"
+    table2.write_text(json.dumps({**V1, "summary": {"max_pressure": summary(3441), "fixed_time": summary(3088)}}))
+    md = tmp_path / "lb.md"
+    assert main(["table", "--results", str(runs), "--md", str(md), "--baselines", str(table2), "--maa2c"]) == 0
+    text = md.read_text()
+    order = [line.split(" | ")[0] for line in text.splitlines() if line.startswith("| ") and "---" not in line][1:]
+    assert order == ["| maa2c, sampled", "| mappo, sampled", "| ippo, sampled", "| fixed_time", "| max_pressure"]
+    # each learner's seed means are base + 1, + 11, + 21: base + 11 ± t(0.975, 2) * 10 / sqrt(3) = 24.8
+    fixed = "beat it maa2c (+423 ± 25), ippo (+223 ± 25); level (interval holds 0) none; below it mappo (-77 ± 25)."
+    pressure = "beat it maa2c (+70 ± 25); level (interval holds 0) none; below it mappo (-430 ± 25), ippo (-130 ± 25)."
+    assert (
+        f"- Against fixed_time (3088 arrived): {fixed}" in text and f"- Against max_pressure (3441 arrived): {pressure}" in text
+    )
+    assert "Probability of improvement, maa2c over ippo (arrived, over their seeds): 1.00" in text
+    assert (tmp_path / "lb_sioux_marl_v1_sioux_falls_curves.png").stat().st_size > 10_000
+
+
+def test_probability_of_improvement_by_hand():
+    from sioux_marl.experiments.leaderboard_report import probability_of_improvement
+
+    p, low, high = probability_of_improvement([3, 5], [4, 4])  # pairs: 3<4, 3<4, 5>4, 5>4
+    assert p == 0.5 and 0.0 <= low <= p <= high <= 1.0
+    assert probability_of_improvement([1, 2, 3], [1, 2, 3])[0] == 0.5  # ties count a half
 
 
 def test_train_spec_refuses_bad_budgets():
@@ -126,7 +173,7 @@ def test_register_adds_the_command_to_a_cli(tmp_path, files):
     md = tmp_path / "via_cli.md"
     args = ["experiment", "leaderboard", "table", "--results", str(runs), "--md", str(md), "--baselines", str(table2), "--maa2c"]
     ns = cli.parse_args(args)
-    assert ns.func(ns) == 0 and "| mappo |" in md.read_text() and "maa2c" not in md.read_text()
+    assert ns.func(ns) == 0 and "| mappo, sampled |" in md.read_text() and "maa2c" not in md.read_text()
 
 
 def test_a_maa2c_run_without_an_ablation_record_takes_its_speed_and_seed_from_its_run_dir(tmp_path):
