@@ -101,6 +101,7 @@ def _copy_curve(learner: str, run_dir: Path, target: Path) -> Path | None:
         return None
     with source.open(newline="") as fh:
         points = [(int(float(r[step_key])), float(r["arrived"])) for r in csv.DictReader(fh)]
+    target.parent.mkdir(parents=True, exist_ok=True)
     with target.open("w", newline="") as fh:
         w = csv.writer(fh, lineterminator="\n")
         w.writerow(["control_steps", "arrived"])
