@@ -16,7 +16,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-KIND_PREFIXES = {"signal": "signal_", "route": "route_"}
+from sioux_marl.scenario.model import KIND_PREFIXES, agent_kind
 
 
 @dataclass(frozen=True)
@@ -44,10 +44,10 @@ class KindLayout:
 
 
 def kind_layouts(agents: Sequence[str], layout: Mapping[str, Mapping[str, slice]]) -> list[KindLayout]:
-    """One :class:`KindLayout` per agent kind present, in ``KIND_PREFIXES`` order."""
+    """One :class:`KindLayout` per agent kind present (:func:`~sioux_marl.scenario.model.agent_kind`), signals first."""
     out = []
-    for kind, prefix in KIND_PREFIXES.items():
-        members = [a for a in agents if a.startswith(prefix)]
+    for kind in KIND_PREFIXES:
+        members = [a for a in agents if agent_kind(a) == kind]
         if not members:
             continue
         blocks = tuple(layout[members[0]])

@@ -20,6 +20,7 @@ from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.maa2c_args import Args
 from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.errors import ConfigError, RunDirError
+from sioux_marl.scenario.model import agent_kind
 
 
 def torch_device(args: Args) -> torch.device:
@@ -91,7 +92,7 @@ def build_optimizer(args: Args, model: ActorCritic) -> torch.optim.Adam:
 
 def entropy_coefs(args: Args, agents: list[str], device: torch.device | str = "cpu") -> torch.Tensor:
     """Each agent's entropy coefficient ``beta_en`` (Eq. 16): ``entropy_signal`` or ``entropy_route``."""
-    return torch.tensor([args.entropy_signal if a.startswith("signal_") else args.entropy_route for a in agents], device=device)
+    return torch.tensor([args.entropy_signal if agent_kind(a) == "signal" else args.entropy_route for a in agents], device=device)
 
 
 def resume_state(

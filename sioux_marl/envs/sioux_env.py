@@ -108,7 +108,7 @@ from sioux_marl.envs.signals import LaneWatch, SignalBank, install_programs
 from sioux_marl.envs.tempdir import OwnedTempDir
 from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
-from sioux_marl.scenario.model import Scenario
+from sioux_marl.scenario.model import Scenario, agent_kind
 from sioux_marl.sim import Simulation
 from sioux_marl.version import ENV_ID
 
@@ -154,7 +154,8 @@ class SiouxParallelEnv(ParallelEnv):
         n_state = sum(len(ix) for ix in self._state_index.values())
         self.state_space = spaces.Box(cfg.state_clip[0], cfg.state_clip[1], (n_state,), np.float32)
         self._n_actions = np.array([self.action_spaces[a].n for a in self.possible_agents])
-        self._signal_ids = [a for a in self.possible_agents if a.startswith("signal_")]
+        self.agent_kinds = {a: agent_kind(a) for a in self.possible_agents}  # "signal" or "route", per agent
+        self._signal_ids = [a for a, kind in self.agent_kinds.items() if kind == "signal"]
         self._signals = SignalBank(sc.signals if cfg.controls_signals else (), cfg.control_step_s, cfg.transition_s)
         self._routes = RouteBank(sc.route_agents if cfg.controls_routes else (), sc.ods)
         self._watch = LaneWatch(sc.signals)

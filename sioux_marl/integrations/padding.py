@@ -36,16 +36,17 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from sioux_marl.errors import ConfigError
+from sioux_marl.scenario.model import agent_kind
 
 Groups = Literal["all", "prefix", "agent"] | Mapping[str, Sequence[str]]
 MaskMode = Literal["info", "obs"] | None
 
 
 def prefix_groups(agents: Sequence[str]) -> dict[str, list[str]]:
-    """``{"signal": [...], "route": [...]}``: agents grouped by the text before the last ``_``."""
+    """``{"signal": [...], "route": [...]}``: agents grouped by kind (:func:`~sioux_marl.scenario.model.agent_kind`)."""
     groups: dict[str, list[str]] = {}
     for agent in agents:
-        groups.setdefault(agent.rsplit("_", 1)[0], []).append(agent)
+        groups.setdefault(agent_kind(agent), []).append(agent)
     return groups
 
 

@@ -26,13 +26,14 @@ from typing import Any
 
 from sioux_marl.integrations import require
 from sioux_marl.integrations.padding import Groups, PaddedParallelEnv, resolve_groups
+from sioux_marl.scenario.model import agent_kind
 
 ENV_NAME = "sioux_marl"
 
 
 def map_by_prefix(agent_id: str, *args: Any, **kwargs: Any) -> str:
-    """Policy mapping ``signal_4 -> "signal"``, ``route_2 -> "route"`` (RLlib's mapping signature)."""
-    return agent_id.rsplit("_", 1)[0]
+    """Policy mapping ``signal_4 -> "signal"``, ``route_2 -> "route"`` by kind (RLlib's mapping signature)."""
+    return agent_kind(agent_id)
 
 
 def map_per_agent(agent_id: str, *args: Any, **kwargs: Any) -> str:

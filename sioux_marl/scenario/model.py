@@ -13,12 +13,26 @@ def natural_key(s: str) -> tuple:
     return (0, int(s), "") if s.isdigit() else (1, 0, s)
 
 
+# An agent's id is its kind's prefix and its name: the scenario mints ids here, and agent_kind
+# reads them back, so the kind of any id has this one source.
+KIND_PREFIXES = {"signal": "signal_", "route": "route_"}
+
+
 def signal_agent_id(junction: str) -> str:
-    return f"signal_{junction}"
+    return f"{KIND_PREFIXES['signal']}{junction}"
 
 
 def route_agent_id(k: int) -> str:
-    return f"route_{k}"
+    return f"{KIND_PREFIXES['route']}{k}"
+
+
+def agent_kind(agent_id: str) -> str:
+    """``"signal"`` or ``"route"``: the kind of an agent id of any scenario, its junction id
+    holding underscores or not (``signal_cluster_1098574052_1098574061`` is a signal agent)."""
+    for kind, prefix in KIND_PREFIXES.items():
+        if agent_id.startswith(prefix):
+            return kind
+    raise ValueError(f"{agent_id!r} is not an agent id: ids start with one of {list(KIND_PREFIXES.values())}")
 
 
 @dataclass(frozen=True)
