@@ -264,6 +264,26 @@ class Simulation:
     def edge_vehicles(self, edge: str) -> tuple[str, ...]:
         return self._hot.edge_vehicles(edge)
 
+    def lane_accumulated_waiting(self, lanes: Sequence[str]) -> np.ndarray:
+        """Per lane: the accumulated waiting time (SUMO's, over its waiting-time memory) of the
+        vehicles on it now, summed (what sumo-rl's diff-waiting-time reward reads)."""
+        ids, acc = self._hot.lane_vehicles, self.api.vehicle.getAccumulatedWaitingTime
+        return np.fromiter((sum(acc(v) for v in ids(lane)) for lane in lanes), float, len(lanes))
+
+    def lane_speed_ratios(self, lanes: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+        """Per lane: the sum over its vehicles of speed / allowed speed, and how many there are."""
+        ids, speed, allowed = self._hot.lane_vehicles, self.api.vehicle.getSpeed, self.api.vehicle.getAllowedSpeed
+        sums, counts = np.zeros(len(lanes)), np.zeros(len(lanes))
+        for i, lane in enumerate(lanes):
+            vehicles = ids(lane)
+            counts[i] = len(vehicles)
+            sums[i] = sum(speed(v) / max(allowed(v), 1e-9) for v in vehicles)
+        return sums, counts
+
+    def running_vehicles(self) -> tuple[str, ...]:
+        """The vehicles in the network now (departed, not arrived), in departure order."""
+        return tuple(self._alive)
+
     def lead_waiting_times(self, lanes: Sequence[str], halting: np.ndarray) -> np.ndarray:
         """Waiting time (since it stopped) of each lane's front vehicle; 0 where nothing halts."""
         out = np.zeros(len(lanes))

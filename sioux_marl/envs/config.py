@@ -6,7 +6,9 @@ import dataclasses
 import math
 import numbers
 from dataclasses import dataclass, fields
+from typing import Any
 
+from sioux_marl.envs import rewards
 from sioux_marl.envs.cooperation import REWARD_NORM_BY, Coefficients
 from sioux_marl.envs.demand import DEPARTURE_MODES
 from sioux_marl.envs.signals import SIGNAL_PROGRAMS
@@ -73,6 +75,14 @@ class EnvConfig(Coefficients):
     last step only (reading them costs a call per running vehicle), ``"step"`` at reset and every
     step (for tools that need the same info keys at every step). ``env.episode_metrics()`` gives
     them at any time."""
+    signal_reward: Any = "paper"
+    """The signal agents' local reward: a name (``"paper"``, Eq. 3; ``"queue"``, ``"diff_waiting"``,
+    ``"pressure"``, ``"average_speed"``), ``"module:function"``, a callable of a
+    :class:`~sioux_marl.envs.rewards.TrafficView`, or a mapping of agent ids to these (the others
+    keep ``"paper"``). See :mod:`~sioux_marl.envs.rewards`."""
+    route_reward: Any = "paper"
+    """The routing agents' local reward: ``"paper"`` (Eq. 6), ``"travel_time"``, or as for
+    ``signal_reward``."""
     episode_log: str | None = None
     """A CSV file the env appends one row to at the end of every episode: its control steps so far
     (over all its episodes), the episode's index and seed, and its metrics
@@ -136,6 +146,8 @@ class EnvConfig(Coefficients):
             need(name, ok, "a pair (low, high) with low < high")
             object.__setattr__(self, name, (float(v[0]), float(v[1])))
         need("episode_log", self.episode_log is None or isinstance(self.episode_log, str), "None or a file path (str)")
+        for name in rewards.KINDS:
+            rewards.check(name, getattr(self, name))
         need(
             "sumo_options",
             isinstance(self.sumo_options, tuple) and all(isinstance(o, str) for o in self.sumo_options),

@@ -1,4 +1,5 @@
-"""Observation and reward math of the paper (Eqs. 1, 3, 4, 6, 7-12, 17) as pure numpy code.
+"""Observation and reward-sharing math of the paper (Eqs. 1, 4, 7-12) as pure numpy code; the local
+rewards (Eqs. 3, 6 and the others) are :mod:`~sioux_marl.envs.rewards`.
 
 Observation of agent i: one flat float32 vector, blocks contiguous in this order (``layout[i]``
 gives each block's slice; an empty block is a zero-length slice, still present):
@@ -85,16 +86,6 @@ class Coefficients:
     ``"source"``: each local reward by its own factor before sharing (sioux_marl_v0's order)."""
 
 
-def signal_local_reward(wait: np.ndarray, first_wait: np.ndarray, alpha1: float) -> float:
-    """Eq. 3: minus the lanes' waiting time plus alpha1 times their first vehicle's wait."""
-    return -float(np.sum(np.asarray(wait, dtype=np.float64) + alpha1 * np.asarray(first_wait, dtype=np.float64)))
-
-
-def route_local_reward(arrived: float, alpha2: float) -> float:
-    """Eq. 6: alpha2 times the OD's vehicles arrived during the step."""
-    return float(alpha2 * arrived)
-
-
 def down_state(counts: np.ndarray, distances: np.ndarray, sigma: float) -> np.ndarray:
     """Eq. 4: downstream counts weighted by sigma**d, so far edges matter less."""
     return np.power(sigma, np.asarray(distances, dtype=np.float64)) * np.asarray(counts, dtype=np.float64)
@@ -103,11 +94,6 @@ def down_state(counts: np.ndarray, distances: np.ndarray, sigma: float) -> np.nd
 def normalise(x: np.ndarray | float, norm: float, clip: tuple[float, float]) -> np.ndarray:
     """clip(x / norm): puts every state or reward type on a comparable scale (§5.1.2)."""
     return np.clip(np.asarray(x, dtype=np.float64) / norm, clip[0], clip[1])
-
-
-def total_local_reward(local: Mapping[str, float]) -> float:
-    """Eq. 17's per-step term: the plain sum of raw local rewards (the training curve)."""
-    return float(sum(local.values()))
 
 
 def _gather(inputs: Mapping[str, np.ndarray], ids: tuple[str, ...], size: int, kind: str) -> np.ndarray:
@@ -300,7 +286,3 @@ class Cooperation:
         """:meth:`rewards` on raw local rewards in agent order."""
         lo, hi = self.coefficients.reward_clip
         return np.clip(self._weights @ raw, lo, hi)
-
-    def total_local_reward(self, local: Mapping[str, float]) -> float:
-        """Eq. 17's per-step term over the active agents only."""
-        return float(sum(local[a] for a in self.agents))

@@ -103,6 +103,7 @@ from sioux_marl.envs.cooperation import Cooperation
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.episode_log import append_episode
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
+from sioux_marl.envs.rewards import Rewards, TrafficView
 from sioux_marl.envs.routing import RouteBank
 from sioux_marl.envs.signals import LaneWatch, SignalBank, install_programs
 from sioux_marl.envs.tempdir import OwnedTempDir
@@ -159,6 +160,15 @@ class SiouxParallelEnv(ParallelEnv):
         self._signals = SignalBank(sc.signals if cfg.controls_signals else (), cfg.control_step_s, cfg.transition_s)
         self._routes = RouteBank(sc.route_agents if cfg.controls_routes else (), sc.ods)
         self._watch = LaneWatch(sc.signals)
+        route_ids = tuple(a for a, kind in self.agent_kinds.items() if kind == "route")
+        self._local = (
+            Rewards("signal_reward", cfg.signal_reward, tuple(self._signal_ids)),
+            Rewards("route_reward", cfg.route_reward, route_ids),
+        )
+        signals = {s.agent_id: s for s in sc.signals}
+        out = [(lane, i) for i, a in enumerate(self._signal_ids) for lane in dict.fromkeys(signals[a].link_out_lanes)]
+        self._out_lanes = (tuple(lane for lane, _ in out), np.array([i for _, i in out], dtype=np.intp))
+        self._od_prefixes = tuple(f"{ra.od}." for ra in sc.route_agents if ra.agent_id in route_ids)
         lengths = {lane: e.length for e in sc.edges.values() for lane in e.lanes}
         self._lane_lengths = np.array([lengths[lane] for lane in self._watch.lanes])
         self._tmp = OwnedTempDir()  # also removes the folders of envs whose process was killed
@@ -217,6 +227,8 @@ class SiouxParallelEnv(ParallelEnv):
         else:
             install_programs(self._sim, sc, cfg.signal_program)
         self._routes.reset(self._sim, (d.vehicle for d in deps if not d.compliant))
+        for local in self._local:
+            local.reset()
         self._metrics = EpisodeMetrics()
         self._t, self._seed = 0, seed
         self.agents = list(self.possible_agents)
@@ -313,13 +325,11 @@ class SiouxParallelEnv(ParallelEnv):
             running=run.running,
             sim_time=sim.time,
         )
-        first_wait = sim.lead_waiting_times(lanes, halting)
-        local = np.concatenate(
-            [
-                -self._watch.per_signal(wait + cfg.alpha1 * first_wait)[: len(self._signal_ids)],
-                cfg.alpha2 * self._routes.arrivals(arrived),
-            ]
-        )
+        view = TrafficView(
+            cfg, self._local[0].agents, self._local[1].agents, lanes, wait, halting, self._routes.arrivals(arrived),
+            sim, self._watch, self._out_lanes, self._od_prefixes,
+        )  # fmt: skip
+        local = np.concatenate([self._local[0](view), self._local[1](view)])
         rewards = dict(zip(self.agents, self.cooperation.rewards_pooled(local).tolist()))
         fingerprint = np.zeros(self._fp_size)
         fingerprint[self._fp_base + act[self._fp_agent]] = 1.0  # one-hot of the actions just taken

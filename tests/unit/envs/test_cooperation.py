@@ -13,9 +13,6 @@ from sioux_marl.envs.cooperation import (
     Cooperation,
     down_state,
     normalise,
-    route_local_reward,
-    signal_local_reward,
-    total_local_reward,
 )
 from sioux_marl.errors import ConfigError
 
@@ -54,13 +51,6 @@ def test_coefficients_are_table_b3():
     assert (c.wave_norm, c.wait_norm, c.arrival_norm, c.down_norm) == (2, 8, 16, 7)
     assert c.state_clip == (0, 2) and c.reward_clip == (-6, 6)
     assert (c.signal_reward_norm, c.route_reward_norm) == (400, 100)
-
-
-def test_local_rewards_eq3_eq6_and_total_eq17():
-    assert signal_local_reward(np.array([10.0, 0.0, 5.0]), np.array([4.0, 0.0, 1.0]), 1.0) == -20.0
-    assert signal_local_reward(np.array([10.0, 5.0]), np.array([4.0, 1.0]), 2.0) == -25.0
-    assert route_local_reward(3, 1000.0) == 3000.0
-    assert total_local_reward({"signal_1": -20.0, "route_1": 3000.0}) == 2980.0
 
 
 def test_route_2_down_state_uses_paper_alphas(scenario):
