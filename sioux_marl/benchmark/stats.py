@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from sioux_marl.scenario.identity import env_identity
-from sioux_marl.version import ENV_ID
+from sioux_marl.version import ENV_ID, __version__
 
 # Table 2's metrics, then Fig. 12's completion rate and Eq. 17's total reward: (key, Markdown header).
 # Time loss and waiting time average over arrived trips only, so a gridlock that lets few vehicles
@@ -127,14 +127,15 @@ def write_report(
     beside it (same name, ``.md``); returns both paths. ``about`` (e.g. the run, its mode and
     whether actions were greedy) goes into the JSON as fields, so that a reader need not parse the title.
     The JSON also records the env id (``env``) and, for ``scenario`` (default: ``about["scenario"]``),
-    its ``scenario_hash``: numbers of another env version or scenario content do not compare."""
+    its ``scenario_hash``: numbers of another env version or scenario content do not compare; and
+    the package version that wrote it (``package``)."""
     about = dict(about or {})
     scenario = about.get("scenario") if scenario is None else scenario
     identity = {"env": ENV_ID} if scenario is None else env_identity(scenario)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     # about's own "scenario" (the name or folder the run was given) wins over the scenario's name.
-    report = {"title": title, **identity, **about, "summary": summary, "episodes": list(results)}
+    report = {"title": title, **identity, "package": __version__, **about, "summary": summary, "episodes": list(results)}
     path.write_text(json.dumps(report, indent=2))
     md = path.with_suffix(".md")
     n = max((s["n"] for s in summary.values()), default=0)

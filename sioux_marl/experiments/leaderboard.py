@@ -73,6 +73,7 @@ def run_one(
         "seed": spec.seed,
         "budget_steps": spec.total_steps,
         "train_horizon_s": spec.horizon_s,
+        "horizon_s": sioux_marl.parallel_env(spec.scenario, spec.mode).config.horizon_s,  # the held-out episodes' length
         "eval_seeds": seeds,
         "greedy": greedy,
         "command": command,
