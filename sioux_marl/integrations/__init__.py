@@ -23,7 +23,7 @@ import importlib
 from types import ModuleType
 
 from sioux_marl.errors import SiouxMarlError
-from sioux_marl.integrations.padding import PaddedParallelEnv, padded_parallel_env, prefix_groups, resolve_groups
+from sioux_marl.integrations.padding import PaddedParallelEnv, pad_kind, padded_parallel_env, prefix_groups, resolve_groups
 
 
 class MissingExtraError(SiouxMarlError, ImportError):
@@ -45,4 +45,12 @@ def require(module: str, extra: str, feature: str | None = None) -> ModuleType:
         raise MissingExtraError(module, extra, feature or f"sioux_marl's {extra} integration") from exc
 
 
-__all__ = ["MissingExtraError", "PaddedParallelEnv", "padded_parallel_env", "prefix_groups", "require", "resolve_groups"]
+__all__ = [
+    "MissingExtraError",
+    "PaddedParallelEnv",
+    "pad_kind",
+    "padded_parallel_env",
+    "prefix_groups",
+    "require",
+    "resolve_groups",
+]

@@ -50,6 +50,22 @@ def prefix_groups(agents: Sequence[str]) -> dict[str, list[str]]:
     return groups
 
 
+def pad_kind(env: ParallelEnv, observations: Mapping[str, np.ndarray], kind: str) -> tuple[list[str], np.ndarray]:
+    """One agent kind's observations (``"signal"`` or ``"route"``) as one array, for a hand-written
+    policy per kind: ``(agents, array)``, one float32 row per agent of that kind in the env's order,
+    zero-padded at the end to the kind's widest observation, as ``PaddedParallelEnv(groups="prefix")``
+    pads them; the row of an agent absent from ``observations`` is zeros."""
+    members = [a for a in env.possible_agents if agent_kind(a) == kind]
+    if not members:
+        raise ConfigError("kind", kind, f"an agent kind of this env: {sorted({agent_kind(a) for a in env.possible_agents})}")
+    out = np.zeros((len(members), max(int(env.observation_space(a).shape[0]) for a in members)), np.float32)
+    for i, a in enumerate(members):
+        if a in observations:
+            o = np.asarray(observations[a], dtype=np.float32)
+            out[i, : o.shape[0]] = o
+    return members, out
+
+
 def resolve_groups(groups: Groups, agents: Sequence[str]) -> dict[str, list[str]]:
     """A group map from ``"all"`` (one group ``"agents"``), ``"prefix"``, ``"agent"`` or a mapping."""
     if groups == "all":

@@ -121,3 +121,22 @@ def test_values_that_are_not_padded_actions_still_reach_the_env_checks():
         env.step({a: np.int64(3) if a == "signal_1" else np.array(0) for a in env.agents})  # numpy scalars map too
     finally:
         env.close()
+
+
+def test_pad_kind_stacks_one_kinds_observations_as_the_padded_env_pads_them():
+    from sioux_marl.integrations import pad_kind
+
+    raw = sioux_marl.parallel_env("paper_example", **CFG)
+    padded = padded_parallel_env("paper_example", groups="prefix", action_mask=None, **CFG)
+    obs, _ = raw.reset(seed=3)
+    wide, _ = padded.reset(seed=3)
+    for kind in ("signal", "route"):
+        agents, array = pad_kind(raw, obs, kind)
+        assert agents == padded.groups[kind] and array.dtype == np.float32
+        np.testing.assert_array_equal(array, np.stack([wide[a] for a in agents]))
+    agents, array = pad_kind(raw, {"route_1": obs["route_1"]}, "route")
+    assert not array[1:].any() and array[0, : obs["route_1"].shape[0]].tolist() == obs["route_1"].tolist()
+    with pytest.raises(ConfigError, match=r"an agent kind of this env: \['route', 'signal'\]"):
+        pad_kind(raw, obs, "vehicle")
+    raw.close()
+    padded.close()
