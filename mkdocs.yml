@@ -17,6 +17,7 @@ nav:
   - Reproducing the paper: paper.md
   - Scenarios and your own network: scenarios.md
   - Integrations: integrations.md
+  - Extending: extending.md
   - Performance: performance.md
   - Changelog: changelog.md
 
