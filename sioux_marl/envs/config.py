@@ -17,7 +17,7 @@ from sioux_marl.scenario.loader import MAX_HORIZON_S
 from sioux_marl.sim import BACKENDS
 
 MODES = ("joint", "signal", "routing")
-INFO_METRICS = ("end", "step")
+INFO_METRICS = ("end", "step", "none")
 # Beyond these a value is a slip, not an experiment: the scale that Fig. 12 sweeps is 0.5-2, and a
 # scenario's own demand cap (MAX_EPISODE_VEHICLES) is checked again at reset, where it is known.
 MAX_DEMAND_SCALE = 1000.0
@@ -73,8 +73,8 @@ class EnvConfig(Coefficients):
     info_metrics: str = "end"
     """When ``infos`` carry the episode-so-far metrics besides ``local_reward``: ``"end"`` at the
     last step only (reading them costs a call per running vehicle), ``"step"`` at reset and every
-    step (for tools that need the same info keys at every step). ``env.episode_metrics()`` gives
-    them at any time."""
+    step, ``"none"`` never (the same keys at every step, as TorchRL needs, at no cost: a learner's
+    wrapper takes it). ``env.episode_metrics()`` gives them at any time."""
     signal_reward: Any = "paper"
     """The signal agents' local reward: a name (``"paper"``, Eq. 3; ``"queue"``, ``"diff_waiting"``,
     ``"pressure"``, ``"average_speed"``), ``"module:function"``, a callable of a

@@ -343,7 +343,7 @@ class SiouxParallelEnv(ParallelEnv):
         done = self._t >= cfg.num_steps
         # The metrics read every running vehicle's distance and time loss, about a fifth of the
         # env's own work per step (4.5 % of a step under max-pressure), so by default only the last step pays.
-        summary = summarise(self._metrics, sim) if done or cfg.info_metrics == "step" else {}
+        summary = summarise(self._metrics, sim) if cfg.info_metrics == "step" or (done and cfg.info_metrics == "end") else {}
         agents = self.agents
         infos = {a: {"local_reward": r, **summary} for a, r in zip(agents, local.tolist())}
         self._steps_run += 1
@@ -352,7 +352,7 @@ class SiouxParallelEnv(ParallelEnv):
             if cfg.episode_log is not None:
                 self._episodes_run += 1
                 lead = {"control_steps": self._steps_run, "episode": self._episodes_run - 1, "seed": self._seed}
-                append_episode(cfg.episode_log, {**lead, **summary})
+                append_episode(cfg.episode_log, {**lead, **(summary or summarise(self._metrics, sim))})
         return obs, rewards, dict.fromkeys(agents, False), dict.fromkeys(agents, done), infos
 
     def state(self) -> np.ndarray:

@@ -54,15 +54,17 @@ def torchrl_env(
     """A ``PettingZooWrapper`` over ``sioux_marl.parallel_env(scenario, mode, **config)``.
 
     Starts the simulation (TorchRL resets the env to build its info specs). TorchRL needs the
-    same info keys at every step, so the metrics come with every step unless ``info_metrics`` says
-    otherwise.
+    same info keys at every step, so by default the infos carry no metrics (``info_metrics="none"``:
+    ``local_reward`` and ``action_mask`` only); reading them at every step (``"step"``) made a
+    rollout 1.2x as long (``python -m benchmarks.torchrl_overhead``). The episodes' metrics are in
+    ``episode_log`` or ``episode_metrics()``.
     """
     require("torchrl", "torchrl", "torchrl_env()")
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
 
     from sioux_marl.envs.sioux_env import parallel_env
 
-    config.setdefault("info_metrics", "step")
+    config.setdefault("info_metrics", "none")
     padded = PaddedParallelEnv(partial(parallel_env, scenario, mode, **config), groups=group_by, action_mask="info")
     # categorical_actions: integer actions (not one-hot), which is what the env takes.
     return PettingZooWrapper(

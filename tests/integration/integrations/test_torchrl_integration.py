@@ -33,13 +33,16 @@ def test_prefix_groups_rollout_keys_and_shapes():
             assert td[group, "action_mask"].shape == (n, agents, n_actions)
             assert td["next", group, "reward"].shape == (n, agents, 1)
             assert td["next", group, "done"].shape == (n, agents, 1)
-            assert td["next", group, "info", "sim_time_s"].shape == (n, agents)
+            assert td["next", group, "info", "local_reward"].shape == (n, agents)
+            assert "sim_time_s" not in td["next", group, "info"].keys()  # no metrics per step by default: they cost
             # random actions respect the mask: a padded action is never taken
             taken = td[group, "action_mask"].gather(-1, td[group, "action"].unsqueeze(-1))
             assert taken.all()
         assert td["signal", "action_mask"][0, 0].tolist() == [True, True, False, False]  # signal_1 has 2 phases
         assert td["next", "state"].shape == (n, 85)
-        assert td["next", "signal", "info", "sim_time_s"][-1, 0].item() == 5 * n
+        with_metrics = torchrl_env("paper_example", horizon_s=100, info_metrics="step")
+        assert with_metrics.rollout(n)["next", "signal", "info", "sim_time_s"][-1, 0].item() == 5 * n
+        with_metrics.close()
         # the episode ends (all agents truncated) after horizon_s / control_step_s steps
         full = env.rollout(100, break_when_any_done=True)
         assert full.batch_size == (STEPS,) and full["next", "done"][-1].item() and not full["next", "done"][:-1].any()
