@@ -59,7 +59,7 @@ def run_one(
 
     if isinstance(eval_episodes, bool) or not isinstance(eval_episodes, int) or eval_episodes < 1:
         raise ConfigError("eval_episodes", eval_episodes, "an integer >= 1")
-    name = f"{learner}_s{spec.seed}"
+    name = result_path(out, learner, spec.total_steps, spec.seed).stem
     load_before = os.getloadavg()[0]
     trained = train(learner, spec, runs_dir / name)
     load = {"cpus": len(allowed_cpus()), "load_avg_1m": [round(load_before, 2), round(os.getloadavg()[0], 2)]}
@@ -290,8 +290,10 @@ def _result_files(folder: Path) -> list[Path]:
     return sorted(p for p in Path(folder).glob("*.json"))
 
 
-def result_path(out: Path, learner: str, seed: int) -> Path:
-    return Path(out) / f"{learner}_s{seed}.json"
+def result_path(out: Path, learner: str, budget: int, seed: int) -> Path:
+    """``<out>/<learner>_<budget>_s<seed>.json``: one file per (learner, budget, seed), so results of
+    two budgets share a folder and a sweep stopped part-way knows what it finished."""
+    return Path(out) / f"{learner}_{budget}_s{seed}.json"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -336,7 +338,7 @@ def run_command(ns: argparse.Namespace) -> int:
         command = ns.command_line or shlex.join(["sioux-marl", *sys.argv[1:]])
         for seed in ns.seeds:
             for learner in ns.learners:
-                done = result_path(ns.out, learner, seed)
+                done = result_path(ns.out, learner, ns.total_steps, seed)
                 if done.is_file() and not ns.redo:  # a sweep stopped part-way goes on where it stopped
                     print(f"kept: {done} (--redo to train it again)", flush=True)
                     continue

@@ -298,7 +298,7 @@ def test_an_unreadable_newest_checkpoint_falls_back_to_the_previous_and_the_resu
     newest.write_bytes(newest.read_bytes()[:1000])  # truncated
     with pytest.warns(RecoveryWarning, match="using the previous checkpoint"):  # and the evaluation goes on
         assert main(["evaluate", str(copy), "--episodes", "1", "--no-progress", "--out", str(copy.parent / "ev.json")]) == 0
-    with pytest.warns(RecoveryWarning, match=rf"{newest}: is not a readable checkpoint.*episode 8"):
+    with pytest.warns(RecoveryWarning, match=rf"{newest}: does not match its checksum in checkpoint.pt.sha256.*episode 8"):
         train(replace(Args.load(copy), resume=str(copy)))
     assert (copy / "checkpoint.bad.pt").is_file()  # set aside: the next saves did not rotate it over the good one
     assert_same_run(copy, whole)
@@ -307,7 +307,7 @@ def test_an_unreadable_newest_checkpoint_falls_back_to_the_previous_and_the_resu
 @pytest.mark.parametrize(
     "damage, file, message",
     [
-        (lambda run: (run / "checkpoint.pt").write_bytes(b"\x00" * 64), "checkpoint.pt", "is not a readable checkpoint"),
+        (lambda run: (run / "checkpoint.pt").write_bytes(b"\x00" * 64), "checkpoint.pt", "does not match its checksum"),
         (lambda run: (run / "checkpoint.pt").write_bytes(b""), "checkpoint.pt", r"is empty \(0 bytes\)"),
         (lambda run: (run / "args.json").write_text('{"mode": "joint",'), "args.json", "is not valid JSON"),
         (lambda run: (run / "progress.csv").write_text("garbage\n1,2,3\n"), "progress.csv", "has the columns"),

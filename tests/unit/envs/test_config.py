@@ -37,7 +37,7 @@ def test_numpy_scalars_are_accepted_and_stored_as_python_numbers():
         ({"reward_clip": (1, -1)}, "reward_clip", "low < high"),
         ({"wave_range_m": 0}, "wave_range_m", "(0.0"),
         ({"demand_scale": float("nan")}, "demand_scale", "number"),
-        ({"info_metrics": "always"}, "info_metrics", "('end', 'step')"),
+        ({"info_metrics": "always"}, "info_metrics", "('end', 'step', 'none')"),
     ],
 )
 def test_invalid_values_name_field_and_allowed(kw, field, allowed):
