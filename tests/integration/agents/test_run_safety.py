@@ -458,3 +458,28 @@ def test_a_run_from_before_checksums_resumes_bit_exact(tmp_path, whole):
     train(replace(Args.load(run), resume=str(run), total_steps=TINY.total_steps))
     assert_same_run(run, whole)
     assert (run / "checkpoint.pt.sha256").is_file()  # its new checkpoints have their sums
+
+
+def test_a_full_disk_mid_run_is_a_typed_error_and_the_resume_after_it_equals_the_whole_run(tmp_path, whole, monkeypatch):
+    import errno
+
+    from sioux_marl.agents import checkpoints
+    from sioux_marl.errors import CheckpointWriteError
+
+    real_save, saves = torch.save, []
+
+    def full_at_the_third(state, path):
+        saves.append(path)
+        if len(saves) == 3:  # the checkpoint of episode 6: half written, then no space
+            path.write_bytes(b"PK\x03\x04")
+            raise OSError(errno.ENOSPC, "No space left on device")
+        real_save(state, path)
+
+    monkeypatch.setattr(checkpoints.torch, "save", full_at_the_third)
+    run = tmp_path / "run"
+    with pytest.raises(CheckpointWriteError, match="no space left on the device") as info:
+        train(replace(TINY, out=str(run)))
+    assert info.value.kept and not (run / "checkpoint.pt.tmp").exists() and read_checkpoint(run)["episode"] == 4
+    monkeypatch.undo()  # space freed
+    train(replace(Args.load(run), resume=str(run)))
+    assert_same_run(run, whole)
