@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 
+from sioux_marl.version import PAPER_CHOICE, TASK_CHOICES
+
 
 class SiouxMarlError(Exception):
     """Base class of every error this package raises on purpose."""
@@ -46,16 +48,19 @@ class ConfigError(SiouxMarlError, ValueError):
 
 
 class EnvVersionError(ConfigError):
-    """A checkpoint made on another env version or scenario content than this package runs.
+    """A checkpoint or result made on another env version, scenario content, reward or observation
+    than asked for.
 
-    ``recorded`` and ``current`` are identities (``env``, ``scenario``, ``scenario_hash``, see
+    ``recorded`` and ``current`` are identities (``env``, ``scenario``, ``scenario_hash`` and the
+    rewards and observations that are not the paper's, see
     :func:`~sioux_marl.scenario.identity.env_identity`); ``field`` is the first that differs.
     """
 
     def __init__(self, path: str, recorded: dict, current: dict, note: str = ""):
         self.path, self.recorded, self.current, self.note = str(path), dict(recorded), dict(current), note
-        self.field = next((k for k in ("env", "scenario_hash") if recorded.get(k) != current.get(k)), "env")
-        self.value, self.allowed = recorded.get(self.field), current.get(self.field)
+        fields = {"env": None, "scenario_hash": None, **dict.fromkeys(TASK_CHOICES, PAPER_CHOICE)}
+        self.field = next((k for k, d in fields.items() if recorded.get(k, d) != current.get(k, d)), "env")
+        self.value, self.allowed = recorded.get(self.field, fields[self.field]), current.get(self.field, fields[self.field])
         # ValueError's own init: ConfigError's message would not say which checkpoint or why.
         ValueError.__init__(
             self,
@@ -253,7 +258,8 @@ def _rebuild_scenario_error(file: str, message: str, row: int | None, field: str
 
 def _identity_text(identity: dict) -> str:
     digest = identity.get("scenario_hash")
+    chosen = "".join(f", {k} {identity[k]!r}" for k in TASK_CHOICES if identity.get(k, PAPER_CHOICE) != PAPER_CHOICE)
     return (
         f"env {identity.get('env')} with scenario {identity.get('scenario')!r} "
-        f"(scenario_hash {digest[:12] + '...' if digest else 'not recorded'})"
+        f"(scenario_hash {digest[:12] + '...' if digest else 'not recorded'}{chosen})"
     )

@@ -6,3 +6,8 @@ __version__ = "0.4.0"  # the package's (pyproject.toml's); results record it
 ENV_ID = "sioux_marl_v1"
 # What a result that records no env id was computed on: the versions before ids were recorded.
 UNVERSIONED_ENV = "sioux_marl_v0"
+# The env settings that choose what the agents observe and are rewarded by: part of the task, so an
+# identity records each that is not the paper's ("paper"). With the paper's an identity is what it
+# was before these were choices, and every result recorded then stays valid.
+TASK_CHOICES = ("signal_reward", "route_reward", "signal_observation", "route_observation")
+PAPER_CHOICE = "paper"

@@ -62,7 +62,7 @@ def save_checkpoint(
     state = {
         "format": FORMAT,
         "args": args.to_dict(),
-        "identity": env_identity(args.scenario),
+        "identity": env_identity(args.scenario, args.env_config()),
         "model": model.state_dict(),
         "optimizer": optimizer.state_dict(),
         "episode": episode,
@@ -237,10 +237,11 @@ def _read_state(path: Path, record: dict | None) -> dict[str, Any]:
 
 
 def check_identity(state: dict[str, Any], path: str | Path) -> None:
-    """Refuse a checkpoint whose env id or scenario hash is not what its scenario gives today: its
+    """Refuse a checkpoint whose env id, scenario hash, rewards or observations are not what its
+    scenario and its run's env settings give today: its
     nets were fitted to another task, so evaluating them would report that task's policy as this
     one's, and resuming would mix the two (:func:`~sioux_marl.scenario.identity.require_same_task`)."""
-    require_same_task(state.get("identity"), state["args"]["scenario"], path)
+    require_same_task(state.get("identity"), state["args"]["scenario"], path, state["args"].get("env") or {})
 
 
 def _run_record(run_dir: Path) -> dict | None:

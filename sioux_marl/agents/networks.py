@@ -3,7 +3,9 @@
 Each agent i has a policy net and a value net (no shared layers): one ReLU FC layer per state type
 (SA: wave 140, wait 60, arrival 50, fingerprint 70; RA: arrival 20, down 70, wave 200, fingerprint
 50 — the paper's FC1-FC4), their outputs concatenated into an LSTM of 128, then a softmax policy
-head or a scalar value head.
+head or a scalar value head. Another observation (``signal_observation``, ``route_observation``)
+brings its own blocks (the env's ``observation_layout``): FC widths are taken in order, one per
+block, so sumo-rl's four blocks use all four and a one-block observation the first.
 
 Running 58 small nets one by one costs 58 Python calls per layer, so the nets of a tower (all policy
 nets, or all value nets) are *stacked*: a layer holds ``(n_agents, in, out)`` weights applied with
@@ -28,6 +30,7 @@ import torch
 from torch import Tensor, nn
 
 from sioux_marl.agents.inputs import KindLayout
+from sioux_marl.errors import ConfigError
 
 State = tuple[Tensor, Tensor]  # LSTM (h, c), each (n_agents, n_envs, lstm_size)
 
@@ -147,7 +150,12 @@ class Tower(nn.Module):
         self.fc = nn.ModuleDict()
         self.ih = nn.ModuleDict()
         for lay in layouts:
-            widths = hidden[lay.kind]
+            if len(lay.pads) > len(hidden[lay.kind]):
+                raise ConfigError(
+                    f"{lay.kind}_hidden", tuple(hidden[lay.kind]),
+                    f"a width for each of the {len(lay.pads)} blocks of the {lay.kind} agents' observation {list(lay.blocks)}",
+                )  # fmt: skip
+            widths = tuple(hidden[lay.kind])[: len(lay.pads)]  # an observation of fewer blocks uses the first widths
             n = len(lay.agents)
             self.fc[lay.kind] = nn.ModuleList(StackedLinear(n, p, w) for p, w in zip(lay.pads, widths))
             for j, layer in enumerate(self.fc[lay.kind]):

@@ -105,7 +105,7 @@ def export_pretrained(run_dir: str | Path, name: str, root: str | Path | None = 
     weights = {k.removeprefix("policy."): v for k, v in state["model"].items() if k.startswith("policy.")}
     about = {
         "name": name,
-        "identity": env_identity(args.scenario),
+        "identity": env_identity(args.scenario, args.env_config()),
         "scenario": args.scenario,
         "mode": args.mode,
         "env_config": args.env_config(),
@@ -209,7 +209,8 @@ def _slices(tower: torch.nn.Module) -> list[tuple[str, torch.Tensor]]:
 
 def _load(folder: Path, greedy: bool, name: str) -> MAA2CPolicy:
     about = read_about(folder)
-    require_same_task(about["identity"], about["scenario"], folder / ABOUT)  # EnvVersionError: nets of another task
+    # EnvVersionError: nets of another task
+    require_same_task(about["identity"], about["scenario"], folder / ABOUT, about["env_config"])
     model, agents = _nets(about, name, folder / ABOUT)
     files = about["weights"].get("sha256")
     if not isinstance(files, dict) or sorted(files) != sorted(agents):

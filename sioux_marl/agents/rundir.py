@@ -71,7 +71,7 @@ def claim_run_dir(out: Path, overwrite: bool) -> None:
 
 def write_run_record(out: Path, args: Any) -> None:
     """``args.json`` (the Args, loadable by ``Args.load``) and ``env.json`` (what the run trains on)."""
-    for name, record in (("args.json", args.to_dict()), ("env.json", env_identity(args.scenario))):
+    for name, record in (("args.json", args.to_dict()), ("env.json", env_identity(args.scenario, args.env_config()))):
         tmp = out / f"{name}.tmp"  # renamed in whole: a kill never leaves half a file for resume to trip on
         tmp.write_text(json.dumps(record, indent=2))
         os.replace(tmp, out / name)

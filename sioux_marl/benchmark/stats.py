@@ -131,7 +131,7 @@ def write_report(
     the package version that wrote it (``package``)."""
     about = dict(about or {})
     scenario = about.get("scenario") if scenario is None else scenario
-    identity = {"env": ENV_ID} if scenario is None else env_identity(scenario)
+    identity = {"env": ENV_ID} if scenario is None else env_identity(scenario, about.get("env_config"))
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     # about's own "scenario" (the name or folder the run was given) wins over the scenario's name.

@@ -8,7 +8,7 @@ import numbers
 from dataclasses import dataclass, fields
 from typing import Any
 
-from sioux_marl.envs import rewards
+from sioux_marl.envs import observations, rewards
 from sioux_marl.envs.cooperation import REWARD_NORM_BY, Coefficients
 from sioux_marl.envs.demand import DEPARTURE_MODES
 from sioux_marl.envs.signals import SIGNAL_PROGRAMS
@@ -78,11 +78,18 @@ class EnvConfig(Coefficients):
     signal_reward: Any = "paper"
     """The signal agents' local reward: a name (``"paper"``, Eq. 3; ``"queue"``, ``"diff_waiting"``,
     ``"pressure"``, ``"average_speed"``), ``"module:function"``, a callable of a
-    :class:`~sioux_marl.envs.rewards.TrafficView`, or a mapping of agent ids to these (the others
+    :class:`~sioux_marl.envs.traffic_view.TrafficView`, or a mapping of agent ids to these (the others
     keep ``"paper"``). See :mod:`~sioux_marl.envs.rewards`."""
     route_reward: Any = "paper"
     """The routing agents' local reward: ``"paper"`` (Eq. 6), ``"travel_time"``, or as for
     ``signal_reward``."""
+    signal_observation: Any = "paper"
+    """The signal agents' observation: ``"paper"`` (Eq. 7), ``"sumo_rl"`` (sumo-rl's default:
+    phase one-hot, min-green flag, lane densities and queues), ``"module:Class"`` or a class made
+    with an :class:`~sioux_marl.envs.observations.ObservationSetup` that gives each agent's space.
+    See :mod:`~sioux_marl.envs.observations`."""
+    route_observation: Any = "paper"
+    """The routing agents' observation: ``"paper"`` (Eq. 8), or as for ``signal_observation``."""
     episode_log: str | None = None
     """A CSV file the env appends one row to at the end of every episode: its control steps so far
     (over all its episodes), the episode's index and seed, and its metrics
@@ -148,6 +155,8 @@ class EnvConfig(Coefficients):
         need("episode_log", self.episode_log is None or isinstance(self.episode_log, str), "None or a file path (str)")
         for name in rewards.KINDS:
             rewards.check(name, getattr(self, name))
+        for name in observations.KINDS:
+            observations.check(name, getattr(self, name))
         need(
             "sumo_options",
             isinstance(self.sumo_options, tuple) and all(isinstance(o, str) for o in self.sumo_options),

@@ -40,69 +40,12 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-from functools import cached_property
 from typing import Any
 
 import numpy as np
 
+from sioux_marl.envs.traffic_view import TrafficView
 from sioux_marl.errors import ConfigError
-
-
-@dataclass
-class TrafficView:
-    """What a reward may read at the end of a control step. Arrays over ``lanes`` (every signal
-    agent's approach lanes, agent after agent) come measured with the step; the properties below
-    ask SUMO when first read, so a reward pays only for what it reads. Stable: a reward written
-    against it keeps working."""
-
-    config: Any  # the env's EnvConfig: coefficients such as alpha1, alpha2, control_step_s
-    signal_agents: tuple[str, ...]
-    route_agents: tuple[str, ...]
-    lanes: tuple[str, ...]
-    halting_seconds: np.ndarray  # per lane: vehicle-seconds halting during the step
-    halting: np.ndarray  # per lane: vehicles halting at the step's end (its queue)
-    arrived: np.ndarray  # per routing agent: its OD's vehicles arrived during the step
-    _sim: Any = field(repr=False)
-    _watch: Any = field(repr=False)  # envs.signals.LaneWatch of the lanes
-    _out: tuple[tuple[str, ...], np.ndarray] = field(repr=False)  # outgoing lanes, and their signal agent's index
-    _ods: tuple[str, ...] = field(repr=False)  # each routing agent's OD's vehicle id prefix
-
-    def per_signal(self, values: np.ndarray) -> np.ndarray:
-        """A per-lane array summed over each signal agent's approach lanes."""
-        return self._watch.per_signal(np.asarray(values, dtype=float))[: len(self.signal_agents)]
-
-    @cached_property
-    def first_wait(self) -> np.ndarray:
-        """Per lane: the waiting time (s) of its first vehicle; 0 where nothing halts."""
-        return self._sim.lead_waiting_times(self.lanes, self.halting)
-
-    @cached_property
-    def counts(self) -> np.ndarray:
-        """Per lane: the vehicles on it now."""
-        return self._sim.lane_counts(self.lanes)
-
-    @cached_property
-    def out_counts(self) -> np.ndarray:
-        """Per signal agent: the vehicles on its outgoing lanes now."""
-        lanes, owner = self._out
-        return np.bincount(owner, self._sim.lane_counts(lanes), minlength=len(self.signal_agents))
-
-    @cached_property
-    def accumulated_waiting(self) -> np.ndarray:
-        """Per lane: the accumulated waiting time (s) of the vehicles on it now, summed."""
-        return self._sim.lane_accumulated_waiting(self.lanes)
-
-    @cached_property
-    def speed_ratios(self) -> tuple[np.ndarray, np.ndarray]:
-        """Per lane: the sum over its vehicles of speed / allowed speed, and their number."""
-        return self._sim.lane_speed_ratios(self.lanes)
-
-    @cached_property
-    def od_running(self) -> np.ndarray:
-        """Per routing agent: its OD's vehicles in the network now."""
-        running = self._sim.running_vehicles()
-        return np.array([float(sum(v.startswith(p) for v in running)) for p in self._ods])
 
 
 def paper_signal(view: TrafficView) -> np.ndarray:

@@ -30,11 +30,13 @@ class SignalBank:
         self.transition_s = transition_s
         self._greens = [tuple(p.state for p in s.phases) for s in self.signals]
         self.phase = np.zeros(len(self.signals), dtype=np.int64)
+        self.green_s = np.zeros(len(self.signals))  # how long each phase has shown green, at a step's end
         self.shown = [g[0] for g in self._greens]
 
     def reset(self) -> list[tuple[str, str]]:
         """Every signal on its first phase; returns the (junction, state) settings to apply."""
         self.phase[:] = 0
+        self.green_s[:] = 0.0
         self.shown = [g[0] for g in self._greens]
         return [(s.junction, st) for s, st in zip(self.signals, self.shown)]
 
@@ -43,6 +45,10 @@ class SignalBank:
         schedule: list[list[tuple[str, str]]] = [[] for _ in range(self.control_step_s)]
         for i, (sig, a) in enumerate(zip(self.signals, actions)):
             green = self._greens[i][a]
+            if a == self.phase[i]:
+                self.green_s[i] += self.control_step_s
+            else:
+                self.green_s[i] = self.control_step_s - self.transition_s
             if a == self.phase[i] or self.transition_s == 0:
                 if self.shown[i] != green:
                     schedule[0].append((sig.junction, green))

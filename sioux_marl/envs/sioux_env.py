@@ -22,8 +22,8 @@ Actions
     into its routes (``scenario.route_agents[i].routes``): every compliant vehicle of its OD on its
     upstream edge is rerouted onto that route's remaining edges.
 
-Observations (Eqs. 7-8)
-    ``Box(0, max(state_clip[1], 1))`` float32, blocks in a fixed order, each normalised by its factor
+Observations (Eqs. 7-8, or a plug-in: :mod:`~sioux_marl.envs.observations`)
+    The paper's, by default: ``Box(0, max(state_clip[1], 1))`` float32, blocks in a fixed order, each normalised by its factor
     and clipped: SA ``wave`` (own approach lanes, then relevant SAs'), ``wait``, ``arrival`` of
     relevant RAs, ``fingerprint``; RA ``arrival`` (own, then relevant RAs'), ``down``, ``wave`` of
     relevant SAs, ``fingerprint``. ``env.observation_layout[agent]`` maps block name -> slice, so a
@@ -35,7 +35,7 @@ Observations (Eqs. 7-8)
     actions is used (uniform after reset). Relevance is restricted to the agents of the mode.
     ``state()`` concatenates every agent's own normalised blocks (for centralised critics).
 
-Rewards (Eqs. 3, 6, 9-12)
+Rewards (Eqs. 3, 6, 9-12; other local rewards: :mod:`~sioux_marl.envs.rewards`)
     SA local = -sum over lanes (wait + alpha1 * first-vehicle waiting time); RA local = alpha2 *
     vehicles of its OD arrived in the step. Relevant agents' raw local rewards are added to the
     agent's own (beta_ss; beta_sr * delta**d; beta_rs * delta**d), the sum is divided by the
@@ -81,6 +81,9 @@ Version history
     infos only, unless ``info_metrics="step"``.
     v1 (0.3.1, 0.3.2): the same task.
     v1 (0.4.0): the same task; a mode whose agents the scenario lacks is refused (ConfigError).
+    Rewards and observations are choices (``signal_reward``, ``route_reward``,
+    ``signal_observation``, ``route_observation``); the identity records each that is not the
+    paper's, so with the paper's every v1 result stays valid.
 """
 
 from __future__ import annotations
@@ -103,10 +106,12 @@ from sioux_marl.envs.cooperation import Cooperation
 from sioux_marl.envs.demand import departures, write_routes
 from sioux_marl.envs.episode_log import append_episode
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
-from sioux_marl.envs.rewards import Rewards, TrafficView
+from sioux_marl.envs.observations import Observations, is_paper
+from sioux_marl.envs.rewards import Rewards
 from sioux_marl.envs.routing import RouteBank
 from sioux_marl.envs.signals import LaneWatch, SignalBank, install_programs
 from sioux_marl.envs.tempdir import OwnedTempDir
+from sioux_marl.envs.traffic_view import TrafficView, ViewSource
 from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario, agent_kind
@@ -140,7 +145,7 @@ class SiouxParallelEnv(ParallelEnv):
         _require_agents(sc, cfg)
         self.possible_agents = [*(sc.signal_ids if cfg.controls_signals else ()), *(sc.route_ids if cfg.controls_routes else ())]
         self.cooperation = Cooperation(sc.relevance, sc.signals, sc.route_agents, self.possible_agents, cfg.coefficients)
-        self.observation_layout = self.cooperation.layout
+        self.observation_layout = dict(self.cooperation.layout)
         high = max(cfg.state_clip[1], 1.0)
         self.observation_spaces = {
             a: spaces.Box(0.0, high, (self.cooperation.obs_size[a],), np.float32) for a in self.possible_agents
@@ -149,7 +154,7 @@ class SiouxParallelEnv(ParallelEnv):
         # state(): every agent's own blocks, i.e. the head of its wave/arrival block and all of wait/down
         own_lanes = {s.agent_id: len(s.approach_lanes) for s in sc.signals}
         self._state_index = {}
-        for a, lay in self.observation_layout.items():
+        for a, lay in self.cooperation.layout.items():
             first, second, n_first = ("wave", "wait", own_lanes[a]) if a in own_lanes else ("arrival", "down", 1)
             self._state_index[a] = np.r_[lay[first].start : lay[first].start + n_first, lay[second]]
         n_state = sum(len(ix) for ix in self._state_index.values())
@@ -165,10 +170,17 @@ class SiouxParallelEnv(ParallelEnv):
             Rewards("signal_reward", cfg.signal_reward, tuple(self._signal_ids)),
             Rewards("route_reward", cfg.route_reward, route_ids),
         )
+        # Plug-in observations replace the paper's for their kind; the paper's still make state().
+        self._observers = tuple(
+            Observations(name, getattr(cfg, name), ids, sc, cfg)
+            for name, ids in (("signal_observation", tuple(self._signal_ids)), ("route_observation", route_ids))
+            if ids and not is_paper(getattr(cfg, name))
+        )
+        for observer in self._observers:
+            self.observation_spaces.update(observer.spaces)
+            self.observation_layout.update(observer.layouts)
         signals = {s.agent_id: s for s in sc.signals}
         out = [(lane, i) for i, a in enumerate(self._signal_ids) for lane in dict.fromkeys(signals[a].link_out_lanes)]
-        self._out_lanes = (tuple(lane for lane, _ in out), np.array([i for _, i in out], dtype=np.intp))
-        self._od_prefixes = tuple(f"{ra.od}." for ra in sc.route_agents if ra.agent_id in route_ids)
         lengths = {lane: e.length for e in sc.edges.values() for lane in e.lanes}
         self._lane_lengths = np.array([lengths[lane] for lane in self._watch.lanes])
         self._tmp = OwnedTempDir()  # also removes the folders of envs whose process was killed
@@ -183,11 +195,15 @@ class SiouxParallelEnv(ParallelEnv):
         )
         self._n_sa_lanes = len(self._watch.lanes) if cfg.controls_signals else 0
         self._sim = Simulation(cfg.backend)
+        self._view_source = ViewSource(
+            self._sim, self._watch, self._routes, tuple(lane for lane, _ in out), np.array([i for _, i in out], dtype=np.intp),
+            tuple(f"{ra.od}." for ra in sc.route_agents if ra.agent_id in route_ids), self._lane_lengths,
+        )  # fmt: skip
         self._seeds: np.random.Generator | None = None  # seeds of episodes reset without one
         self._renderer = None
         self.agents: list[str] = []
         self._fingerprints: dict[str, np.ndarray] | None = None
-        self._last_obs: dict[str, np.ndarray] = {}
+        self._paper_obs: dict[str, np.ndarray] = {}
 
     def observation_space(self, agent):
         return self.observation_spaces[self._known(agent)]
@@ -227,27 +243,43 @@ class SiouxParallelEnv(ParallelEnv):
         else:
             install_programs(self._sim, sc, cfg.signal_program)
         self._routes.reset(self._sim, (d.vehicle for d in deps if not d.compliant))
-        for local in self._local:
-            local.reset()
+        for part in (*self._local, *self._observers):
+            part.reset()
         self._metrics = EpisodeMetrics()
         self._t, self._seed = 0, seed
         self.agents = list(self.possible_agents)
         self._agent_set = frozenset(self.agents)
         self._fingerprints = None
-        obs = self._observe(np.zeros(len(self._watch.lanes)), self._uniform_fp)
-        self._last_obs = obs
+        lanes = self._watch.lanes
+        at_start = None
+        if self._observers:  # nothing has halted or arrived during a step yet
+            at_start = self._view(np.zeros(len(lanes)), self._sim.lane_halting(lanes), np.zeros(len(self._local[1].agents)))
+        obs = self._observe(np.zeros(len(lanes)), self._uniform_fp, at_start)
         summary = summarise(self._metrics, self._sim) if self.config.info_metrics == "step" else {}
         return obs, {a: {"local_reward": 0.0, **summary} for a in self.agents}
 
-    def _observe(self, wait: np.ndarray, fingerprint: np.ndarray) -> dict[str, np.ndarray]:
+    def _view(self, halting_seconds: np.ndarray, halting: np.ndarray, arrived: np.ndarray) -> TrafficView:
+        return TrafficView(
+            self.config, self._local[0].agents, self._local[1].agents, self._watch.lanes, halting_seconds, halting, arrived,
+            self._signals.phase.copy(), self._signals.green_s.copy(), self._view_source,
+        )  # fmt: skip
+
+    def _observe(self, wait: np.ndarray, fingerprint: np.ndarray, view: TrafficView | None) -> dict[str, np.ndarray]:
+        """The paper's observations (kept for state()), with each plug-in's replacing its kind's."""
         n, lanes, sim = self._n_sa_lanes, self._watch.lanes[: self._n_sa_lanes], self._sim
         if self.config.wave_range_m is None:
             wave = sim.lane_counts(lanes)
         else:
             wave = sim.lane_counts_near_end(lanes, self._lane_lengths[:n], self.config.wave_range_m)
-        return self.cooperation.observe_pooled(
+        self._paper_obs = obs = self.cooperation.observe_pooled(
             wave, wait[:n], self._routes.arrival(sim), self._routes.down(sim, self.config.sigma), fingerprint
         )
+        if not self._observers:
+            return obs
+        obs = dict(obs)
+        for observer in self._observers:
+            obs.update(observer(view))
+        return obs
 
     def set_fingerprints(self, probabilities: Mapping[str, np.ndarray]) -> None:
         """Action probabilities of this step's policies, shown as fingerprints in the next observation.
@@ -325,10 +357,7 @@ class SiouxParallelEnv(ParallelEnv):
             running=run.running,
             sim_time=sim.time,
         )
-        view = TrafficView(
-            cfg, self._local[0].agents, self._local[1].agents, lanes, wait, halting, self._routes.arrivals(arrived),
-            sim, self._watch, self._out_lanes, self._od_prefixes,
-        )  # fmt: skip
+        view = self._view(wait, halting, self._routes.arrivals(arrived))
         local = np.concatenate([self._local[0](view), self._local[1](view)])
         rewards = dict(zip(self.agents, self.cooperation.rewards_pooled(local).tolist()))
         fingerprint = np.zeros(self._fp_size)
@@ -337,8 +366,7 @@ class SiouxParallelEnv(ParallelEnv):
             if agent in self._fp_slices:
                 fingerprint[self._fp_slices[agent]] = p
         self._fingerprints = None
-        obs = self._observe(wait, fingerprint)
-        self._last_obs = obs
+        obs = self._observe(wait, fingerprint, view)
         self._t += 1
         done = self._t >= cfg.num_steps
         # The metrics read every running vehicle's distance and time loss, about a fifth of the
@@ -356,9 +384,9 @@ class SiouxParallelEnv(ParallelEnv):
         return obs, rewards, dict.fromkeys(agents, False), dict.fromkeys(agents, done), infos
 
     def state(self) -> np.ndarray:
-        if not self._last_obs:
+        if not self._paper_obs:
             return np.zeros(self.state_space.shape, np.float32)
-        return np.concatenate([self._last_obs[a][ix] for a, ix in self._state_index.items()])
+        return np.concatenate([self._paper_obs[a][ix] for a, ix in self._state_index.items()])
 
     @property
     def sim(self):

@@ -160,7 +160,7 @@ def ablation(
         summary[name] = {
             "label": VARIANTS[name].label,
             "run": str(run),
-            **env_identity(args.scenario),
+            **env_identity(args.scenario, args.env_config()),
             "episodes": len(rows),
             "updates": batches * (len(rows) if args.update_per_env or args.n_envs == 1 else len(rows) // args.n_envs),
             **{f"{key}_last{window}": float(np.mean([r[key] for r in last])) for key, _ in SERIES},
@@ -188,7 +188,7 @@ def held_out(run: Path, path: Path, episodes: int) -> dict:
 
     if path.is_file():
         report = json.loads(path.read_text())
-        require_same_task(recorded_identity(report), report.get("scenario", "sioux_falls"), path)
+        require_same_task(recorded_identity(report), report.get("scenario", "sioux_falls"), path, report.get("env_config"))
         if len(report["episodes"]) >= episodes and report.get("greedy") is False:
             return summarise(report["episodes"][:episodes])
     policy = load_policy(run, greedy=False)

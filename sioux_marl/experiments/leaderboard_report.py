@@ -19,6 +19,7 @@ training episode against control steps, mean and band over seeds), the baselines
 from __future__ import annotations
 
 import csv
+import hashlib
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -214,9 +215,10 @@ def write_report(rows: Sequence[dict], md: Path, budget: int, note: str = "") ->
         by_identity.setdefault(tuple(row["identity"]), []).append(row)
     parts = ["# Leaderboard\n", note] if note else ["# Leaderboard\n"]
     md.parent.mkdir(parents=True, exist_ok=True)
-    for (env, scenario, digest), group in sorted(by_identity.items(), key=lambda kv: str(kv[0])):
-        stem = f"{md.stem}_{env}_{scenario}"
-        parts.append(f"## env {env}, scenario {scenario} (scenario_hash {digest[:12] + '…' if digest else 'not recorded'})\n")
+    for (env, scenario, digest, chosen), group in sorted(by_identity.items(), key=lambda kv: str(kv[0])):
+        stem = f"{md.stem}_{env}_{scenario}" + (f"_{hashlib.sha256(chosen.encode()).hexdigest()[:8]}" if chosen else "")
+        recorded = f"scenario_hash {digest[:12] + '…' if digest else 'not recorded'}" + (f"; {chosen}" if chosen else "")
+        parts.append(f"## env {env}, scenario {scenario} ({recorded})\n")
         for heading, members in groups(group, budget):
             parts.append(f"### {heading}\n\n{compact_table(members)}")
             said = verdicts(members) if heading.startswith("Every learner") else []

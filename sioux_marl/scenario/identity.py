@@ -2,6 +2,7 @@
 
     scenario_hash("assets/sioux_falls")    # sha256 hex of scenario.json and the files it names
     env_identity("sioux_falls")            # {"env": "sioux_marl_v1", "scenario": "sioux_falls", "scenario_hash": "…"}
+    env_identity(env)                      # the same, plus each reward or observation that is not the paper's
     same_task(folder_a, folder_b)          # the same task, even where a rebuild elsewhere changed the hash
 
 The hash covers exactly what :func:`~sioux_marl.scenario.loader.load_scenario` reads, i.e.
@@ -25,7 +26,7 @@ from sioux_marl.errors import ConfigError, EnvVersionError, ScenarioError
 from sioux_marl.scenario.digest import files_digest
 from sioux_marl.scenario.loader import _spec, resolve
 from sioux_marl.scenario.model import Scenario
-from sioux_marl.version import ENV_ID, UNVERSIONED_ENV
+from sioux_marl.version import ENV_ID, PAPER_CHOICE, TASK_CHOICES, UNVERSIONED_ENV
 
 
 def loaded_files(folder: str | Path) -> dict[str, Path]:
@@ -67,31 +68,64 @@ def same_task(a: str | Path, b: str | Path) -> bool:
     return specs[0] == specs[1] and all(ours[n].read_bytes() == theirs[n].read_bytes() for n in ours if n != "scenario.json")
 
 
-def env_identity(source: Any) -> dict[str, str]:
+def choice_name(value: Any) -> Any:
+    """How an identity records a reward or observation choice: a name as given, a class or function
+    as ``"module:qualname"``, a mapping per agent as a dict of those."""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, Mapping):
+        return {str(k): choice_name(v) for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))}
+    target = value if hasattr(value, "__qualname__") else type(value)  # an instance of a class: its class
+    return f"{target.__module__}:{target.__qualname__}"
+
+
+def task_choices(config: Any) -> dict[str, Any]:
+    """The rewards and observations of ``config`` (an EnvConfig or a dict of ``parallel_env``
+    settings) that are not the paper's, by :func:`choice_name`."""
+    if config is None:
+        return {}
+    get = config.get if isinstance(config, Mapping) else (lambda k, d: getattr(config, k, d))
+    named = {k: choice_name(get(k, PAPER_CHOICE)) for k in TASK_CHOICES}
+    return {k: v for k, v in named.items() if v != PAPER_CHOICE}
+
+
+def env_identity(source: Any, config: Any = None) -> dict[str, Any]:
     """``{"env", "scenario", "scenario_hash"}`` of an env, a :class:`~sioux_marl.scenario.Scenario`,
-    or a bundled scenario name or folder (read as the current package's env would load it)."""
+    or a bundled scenario name or folder (read as the current package's env would load it), and the
+    rewards and observations chosen that are not the paper's (:func:`task_choices` of an env's
+    config, or of ``config``: the settings a run or an evaluation gave the env)."""
     env = ENV_ID
     inner = getattr(source, "unwrapped", source)  # the env under PettingZoo's AEC wrappers
     if isinstance(getattr(inner, "scenario", None), Scenario):
         env = inner.metadata.get("name", ENV_ID)
         source = inner.scenario
+        config = inner.config if config is None else config
+    chosen = task_choices(config)
     if isinstance(source, Scenario):
-        return {"env": env, "scenario": source.name, "scenario_hash": source.content_hash}
+        return {"env": env, "scenario": source.name, "scenario_hash": source.content_hash, **chosen}
     if not isinstance(source, (str, Path)):
         raise ConfigError("source", type(source).__name__, "a sioux_marl env, a Scenario, or a bundled scenario name or folder")
     root = resolve(source)
-    return {"env": env, "scenario": _spec(root)["name"], "scenario_hash": scenario_hash(root)}
+    return {"env": env, "scenario": _spec(root)["name"], "scenario_hash": scenario_hash(root), **chosen}
 
 
-def require_same_task(recorded: Mapping[str, Any] | None, scenario: Any, path: str | Path) -> None:
+def same_identity(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
+    """Whether two identities are one task: env id, scenario hash, rewards and observations (a
+    choice an identity leaves out is the paper's)."""
+    keys = ("env", "scenario_hash")
+    return all(a.get(k) == b.get(k) for k in keys) and task_choices(a) == task_choices(b)
+
+
+def require_same_task(recorded: Mapping[str, Any] | None, scenario: Any, path: str | Path, config: Any = None) -> None:
     """Refuse a result (a checkpoint, an evaluation, a table) whose ``recorded`` identity is not what
-    ``scenario`` gives today: it was computed on another task (other signals, rewards or network),
-    so it must neither be reported as this one's nor mixed with it. ``None``: the result records no
-    identity, so it predates versioning (:data:`~sioux_marl.version.UNVERSIONED_ENV`)."""
-    current = env_identity(scenario)
+    ``scenario`` (with the rewards and observations of ``config``) gives today: it was computed on
+    another task (other signals, rewards, observations or network), so it must neither be reported
+    as this one's nor mixed with it. ``None``: the result records no identity, so it predates
+    versioning (:data:`~sioux_marl.version.UNVERSIONED_ENV`)."""
+    current = env_identity(scenario, config)
     note = ""
     if recorded is None:
         recorded = {"env": UNVERSIONED_ENV, "scenario": current["scenario"], "scenario_hash": None}
         note = f" (it records no env id: made before ids were recorded, so taken as {UNVERSIONED_ENV})"
-    if (recorded.get("env"), recorded.get("scenario_hash")) != (current["env"], current["scenario_hash"]):
+    if not same_identity(recorded, current):
         raise EnvVersionError(str(path), dict(recorded), current, note)

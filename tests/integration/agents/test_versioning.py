@@ -117,3 +117,21 @@ def test_table2_json_records_the_env_and_scenario_hash(tmp_path):
     write_report(rows, tmp_path, scenario="paper_example", seeds=[0], modes=())
     report = json.loads((tmp_path / "table2.json").read_text())
     assert {k: report[k] for k in ("env", "scenario", "scenario_hash")} == env_identity("paper_example")
+
+
+def test_a_runs_reward_and_observation_are_part_of_its_identity(tmp_path, capsys):
+    """Trained with sumo-rl's observation and the queue reward: both recorded, the run evaluates, and
+    a checkpoint whose record says otherwise than its run's settings is refused by evaluation and resume."""
+    chosen = {"signal_observation": "sumo_rl", "signal_reward": "queue"}
+    out = train(replace(TINY, scenario="paper_example", env=chosen, out=str(tmp_path / "run")))
+    identity = {**env_identity("paper_example"), **chosen}
+    assert json.loads((out / "env.json").read_text()) == identity == read_checkpoint(out)["identity"]
+    assert main(["evaluate", str(out), "--episodes", "1", "--out", str(tmp_path / "ev.json"), "--no-progress"]) == 0
+    report = json.loads((tmp_path / "ev.json").read_text())
+    assert (report["signal_observation"], report["signal_reward"]) == ("sumo_rl", "queue")
+    tamper(out, lambda s: s["identity"].pop("signal_reward"))  # as if trained on Eq. 3
+    with pytest.raises(EnvVersionError) as caught:
+        load_policy(out)
+    assert (caught.value.field, caught.value.value, caught.value.allowed) == ("signal_reward", "paper", "queue")
+    assert main(["train", "--resume", str(out), "--total-steps", "20", "--no-progress"]) == 2
+    assert "field 'signal_reward'" in capsys.readouterr().err

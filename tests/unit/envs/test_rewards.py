@@ -7,8 +7,9 @@ import pytest
 
 from sioux_marl.envs import rewards
 from sioux_marl.envs.config import EnvConfig
-from sioux_marl.envs.rewards import Rewards, TrafficView
+from sioux_marl.envs.rewards import Rewards
 from sioux_marl.envs.signals import LaneWatch
+from sioux_marl.envs.traffic_view import TrafficView, ViewSource
 from sioux_marl.errors import ConfigError
 
 
@@ -54,10 +55,9 @@ def view(sim=None, **config):
         np.array([10.0, 5.0, 20.0]),  # halting vehicle-seconds over the step
         np.array([2.0, 1.0, 4.0]),  # halting at the step's end
         np.array([3.0, 0.0]),  # arrivals of each routing agent's OD
-        sim or FakeSim(),
-        watch,
-        (("x", "y", "z"), np.array([0, 1, 1])),
-        ("1.", "2."),
+        np.array([0, 1]),  # phases
+        np.array([5.0, 0.0]),  # seconds of green
+        ViewSource(sim or FakeSim(), watch, None, ("x", "y", "z"), np.array([0, 1, 1]), ("1.", "2."), np.array([75.0, 75.0, 30.0])),
     )
 
 

@@ -8,8 +8,16 @@ import pytest
 
 from sioux_marl import load_scenario
 from sioux_marl.envs.sioux_env import ENV_ID
-from sioux_marl.errors import ConfigError, ScenarioError
-from sioux_marl.scenario.identity import env_identity, loaded_files, same_task, scenario_hash
+from sioux_marl.errors import ConfigError, EnvVersionError, ScenarioError
+from sioux_marl.scenario.identity import (
+    env_identity,
+    loaded_files,
+    require_same_task,
+    same_identity,
+    same_task,
+    scenario_hash,
+    task_choices,
+)
 from sioux_marl.scenario.loader import assets_root
 
 LOADED = ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv")
@@ -103,3 +111,28 @@ def test_another_task_is_not_the_same_task(scenario_copy, tmp_path, change):
     else:
         (b / "network.net.xml").write_bytes((b / "network.net.xml").read_bytes() + b" ")
     assert not same_task(a, b)
+
+
+def queue_length(view):
+    return -view.per_signal(view.halting)
+
+
+def test_rewards_and_observations_other_than_the_papers_enter_the_identity():
+    base = env_identity("paper_example")
+    assert env_identity("paper_example", {}) == env_identity("paper_example", {"signal_reward": "paper"}) == base
+    chosen = env_identity("paper_example", {"signal_reward": "queue", "signal_observation": "sumo_rl", "alpha1": 2.0})
+    assert chosen == {**base, "signal_reward": "queue", "signal_observation": "sumo_rl"}  # coefficients: the env id's
+    by_agent = task_choices({"route_reward": {"route_2": queue_length, "route_1": "travel_time"}})
+    assert by_agent == {"route_reward": {"route_1": "travel_time", "route_2": f"{__name__}:queue_length"}}
+
+
+def test_an_identity_with_another_reward_is_another_task():
+    recorded = env_identity("paper_example", {"signal_reward": "queue"})
+    require_same_task(recorded, "paper_example", "run/checkpoint.pt", {"signal_reward": "queue"})
+    with pytest.raises(EnvVersionError, match="signal_reward 'queue'") as err:
+        require_same_task(recorded, "paper_example", "run/checkpoint.pt")
+    assert (err.value.field, err.value.value, err.value.allowed) == ("signal_reward", "queue", "paper")
+    with pytest.raises(EnvVersionError) as err:
+        require_same_task(env_identity("paper_example"), "paper_example", "x.json", {"route_observation": "my_obs:Obs"})
+    assert (err.value.field, err.value.value) == ("route_observation", "paper")
+    assert same_identity(recorded, {**recorded}) and not same_identity(recorded, env_identity("paper_example"))
