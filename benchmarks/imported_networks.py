@@ -170,7 +170,7 @@ def main() -> None:
             folder = Path(tmp) / name
             report = import_network(**network_files(nets, name), out=folder)
             scenario = sioux_marl.load_scenario(folder)
-            horizon_s = EnvConfig().horizon_s
+            horizon_s = scenario.horizon_s  # the env's episode: the scenario's horizon
             runs = {
                 "source (SUMO)": source_run(report, horizon_s, seed),
                 "source, env insertion": source_run(report, horizon_s, seed, ENV_INSERTION),

@@ -17,7 +17,7 @@ import torch
 from sioux_marl.agents.a2c import select_actions
 from sioux_marl.agents.inputs import Inputs
 from sioux_marl.agents.networks import ActorCritic
-from sioux_marl.envs.config import EnvConfig
+from sioux_marl.envs.config import episode_horizon
 from sioux_marl.errors import ConfigError
 
 
@@ -75,5 +75,5 @@ def policy_about(policy: MAA2CPolicy, run_dir: str | Path) -> dict[str, Any]:
         "train_seed": policy.train_seed,
         "trained_wall_s": policy.trained_wall_s,
         "env_config": policy.env_config,
-        "horizon_s": policy.env_config.get("horizon_s", EnvConfig.horizon_s),
+        "horizon_s": episode_horizon(policy.scenario, policy.env_config),
     }

@@ -17,7 +17,7 @@ from functools import partial
 from pathlib import Path
 
 from sioux_marl.argtypes import integer
-from sioux_marl.envs.config import MODES, EnvConfig
+from sioux_marl.envs.config import MODES, episode_horizon
 
 
 def _evaluate(ns: argparse.Namespace) -> int:
@@ -58,7 +58,7 @@ def _evaluate(ns: argparse.Namespace) -> int:
         out = Path("evaluations") / (re.sub(r"[^\w.+-]", "_", policy.name) + ".json")
         print(f"{ns.episodes} held-out episodes, mean ± 95% CI:\n")
     # what the episodes ran on, --horizon-s included, and the command that ran them
-    about |= {"env_config": settings, "horizon_s": settings.get("horizon_s", EnvConfig.horizon_s), "command": ns.command_line}
+    about |= {"env_config": settings, "horizon_s": episode_horizon(scenario, settings), "command": ns.command_line}
     json_path, md_path = write_report(summary, ns.out or out, results, title=title, label=label, about=about)
     print(markdown_table({label: summary}))
     print(f"written: {json_path}, {md_path}")

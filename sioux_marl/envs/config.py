@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import numbers
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from typing import Any
 
@@ -13,7 +14,8 @@ from sioux_marl.envs.cooperation import REWARD_NORM_BY, Coefficients
 from sioux_marl.envs.demand import DEPARTURE_MODES
 from sioux_marl.envs.signals import SIGNAL_PROGRAMS
 from sioux_marl.errors import ConfigError
-from sioux_marl.scenario.loader import MAX_HORIZON_S
+from sioux_marl.scenario.loader import MAX_HORIZON_S, _spec, resolve
+from sioux_marl.scenario.model import Scenario
 from sioux_marl.sim import BACKENDS
 
 MODES = ("joint", "signal", "routing")
@@ -41,8 +43,10 @@ class EnvConfig(Coefficients):
     transition_s: int = 5
     """Seconds of yellow (losing green) / red (gaining green) shown when an SA changes phase;
     at most ``control_step_s``."""
-    horizon_s: int = 3600
-    """Episode length (s), a multiple of ``control_step_s``: 720 control steps by default."""
+    horizon_s: int | None = None
+    """Episode length (s), a multiple of ``control_step_s``, at most the scenario's. ``None``: the
+    scenario's own (``scenario.json``'s ``horizon_s``: 3600 s, 720 control steps, for both bundled
+    scenarios); the env's config holds the number it runs."""
     demand_scale: float = 1.0
     """Multiplies every OD flow (Fig. 12); at most 1000, and at most 10**6 expected vehicles per
     episode (checked at reset, where the scenario's demand is known)."""
@@ -127,10 +131,11 @@ class EnvConfig(Coefficients):
         need("reward_norm_by", self.reward_norm_by in REWARD_NORM_BY, f"one of {REWARD_NORM_BY}")
         integer("control_step_s", 1)
         integer("transition_s", 0)
-        integer("horizon_s", 1, MAX_HORIZON_S)
         integer("seed", 0, MAX_SEED)
         need("transition_s", self.transition_s <= self.control_step_s, f"an integer in [0, control_step_s={self.control_step_s}]")
-        need("horizon_s", self.horizon_s % self.control_step_s == 0, f"a multiple of control_step_s={self.control_step_s}")
+        if self.horizon_s is not None:
+            integer("horizon_s", 1, MAX_HORIZON_S)
+            need("horizon_s", self.horizon_s % self.control_step_s == 0, f"a multiple of control_step_s={self.control_step_s}")
         real("demand_scale", 0.0, MAX_DEMAND_SCALE)
         real("compliance", 0.0, 1.0)
         real("time_to_teleport_s", 0.0)
@@ -181,7 +186,10 @@ class EnvConfig(Coefficients):
 
     @property
     def num_steps(self) -> int:
-        """Control steps per episode (720 with the defaults)."""
+        """Control steps per episode (720 with the defaults); the env's config knows it, a config
+        still to take its scenario's horizon does not (ValueError)."""
+        if self.horizon_s is None:
+            raise ValueError("horizon_s is None (the scenario's): an env's config (env.config) holds the number")
         return self.horizon_s // self.control_step_s
 
     @property
@@ -195,3 +203,15 @@ class EnvConfig(Coefficients):
     @property
     def coefficients(self) -> Coefficients:
         return Coefficients(**{f.name: getattr(self, f.name) for f in fields(Coefficients)})
+
+
+def episode_horizon(scenario: Any, settings: Mapping[str, Any] | None = None) -> int:
+    """The episode length (s) that ``parallel_env(scenario, **settings)`` runs: ``settings``'
+    ``horizon_s``, or the scenario's own (a :class:`~sioux_marl.scenario.Scenario`'s, or its
+    ``scenario.json``'s: neither an env nor the network is loaded)."""
+    given = (settings or {}).get("horizon_s")
+    if given is not None:
+        return int(given)
+    if isinstance(scenario, Scenario):
+        return scenario.horizon_s
+    return int(_spec(resolve(scenario))["horizon_s"])

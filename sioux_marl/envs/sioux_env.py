@@ -136,8 +136,11 @@ class SiouxParallelEnv(ParallelEnv):
     ):
         if render_mode is not None and render_mode not in RENDER_MODES:
             raise ConfigError("render_mode", render_mode, f"None or one of {RENDER_MODES}")
-        self.config = cfg = EnvConfig.from_kwargs(mode=mode, **config)
+        cfg = EnvConfig.from_kwargs(mode=mode, **config)
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+        if cfg.horizon_s is None:
+            cfg = cfg.replace(horizon_s=self.scenario.horizon_s)
+        self.config = cfg
         if cfg.horizon_s > self.scenario.horizon_s:
             raise ConfigError("horizon_s", cfg.horizon_s, f"at most the scenario's horizon {self.scenario.horizon_s}")
         self.render_mode = render_mode

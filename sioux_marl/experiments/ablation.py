@@ -36,7 +36,7 @@ import numpy as np
 import sioux_marl
 from sioux_marl.agents.maa2c_args import RESUMABLE, Args
 from sioux_marl.benchmark.stats import markdown_table
-from sioux_marl.envs.config import MODES, EnvConfig
+from sioux_marl.envs.config import MODES, EnvConfig, episode_horizon
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.curves import read_progress
@@ -84,8 +84,9 @@ def run_args(
 
 
 def steps_per_episode(args: Args) -> int:
-    """Control steps of one of the run's episodes (from its settings alone: no scenario is loaded)."""
-    return EnvConfig.from_kwargs(mode=args.mode, **args.env_config()).num_steps
+    """Control steps of one of the run's episodes (from its settings and scenario.json: no env is built)."""
+    config = EnvConfig.from_kwargs(mode=args.mode, **args.env_config())
+    return episode_horizon(args.scenario, args.env_config()) // config.control_step_s
 
 
 def variant_scenario(name: str, scenario: str, runs: Path) -> str:

@@ -32,7 +32,7 @@ from sioux_marl.benchmark.protocol import EVAL_SEED_BASE
 from sioux_marl.benchmark.registry import BASELINES
 from sioux_marl.benchmark.spec import check as check_spec
 from sioux_marl.benchmark.spec import resolve as resolve_spec
-from sioux_marl.envs.config import MODES, EnvConfig
+from sioux_marl.envs.config import MODES, episode_horizon
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
@@ -228,7 +228,7 @@ def evaluation_rows(
                     "from_evaluations", str(file), f"an evaluation with {kinds[1]} actions (it used {kinds[0]} actions)"
                 )
             about = {
-                "horizon_s": (report.get("env_config") or args.env_config()).get("horizon_s", EnvConfig.horizon_s),
+                "horizon_s": episode_horizon(scenario, report.get("env_config") or args.env_config()),
                 "greedy": report.get("greedy", greedy),
                 "trained_steps": steps,
                 "trained_wall_s": report.get("trained_wall_s") or logged_wall_s(path) or "",

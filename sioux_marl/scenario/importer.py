@@ -13,8 +13,9 @@ What it infers, and what overrides it:
   their own program, as are those without a usable one.
 * **Window**: the episode starts where the demand does (its first departure, whole seconds) and
   ends after its last, unless ``begin``/``end`` or the sumocfg's ``<time>`` say otherwise. Episode
-  second 0 is second ``begin`` of the source. The horizon is whole ``period_s`` periods and at least
-  the env's default episode (3600 s), so that ``parallel_env(folder)`` runs with its defaults.
+  second 0 is second ``begin`` of the source. The horizon (``scenario.json``'s ``horizon_s``, the
+  episode ``parallel_env(folder)`` runs unless ``horizon_s`` says otherwise) is whole ``period_s``
+  periods and at least an hour, the episode of the literature's benchmarks.
 * **Demand**: vehicles, trips and flows (:mod:`.route_files`) grouped into ODs by first and last
   edge and counted per ``period_s`` (:mod:`.od_demand`): an OD's flow profile is its count per
   period, its peak flow the largest; the env then draws departures from it (``departures=even``
@@ -59,7 +60,7 @@ from sioux_marl.scenario.tls_programs import common_transition_s, signal_plans
 DEFAULT_K = 3
 DEFAULT_PERIOD_S = 300
 DEFAULT_ROUTED_ODS = 20
-MIN_HORIZON_S = 3600  # the env's default episode
+MIN_HORIZON_S = 3600  # an hour: the episode of the bundled scenarios and of RESCO's benchmarks
 REPORT = "import_report.json"
 FILES = {"network": "network.net.xml", "signals": "signals.csv", "demand": "od.csv", "profiles": "profiles.csv"}
 

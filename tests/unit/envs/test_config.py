@@ -3,13 +3,16 @@ import dataclasses
 import numpy as np
 import pytest
 
-from sioux_marl.envs.config import EnvConfig
+from sioux_marl.envs.config import EnvConfig, episode_horizon
 from sioux_marl.errors import ConfigError
 
 
 def test_paper_defaults():
     c = EnvConfig()
-    assert (c.control_step_s, c.transition_s, c.horizon_s, c.num_steps) == (5, 5, 3600, 720)
+    assert (c.control_step_s, c.transition_s, c.horizon_s) == (5, 5, None)  # None: the scenario's
+    assert (episode_horizon("sioux_falls"), c.replace(horizon_s=3600).num_steps) == (3600, 720)
+    with pytest.raises(ValueError, match="env.config"):
+        c.num_steps  # noqa: B018 (a property that refuses)
     k = c.coefficients
     assert (k.alpha1, k.alpha2, k.beta_ss, k.beta_sr, k.beta_rs, k.delta, k.sigma) == (1, 1000, 0.3, 0.3, 0.1, 0.5, 0.5)
     assert (k.wave_norm, k.wait_norm, k.arrival_norm, k.down_norm) == (2, 8, 16, 7)

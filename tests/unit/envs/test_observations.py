@@ -70,7 +70,8 @@ def test_sumo_rl_by_hand():
     # signal_2: phase 2 of 3, green 0 s (it has just changed), density 1/2, queue 0
     assert out["signal_2"].tolist() == pytest.approx([0, 0, 1, 0, 0.5, 0.0])
     assert obs.spaces["signal_1"] == spaces.Box(0.0, 1.0, (7,), np.float32)
-    assert obs.layouts["signal_2"] == {"phase": slice(0, 3), "min_green": slice(3, 4), "density": slice(4, 5), "queue": slice(5, 6)}
+    blocks = {"phase": slice(0, 3), "min_green": slice(3, 4), "density": slice(4, 5), "queue": slice(5, 6)}
+    assert obs.layouts["signal_2"] == blocks
     assert all(obs.spaces[a].contains(out[a]) for a in AGENTS)
 
 

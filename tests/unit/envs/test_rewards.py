@@ -57,7 +57,7 @@ def view(sim=None, **config):
         np.array([3.0, 0.0]),  # arrivals of each routing agent's OD
         np.array([0, 1]),  # phases
         np.array([5.0, 0.0]),  # seconds of green
-        ViewSource(sim or FakeSim(), watch, None, ("x", "y", "z"), np.array([0, 1, 1]), ("1.", "2."), np.array([75.0, 75.0, 30.0])),
+        ViewSource(sim or FakeSim(), watch, None, ("x", "y", "z"), np.array([0, 1, 1]), ("1.", "2."), np.full(3, 75.0)),
     )
 
 

@@ -10,7 +10,9 @@ import math
 
 import pytest
 
+import sioux_marl
 from sioux_marl import load_scenario
+from sioux_marl.envs.config import episode_horizon
 from sioux_marl.cli import main
 from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.identity import scenario_hash
@@ -128,6 +130,8 @@ def test_the_window_starts_with_the_demand_by_default(tmp_path, demand):
     report = import_network(NET, demand, out)
     assert report["window"]["begin_s"] == T0 and report["window"]["end_s"] == T0 + 5001  # after "late"
     assert load_scenario(out).horizon_s == 5100  # whole periods
+    # the episode the env runs, and the one an evaluation records, is scenario.json's
+    assert sioux_marl.parallel_env(out).config.num_steps == 5100 // 5 and episode_horizon(out) == 5100
 
 
 def test_import_is_deterministic(tmp_path, demand):
