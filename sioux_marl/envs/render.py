@@ -64,7 +64,7 @@ class NetworkRenderer:
 
         self.edge_ids: tuple[str, ...] = tuple(sorted(scenario.edges, key=natural_key))
         self.signal_junctions: tuple[str, ...] = tuple(s.junction for s in scenario.signals)
-        signalized = set(self.signal_junctions)
+        signalized = {n for s in scenario.signals for n in s.junctions}
         plain = sorted((n for n in scenario.nodes if n not in signalized), key=natural_key)
 
         xy = np.array(list(scenario.nodes.values()), dtype=float)
@@ -107,7 +107,9 @@ class NetworkRenderer:
             pxy = np.array([scenario.nodes[n] for n in plain], dtype=float)
             small = (0.5 * marker_px * 72.0 / _DPI) ** 2
             ax.scatter(pxy[:, 0], pxy[:, 1], s=small, c=[(0.6, 0.6, 0.6)], zorder=2)
-        sxy = np.array([scenario.nodes[j] for j in self.signal_junctions], float).reshape(-1, 2)
+        # a light joined over several junctions is drawn at their centre
+        sxy = np.array([np.mean([scenario.nodes[n] for n in s.junctions], axis=0) for s in scenario.signals], float)
+        sxy = sxy.reshape(-1, 2)
         self._signals = ax.scatter(
             sxy[:, 0],
             sxy[:, 1],

@@ -142,11 +142,13 @@ def _json_number(file, field, value, lo, hi, *, integer=False, open_lo=False):
 def _signals(file: Path, net, uncontrolled: list[str], spec_file: Path) -> tuple[Signal, ...]:
     """The phase sets of signals.csv; every traffic light of the network has one, except those
     scenario.json lists as ``uncontrolled_signals`` (they keep the network's own program)."""
-    links, out_links = {}, {}
+    links, out_links, nodes = {}, {}, {}
     for tls in net.getTrafficLights():
         by_index = {idx: (lane.getID(), out.getID()) for lane, out, idx in tls.getConnections()}
         links[tls.getID()] = tuple(by_index[i][0] for i in range(len(by_index)))
         out_links[tls.getID()] = tuple(by_index[i][1] for i in range(len(by_index)))
+        covered = sorted({lane.getEdge().getToNode().getID() for lane, _, _ in tls.getConnections()}, key=natural_key)
+        nodes[tls.getID()] = () if covered == [tls.getID()] else tuple(covered)
     phases: dict[str, dict[int, Phase]] = {}
     for i, r in enumerate(read_rows(file, ("junction", "phase", "name", "state", "green_s")), start=1):
         j = r["junction"]
@@ -184,7 +186,7 @@ def _signals(file: Path, net, uncontrolled: list[str], spec_file: Path) -> tuple
     for j in sorted(phases, key=natural_key):
         if sorted(phases[j]) != list(range(len(phases[j]))):
             raise ScenarioError(file, f"phases of junction {j!r} must be numbered 0..n-1, got {sorted(phases[j])}", field="phase")
-        signals.append(Signal(j, tuple(phases[j][k] for k in range(len(phases[j]))), links[j], out_links[j]))
+        signals.append(Signal(j, tuple(phases[j][k] for k in range(len(phases[j]))), links[j], out_links[j], nodes[j]))
     return tuple(signals)
 
 
@@ -290,7 +292,7 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
     signals = _signals(files["signals"], net, spec.get("uncontrolled_signals", []), root / "scenario.json")
     profiles = _profiles(files["profiles"], spec["horizon_s"] // spec["period_s"])
     ods = _ods(files["demand"], nodes, edge_between, profiles, spec["period_s"], spec["vehicle_types"])
-    route_agents = derive_route_agents(ods, {s.junction for s in signals})
+    route_agents = derive_route_agents(ods, {n: s.junction for s in signals for n in s.junctions})
     edges = {k: edges[k] for k in sorted(edges)}
     loaded = {"scenario.json": root / "scenario.json", **{Path(v).as_posix(): root / v for v in spec["files"].values()}}
     return Scenario(

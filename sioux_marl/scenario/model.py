@@ -53,12 +53,21 @@ class Phase:
 
 @dataclass(frozen=True)
 class Signal:
-    """A signalized junction: its phase set (Eq. 2) and approach lanes L_i (Eq. 1)."""
+    """A traffic-light program and its signal agent: its phase set (Eq. 2) and approach lanes L_i
+    (Eq. 1). ``junction`` is the program's id in SUMO, which is the junction's for a light of its
+    own; a light joined over several junctions (``netconvert --tls.join``) has its own id and covers
+    each of ``nodes``."""
 
     junction: str
     phases: tuple[Phase, ...]
     link_lanes: tuple[str, ...]  # incoming lane of each controlled link, by SUMO link index
     link_out_lanes: tuple[str, ...] = ()  # outgoing lane of each controlled link (max-pressure)
+    nodes: tuple[str, ...] = ()  # the network junctions its links enter; () for the junction of its id
+
+    @property
+    def junctions(self) -> tuple[str, ...]:
+        """The network junctions this light controls (its id alone, unless it is joined)."""
+        return self.nodes or (self.junction,)
 
     @property
     def agent_id(self) -> str:

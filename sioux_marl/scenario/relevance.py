@@ -1,6 +1,7 @@
 """The relevance graph of §4.1 (Table 1) with the distances behind Eqs. 11-12.
 
-* SA-SA: signals at adjacent intersections (an edge joins them, either direction);
+* SA-SA: signals at adjacent intersections (an edge joins them, either direction; a light joined
+  over several junctions is adjacent to the lights of its junctions' neighbours);
 * RA-SA: signals at intersections along the RA's routes from its fork on, at distance
   d = intersections between fork and signal (fork = 0); SA-RA is the mirror, same distance;
 * RA-RA: the other RAs of the same OD.
@@ -16,13 +17,14 @@ from sioux_marl.scenario.model import Edge, Relevance, RouteAgent, Signal, signa
 def relevance_graph(signals: Iterable[Signal], edges: Iterable[Edge], route_agents: Iterable[RouteAgent]) -> Relevance:
     signals = tuple(signals)
     route_agents = tuple(route_agents)
-    junctions = {s.junction for s in signals}
+    owner = {n: s.agent_id for s in signals for n in s.junctions}  # junction -> its light's agent
     order = {s.agent_id: i for i, s in enumerate(signals)}
     neighbours: dict[str, set[str]] = {s.agent_id: set() for s in signals}
     for e in edges:
-        if e.src in junctions and e.dst in junctions and e.src != e.dst:
-            neighbours[signal_agent_id(e.src)].add(signal_agent_id(e.dst))
-            neighbours[signal_agent_id(e.dst)].add(signal_agent_id(e.src))
+        a, b = owner.get(e.src), owner.get(e.dst)
+        if a and b and a != b:
+            neighbours[a].add(b)
+            neighbours[b].add(a)
 
     route_signal = {
         ra.agent_id: tuple(sorted(((signal_agent_id(j), d) for j, d in ra.signals), key=lambda kv: order[kv[0]]))

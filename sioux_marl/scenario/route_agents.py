@@ -8,7 +8,7 @@ order and, within an OD, depth first (a fork before the forks beneath it, childr
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 
 from sioux_marl.errors import ScenarioError
 from sioux_marl.scenario.model import OD, Route, RouteAgent
@@ -21,7 +21,10 @@ def _min_distance(pairs: Iterable[tuple[str, int]]) -> tuple[tuple[str, int], ..
     return tuple(sorted(best.items(), key=lambda kv: kv[1]))  # stable: first appearance breaks ties
 
 
-def derive_route_agents(ods: Iterable[OD], signalized: set[str]) -> tuple[RouteAgent, ...]:
+def derive_route_agents(ods: Iterable[OD], signal_of: Mapping[str, str]) -> tuple[RouteAgent, ...]:
+    """The RAs of the ODs' route sets; ``signal_of`` maps each signalized junction to its traffic
+    light's id (itself, unless the light is joined over several junctions), the id an RA's
+    ``signals`` name, each at its nearest junction's distance."""
     agents: list[RouteAgent] = []
 
     def visit(od: OD, routes: list[Route], depth: int) -> None:
@@ -45,7 +48,9 @@ def derive_route_agents(ods: Iterable[OD], signalized: set[str]) -> tuple[RouteA
                 fork_position=p,
                 routes=tuple(r.index for r in routes),
                 downstream=_min_distance((e, i - p) for r in routes for i, e in enumerate(r.edges) if i >= p),
-                signals=_min_distance((n, i - p) for r in routes for i, n in enumerate(r.nodes) if i >= p and n in signalized),
+                signals=_min_distance(
+                    (signal_of[n], i - p) for r in routes for i, n in enumerate(r.nodes) if i >= p and n in signal_of
+                ),
             )
         )
         groups: dict[str, list[Route]] = {}

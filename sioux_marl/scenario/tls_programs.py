@@ -9,9 +9,9 @@ program's yellow and all-red phases between them did.
 
 A traffic light stays uncontrolled (it keeps its program in SUMO, and no agent acts for it) when
 the user excludes it, when its program has fewer than two green states (nothing to choose), when it
-is ``off``, when its states do not cover its links one for one, or when its id is not the junction
-it controls (a traffic light joined over several junctions: the relevance graph knows signals by
-their junction).
+is ``off``, or when its states do not cover its links one for one. A traffic light joined over
+several junctions (``netconvert --tls.join``) is one agent, keeping the light's own id, that
+controls every link of every junction it covers.
 """
 
 from __future__ import annotations
@@ -70,9 +70,6 @@ def _links_problem(tls, state_length: int) -> str | None:
     indices = sorted({i for _, _, i in conns})
     if indices != list(range(state_length)):
         return f"its program's states have {state_length} signals but its links are numbered {indices[:3]}..{indices[-3:]}"
-    nodes = sorted({lane.getEdge().getToNode().getID() for lane, _, _ in conns}, key=natural_key)
-    if nodes != [tls.getID()]:
-        return f"it controls junctions {nodes} under another id (a joined traffic light)"
     return None
 
 
