@@ -83,6 +83,7 @@ class NetworkRenderer:
         m_per_px = 2.0 * half[0] / self.width_px
         offset, trim_m = 0.9 * line_px * m_per_px, (marker_px / 2.0 + 2.0) * m_per_px
         segments = np.empty((len(self.edge_ids), 2, 2))
+        lane: dict[tuple[str, str], int] = {}  # parallel edges between two junctions: drawn side by side
         for i, eid in enumerate(self.edge_ids):
             e = scenario.edges[eid]
             a = np.asarray(scenario.nodes[e.src], dtype=float)
@@ -91,7 +92,9 @@ class NetworkRenderer:
             norm = float(np.hypot(*d)) or 1.0
             right = np.array([d[1], -d[0]]) / norm  # right of travel, y up
             trim = d / norm * min(trim_m, 0.3 * norm)
-            segments[i] = (a + trim + offset * right, b - trim + offset * right)
+            nth = lane[(e.src, e.dst)] = lane.get((e.src, e.dst), -1) + 1
+            shift = offset * (1 + 2 * nth) * right
+            segments[i] = (a + trim + shift, b - trim + shift)
 
         self._fig = Figure(figsize=(self.width_px / _DPI, self.height_px / _DPI), dpi=_DPI)
         self._fig.patch.set_facecolor("white")

@@ -48,7 +48,7 @@ from pathlib import Path
 
 from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.import_report import build_report, demand_report
-from sioux_marl.scenario.loader import MAX_EPISODE_VEHICLES, MAX_HORIZON_S, load_scenario
+from sioux_marl.scenario.loader import FORMAT, MAX_EPISODE_VEHICLES, MAX_HORIZON_S, load_scenario
 from sioux_marl.scenario.model import natural_key
 from sioux_marl.scenario.net_file import read_network
 from sioux_marl.scenario.od_demand import Window, group_demand, route_sets, type_shares, used_types
@@ -171,11 +171,12 @@ def _write_demand(out: Path, net, demand, sets, window: Window) -> None:
         profile = profiles.setdefault(ratios, len(profiles) + 1)
         nodes = [_nodes(net, r) for r in sets[key]]
         routes = "|".join(" ".join(n) for n in nodes)
+        route_edges = "|".join(" ".join(r) for r in sets[key])  # what the env drives: parallel edges told apart
         flow = f"{peak * 3600 / window.period_s:.9g}"
-        rows.append([index, nodes[0][0], nodes[0][-1], flow, profile, routes, type_shares(od), " ".join(key)])
+        rows.append([index, nodes[0][0], nodes[0][-1], flow, profile, routes, route_edges, type_shares(od), " ".join(key)])
     _write_csv(
         out / FILES["demand"],
-        ["index", "origin", "destination", "peak_flow_veh_h", "profile", "routes", "vehicle_types", "edges"],
+        ["index", "origin", "destination", "peak_flow_veh_h", "profile", "routes", "route_edges", "vehicle_types", "edges"],
         rows,
     )
     header = ["profile", *(f"p{n + 1}" for n in range(window.n_periods))]
@@ -197,6 +198,7 @@ def _spec(name: str, net_file: Path, route_paths, window: Window, yellow_s: floa
     sources = ", ".join(p.name for p in (net_file, *route_paths))
     return {
         "name": name,
+        "format": FORMAT,  # routes as edges too (od.csv's route_edges)
         "description": f"Imported by sioux-marl scenario import from {sources}.",
         "horizon_s": window.horizon_s,
         "period_s": window.period_s,

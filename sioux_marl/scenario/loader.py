@@ -2,8 +2,10 @@
 
 A scenario folder holds ``scenario.json`` and the files it names: the SUMO network (read with
 sumolib), ``signals.csv`` (junction, phase, name, state, green_s), the OD table ``od.csv``
-(index, origin, destination, peak_flow_veh_h, profile, routes as ``|``-separated node sequences)
-and ``profiles.csv`` (profile, p1..pN with N = horizon_s / period_s). Each bad value raises a
+(index, origin, destination, peak_flow_veh_h, profile, routes as ``|``-separated node sequences;
+with ``scenario.json``'s ``"format": 2``, an optional ``route_edges`` column gives the same routes
+as ``|``-separated edge sequences, which tells parallel edges apart) and ``profiles.csv``
+(profile, p1..pN with N = horizon_s / period_s). Each bad value raises a
 :class:`~sioux_marl.errors.ScenarioError` naming file, row and field.
 
 Numbers must be finite and within these bounds (inclusive), so that a typo or a unit slip is an
@@ -48,6 +50,10 @@ from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H, read_number, read_r
 from sioux_marl.scenario.vtypes import BUILTIN, check_vehicle_types, parse_shares
 
 STATE_CHARS = set("rugGyYoOs")
+# scenario.json's "format": 1 (absent: the bundled scenarios) names routes by their junctions; 2 may
+# give them as edges too (od.csv's route_edges), so that parallel edges can be told apart.
+FORMAT = 2
+FORMATS = (1, 2)
 
 MAX_HORIZON_S = 86_400
 MAX_PROFILE_RATIO = 10.0  # ratios are fractions of the peak flow; 10x the peak is already a slip
@@ -105,6 +111,9 @@ def _spec(path: Path) -> dict:
             raise ScenarioError(file, "missing key", field=f"files.{key}")
         if not isinstance(spec["files"][key], str):
             raise ScenarioError(file, f"must be a file name, got {spec['files'][key]!r}", field=f"files.{key}")
+    spec["format"] = spec.get("format", 1)
+    if isinstance(spec["format"], bool) or spec["format"] not in FORMATS:
+        raise ScenarioError(file, f"format {spec['format']!r} is not one this version reads: {list(FORMATS)}", field="format")
     h = _json_number(file, "horizon_s", spec["horizon_s"], 1, MAX_HORIZON_S, integer=True)
     _json_number(file, "period_s", spec["period_s"], 1, h, integer=True)
     if h % spec["period_s"]:
@@ -206,12 +215,51 @@ def _profiles(file: Path, n_periods: int) -> dict[int, tuple[float, ...]]:
     return out
 
 
-def _ods(file: Path, nodes, edge_between, profiles, period_s: int, vehicle_types) -> tuple[OD, ...]:
+def _route_from_nodes(file: Path, i: int, seq: list[str], edge_between) -> tuple[str, ...]:
+    """The edges of a route given as junctions; each hop must be one edge (parallel edges need the
+    route's edges: od.csv's ``route_edges``)."""
+    hops = []
+    for a, b in zip(seq, seq[1:]):
+        found = edge_between.get((a, b), ())
+        if not found:
+            raise ScenarioError(
+                file, f"route {' '.join(seq)!r} is not a path on the network: no edge {a!r} -> {b!r}", row=i, field="routes"
+            )
+        if len(found) > 1:
+            raise ScenarioError(
+                file,
+                f"route {' '.join(seq)!r} goes {a!r} -> {b!r}, which parallel edges {list(found)} join: give the route's "
+                f"edges in a route_edges column (scenario.json format {FORMAT})",
+                row=i,
+                field="routes",
+            )
+        hops.append(found[0])
+    return tuple(hops)
+
+
+def _route_from_edges(file: Path, i: int, seq: list[str], net) -> tuple[str, ...]:
+    """The junctions of a route given as edges, each edge leading into the next."""
+    edges = []
+    for e in seq:
+        if not net.hasEdge(e):
+            raise ScenarioError(file, f"unknown edge {e!r} in route {' '.join(seq)!r}", row=i, field="route_edges")
+        edges.append(net.getEdge(e))
+    for a, b in zip(edges, edges[1:]):
+        if b not in a.getOutgoing():
+            raise ScenarioError(
+                file, f"route {' '.join(seq)!r}: edge {a.getID()!r} does not lead into {b.getID()!r}", row=i, field="route_edges"
+            )
+    return (edges[0].getFromNode().getID(), *(e.getToNode().getID() for e in edges))
+
+
+def _ods(file: Path, net, nodes, edge_between, profiles, period_s: int, vehicle_types, fmt: int) -> tuple[OD, ...]:
     cols = ("index", "origin", "destination", "peak_flow_veh_h", "profile", "routes")
     ods: dict[int, OD] = {}
     rows = read_rows(file, cols)
     if not rows:
         raise ScenarioError(file, "no demand rows: the table has a header only")
+    if fmt < 2 and "route_edges" in rows[0]:
+        raise ScenarioError(file, f"has a route_edges column, which scenario.json format {FORMAT} reads", field="route_edges")
     for i, r in enumerate(rows, start=1):
         idx = read_number(file, i, "index", r["index"], int)
         if idx in ods:
@@ -223,7 +271,18 @@ def _ods(file: Path, nodes, edge_between, profiles, period_s: int, vehicle_types
         if profile not in profiles:
             raise ScenarioError(file, f"unknown profile {profile}; profiles.csv has {sorted(profiles)}", row=i, field="profile")
         routes = []
-        for seq in (part.split() for part in r["routes"].split("|") if part.strip()):
+        by_nodes = [part.split() for part in r["routes"].split("|") if part.strip()]
+        by_edges = [part.split() for part in (r.get("route_edges") or "").split("|") if part.strip()]
+        if by_edges and by_nodes and len(by_edges) != len(by_nodes):
+            raise ScenarioError(
+                file, f"{len(by_nodes)} routes as junctions but {len(by_edges)} as edges", row=i, field="route_edges"
+            )
+        for k, seq in enumerate(by_edges or by_nodes):
+            if by_edges:
+                hops, seq = tuple(seq), list(_route_from_edges(file, i, seq, net))
+                if by_nodes and by_nodes[k] != seq:
+                    said = f"route {k} runs {' '.join(seq)!r} by its edges, not {' '.join(by_nodes[k])!r}"
+                    raise ScenarioError(file, said, row=i, field="routes")
             for n in seq:
                 if n not in nodes:
                     raise ScenarioError(file, f"unknown node {n!r} in route {' '.join(seq)!r}", row=i, field="routes")
@@ -231,12 +290,8 @@ def _ods(file: Path, nodes, edge_between, profiles, period_s: int, vehicle_types
                 raise ScenarioError(
                     file, f"route {' '.join(seq)!r} must run from {r['origin']!r} to {r['destination']!r}", row=i, field="routes"
                 )
-            hops = [edge_between.get(pair) for pair in zip(seq, seq[1:])]
-            if None in hops:
-                a, b = list(zip(seq, seq[1:]))[hops.index(None)]
-                raise ScenarioError(
-                    file, f"route {' '.join(seq)!r} is not a path on the network: no edge {a!r} -> {b!r}", row=i, field="routes"
-                )
+            if not by_edges:
+                hops = _route_from_nodes(file, i, seq, edge_between)
             # A node may recur (a trip that turns back), an edge not: a route agent would reroute a
             # vehicle each time it entered its upstream edge, and send it round again.
             if len(set(hops)) != len(hops):
@@ -291,7 +346,7 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
     }
     signals = _signals(files["signals"], net, spec.get("uncontrolled_signals", []), root / "scenario.json")
     profiles = _profiles(files["profiles"], spec["horizon_s"] // spec["period_s"])
-    ods = _ods(files["demand"], nodes, edge_between, profiles, spec["period_s"], spec["vehicle_types"])
+    ods = _ods(files["demand"], net, nodes, edge_between, profiles, spec["period_s"], spec["vehicle_types"], spec["format"])
     route_agents = derive_route_agents(ods, {n: s.junction for s in signals for n in s.junctions})
     edges = {k: edges[k] for k in sorted(edges)}
     loaded = {"scenario.json": root / "scenario.json", **{Path(v).as_posix(): root / v for v in spec["files"].values()}}
@@ -312,7 +367,7 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
         route_agents=route_agents,
         relevance=relevance_graph(signals, edges.values(), route_agents),
         content_hash=files_digest(loaded),
-        edge_between=edge_between,
+        edge_between={pair: found[0] for pair, found in edge_between.items() if len(found) == 1},
         vehicle_types=spec["vehicle_types"],
         uncontrolled_signals=tuple(sorted(spec.get("uncontrolled_signals", []), key=natural_key)),
     )

@@ -12,8 +12,8 @@ import pytest
 
 import sioux_marl
 from sioux_marl import load_scenario
-from sioux_marl.envs.config import episode_horizon
 from sioux_marl.cli import main
+from sioux_marl.envs.config import episode_horizon
 from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.identity import scenario_hash
 from sioux_marl.scenario.importer import import_network

@@ -22,20 +22,18 @@ def _net(tmp_path, *edges):
 
 def test_the_network_and_the_edge_between_each_junction_pair(tmp_path):
     net, between = read_network(_net(tmp_path, _edge("ab", "a", "b"), _edge("ba", "b", "a")))
-    assert between == {("a", "b"): "ab", ("b", "a"): "ba"}
+    assert between == {("a", "b"): ("ab",), ("b", "a"): ("ba",)}
     assert sorted(e.getID() for e in net.getEdges()) == ["ab", "ba"]
 
 
-@pytest.mark.parametrize(
-    ("edges", "message"),
-    [
-        ((), "it has no edges"),
-        ((_edge("ab", "a", "b"), _edge("ab2", "a", "b")), "edges 'ab' and 'ab2' both join 'a' -> 'b'"),
-    ],
-)
-def test_a_network_no_scenario_can_name_is_a_scenario_error(tmp_path, edges, message):
-    with pytest.raises(ScenarioError, match=message):
-        read_network(_net(tmp_path, *edges))
+def test_parallel_edges_are_all_kept_in_id_order(tmp_path):
+    _, between = read_network(_net(tmp_path, _edge("ab2", "a", "b"), _edge("ab", "a", "b")))
+    assert between == {("a", "b"): ("ab", "ab2")}
+
+
+def test_a_network_without_edges_is_a_scenario_error(tmp_path):
+    with pytest.raises(ScenarioError, match="it has no edges"):
+        read_network(_net(tmp_path))
 
 
 def test_a_missing_or_unreadable_file_is_a_scenario_error(tmp_path):
