@@ -1,9 +1,10 @@
 """The env's per-step cost at two code versions: :mod:`benchmarks.env_step` run by each, in turn.
 
-    python -m benchmarks.env_step_versions --before REV [--pairs 3] [--repeats 3] [--scenario sioux_falls]
+    python -m benchmarks.env_step_versions --before REV [--after REV] [--pairs 3] [--repeats 3] [--scenario sioux_falls]
 
-``REV`` (a commit, a tag) is checked out into a temporary git worktree; then ``--pairs`` times,
-``benchmarks.env_step`` runs once from that worktree and once from this checkout, back to back, each
+``--before`` (a commit, a tag) is checked out into a temporary git worktree, and so is ``--after``
+(default: this checkout as it is, uncommitted changes included); then ``--pairs`` times,
+``benchmarks.env_step`` runs once from each, back to back, each
 in a fresh process with its own package on ``PYTHONPATH``. Each run times the same episode (same
 actions, same traffic) through the env and through raw libsumo, so each gives the env's ratio over
 raw stepping; the ratio of the two versions' env seconds is taken pair by pair. Printed and written
@@ -36,29 +37,39 @@ def _run(root: Path, args: argparse.Namespace, out: Path) -> dict:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--before", required=True, help="the commit or tag to compare this checkout with")
+    p.add_argument("--before", required=True, help="the commit or tag to compare with")
+    p.add_argument("--after", help="the commit or tag to compare it with [this checkout as it is]")
     p.add_argument("--pairs", type=int, default=3)
     p.add_argument("--repeats", type=int, default=3, help="episodes each env_step run times (its fastest counts)")
     p.add_argument("--scenario", default="sioux_falls")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
-        before = Path(tmp) / "before"
-        subprocess.run(["git", "-C", str(HERE), "worktree", "add", "--detach", "-q", str(before), a.before], check=True)
+        trees = {"before": a.before, "after": a.after}
+        roots = {name: Path(tmp) / name if rev else HERE for name, rev in trees.items()}
+        for name, rev in trees.items():
+            if rev:
+                subprocess.run(["git", "-C", str(HERE), "worktree", "add", "--detach", "-q", str(roots[name]), rev], check=True)
         try:
             pairs = []
             for k in range(a.pairs):
-                old = _run(before, a, Path(tmp) / f"before_{k}.json")
-                new = _run(HERE, a, Path(tmp) / f"after_{k}.json")
+                old = _run(roots["before"], a, Path(tmp) / f"before_{k}.json")
+                new = _run(roots["after"], a, Path(tmp) / f"after_{k}.json")
                 if old.get("arrived") != new.get("arrived"):
                     raise SystemExit(f"the versions ran different traffic: {old.get('arrived')} vs {new.get('arrived')} arrived")
                 pairs.append({"before": old, "after": new, "env_ratio": new["env_s"] / old["env_s"]})
                 print(f"pair {k}: env {old['env_s']:.2f} s -> {new['env_s']:.2f} s ({pairs[-1]['env_ratio']:.3f}); "
                       f"env/raw {old['ratio']:.3f} -> {new['ratio']:.3f}")  # fmt: skip
         finally:
-            subprocess.run(["git", "-C", str(HERE), "worktree", "remove", "--force", str(before)], check=False)
+            for name, rev in trees.items():
+                if rev:
+                    subprocess.run(["git", "-C", str(HERE), "worktree", "remove", "--force", str(roots[name])], check=False)
     result = {
         "before": a.before,
+        "after": a.after
+        or subprocess.run(
+            ["git", "-C", str(HERE), "rev-parse", "--short", "HEAD"], capture_output=True, text=True
+        ).stdout.strip(),
         "scenario": a.scenario,
         "pairs": pairs,
         "median_env_ratio": statistics.median(p["env_ratio"] for p in pairs),
