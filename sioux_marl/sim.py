@@ -46,6 +46,7 @@ class Stretch(NamedTuple):
     teleports: int
     running: int  # at the end
     halting: np.ndarray  # (seconds, watched lanes): halting vehicles after each second
+    departed_ids: list[str]  # in departure order
 
 
 @dataclass(frozen=True)
@@ -198,7 +199,8 @@ class Simulation:
         )
         rows: list[list[int]] = []
         arrived: list[str] = []
-        departed = vehicle_seconds = teleports = 0
+        departed_list: list[str] = []
+        vehicle_seconds = teleports = 0
         time, note_loaded = hot.time, self._note_loaded
         now = self._read_loaded()  # vehicles added through the API since the last step count too
         departure_sum = 0.0
@@ -218,7 +220,7 @@ class Simulation:
                 alive[v] = None
             for v in gone:
                 del alive[v]
-            departed += len(new)
+            departed_list += new
             arrived += gone
             self._arrived_total += len(gone)
             vehicle_seconds += len(alive)
@@ -226,12 +228,13 @@ class Simulation:
             rows.append(list(map(halting, lanes)))
         self._departure_sum += departure_sum
         return Stretch(
-            departed,
+            len(departed_list),
             arrived,
             vehicle_seconds,
             teleports,
             len(alive),
             np.array(rows, dtype=float).reshape(len(schedule), len(lanes)),
+            departed_list,
         )
 
     # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
@@ -293,6 +296,10 @@ class Simulation:
             if vehicles:
                 out[i] = wait(vehicles[-1])  # SUMO lists a lane's vehicles back to front
         return out
+
+    def vehicle_route(self, vehicle: str) -> tuple[str, ...]:
+        """The edges of a vehicle's route now."""
+        return tuple(self.api.vehicle.getRoute(vehicle))
 
     def add_route(self, route_id: str, edges: Sequence[str]) -> None:
         """Register a route (its first edge is where vehicles switched to it must be)."""

@@ -70,7 +70,7 @@ def sumo_command(
         "-n",
         str(net_file),
         "-r",
-        str(route_file),
+        str(route_file) if isinstance(route_file, (str, Path)) else ",".join(str(r) for r in route_file),
         "--seed",
         str(int(seed)),
         "--step-length",

@@ -19,6 +19,7 @@ from sioux_marl.scenario.model import Scenario
 from sioux_marl.sim import BACKENDS
 
 MODES = ("joint", "signal", "routing")
+DEMAND_MODELS = ("od", "source")
 INFO_METRICS = ("end", "step", "none")
 # Beyond these a value is a slip, not an experiment: the scale that Fig. 12 sweeps is 0.5-2, and a
 # scenario's own demand cap (MAX_EPISODE_VEHICLES) is checked again at reset, where it is known.
@@ -47,14 +48,24 @@ class EnvConfig(Coefficients):
     """Episode length (s), a multiple of ``control_step_s``, at most the scenario's. ``None``: the
     scenario's own (``scenario.json``'s ``horizon_s``: 3600 s, 720 control steps, for both bundled
     scenarios); the env's config holds the number it runs."""
+    demand_model: str | None = None
+    """Where the vehicles come from. ``"od"``: the scenario's OD table (``od.csv``, ``profiles.csv``),
+    departures drawn anew per episode seed (``demand_scale``, ``departures``). ``"source"``: an
+    imported scenario's own route files, replayed as SUMO runs them (each vehicle, trip and flow at
+    its own time, lane, speed, type and ``via``; SUMO expands the flows), from the source's second
+    ``source_begin_s``. ``None``: ``"source"`` where the scenario has route files of its own (an
+    import's default), else ``"od"`` (the bundled scenarios). Either way a routing agent acts on
+    its OD's vehicles (first and last edge) at its fork, and ``compliance`` is drawn per vehicle."""
     demand_scale: float = 1.0
     """Multiplies every OD flow (Fig. 12); at most 1000, and at most 10**6 expected vehicles per
-    episode (checked at reset, where the scenario's demand is known)."""
+    episode (checked at reset, where the scenario's demand is known). With ``demand_model="source"``
+    it is SUMO's ``--scale``."""
     compliance: float = 1.0
     """Share of vehicles that follow the RAs, drawn per vehicle (Fig. 11); the others keep their
     pre-defined route."""
     departures: str = "even"
-    """``"even"`` (each OD's vehicles evenly spaced within each demand interval) or ``"poisson"``."""
+    """``"even"`` (each OD's vehicles evenly spaced within each demand interval) or ``"poisson"``;
+    ``demand_model="od"`` only (replayed route files keep their own departure times)."""
     seed: int = 0
     """The first ``reset()`` without a seed uses it, later ones continue a seed stream started from
     it (as Gymnasium does); ``reset(seed=s)`` fixes SUMO's seed, the departures and the compliance
@@ -67,7 +78,8 @@ class EnvConfig(Coefficients):
     number counts only the vehicles within that many metres of the stop line."""
     signal_program: str = "fixed"
     """What runs the signals when SAs are not agents (routing mode): the scenario's ``"fixed"``-time
-    plan or SUMO's ``"actuated"`` control."""
+    plan, SUMO's ``"actuated"`` control over its phases, or the ``"network"`` file's own programs
+    (an imported network's as its source ran them)."""
     backend: str = "auto"
     """libsumo runs one simulation per process: ``"auto"`` falls back to TraCI (a ``sumo``
     subprocess) for a second live env in the process, ``"libsumo"`` raises
@@ -125,6 +137,10 @@ class EnvConfig(Coefficients):
 
         need("mode", self.mode in MODES, f"one of {MODES}")
         need("departures", self.departures in DEPARTURE_MODES, f"one of {DEPARTURE_MODES}")
+        need("demand_model", self.demand_model is None or self.demand_model in DEMAND_MODELS, f"None or one of {DEMAND_MODELS}")
+        if self.demand_model == "source":
+            replayed = "'even' (the default) with demand_model='source': replayed vehicles depart when their route files say"
+            need("departures", self.departures == "even", replayed)
         need("backend", self.backend in BACKENDS, f"one of {BACKENDS}")
         need("signal_program", self.signal_program in SIGNAL_PROGRAMS, f"one of {SIGNAL_PROGRAMS}")
         need("info_metrics", self.info_metrics in INFO_METRICS, f"one of {INFO_METRICS}")

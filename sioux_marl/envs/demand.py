@@ -111,6 +111,29 @@ def departures(
     return [Departure(d.vehicle, d.od, d.depart, bool(u < compliance), d.vtype) for d, u in zip(out, draws)]
 
 
+@dataclass(frozen=True)
+class EpisodeDemand:
+    """What one episode's SUMO run is fed: its route files, the SUMO options they need, and how
+    the routing agents tell compliant vehicles (:meth:`~sioux_marl.envs.routing.RouteBank.reset`)."""
+
+    routes: tuple[Path, ...]
+    options: tuple[str, ...]
+    noncompliant: tuple[str, ...]  # the OD model's vehicles that keep their route
+    source: tuple[int, float] | None  # replayed route files: (episode seed, compliance)
+
+
+def episode_demand(scenario: Scenario, config, seed: int, folder: Path) -> EpisodeDemand:
+    """The demand of the episode of ``seed`` under ``config`` (an env's EnvConfig, its demand model
+    resolved): the OD model's departures written to ``folder``, or the scenario's own route files."""
+    if config.demand_model == "source":
+        options = ("--begin", f"{scenario.source_begin_s:g}", "--scale", f"{config.demand_scale:g}")
+        return EpisodeDemand(scenario.source_routes, options, (), (seed, config.compliance))
+    drawn = departures(scenario, seed, demand_scale=config.demand_scale, spacing=config.departures, compliance=config.compliance)
+    deps = [d for d in drawn if d.depart < config.horizon_s]
+    routes = write_routes(scenario, deps, folder / "routes.rou.xml")
+    return EpisodeDemand((routes,), (), tuple(d.vehicle for d in deps if not d.compliant), None)
+
+
 def _real(x) -> bool:
     return isinstance(x, numbers.Real) and not isinstance(x, bool) and math.isfinite(x)
 

@@ -25,7 +25,7 @@ is full, so a gridlocked network holds demand back here instead of on its roads.
   ``average_delay_s``, not lowered by a gridlock that keeps trips from finishing or starting;
 * average speed (m/s): over running vehicles and seconds (sum of speeds / vehicle-seconds);
 * average queue (veh): halting vehicles per signal approach lane per second;
-* teleports: vehicles SUMO teleported out of a jam; ``sim_time_s``: simulation time (s).
+* teleports: vehicles SUMO teleported out of a jam; ``sim_time_s``: seconds simulated in the episode.
 """
 
 from __future__ import annotations

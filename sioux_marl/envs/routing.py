@@ -1,6 +1,9 @@
 """Routing agents (§3.3, Eqs. 4-6): who is on the upstream edge, rerouting, arrivals.
 
-Vehicle ids are ``<od>.<k>`` (see :mod:`.demand`), so a vehicle's OD is read off its id. At each
+Vehicle ids of the OD model are ``<od>.<k>`` (see :mod:`.demand`), so a vehicle's OD is read off
+its id. Replaying a network's own route files (``demand_model="source"``), a vehicle's OD is its
+route's first and last edge, read when it departs, and whether it complies is drawn then, from a
+hash of the episode's seed and its id (the same vehicle complies in every episode of a seed). At each
 control step every compliant vehicle of an RA's OD on its upstream edge gets the chosen route's
 remaining edges; non-compliant vehicles keep the pre-defined route. The tails are registered with
 SUMO once per episode and vehicles switched to them by id (half the cost of sending edge lists),
@@ -13,6 +16,7 @@ all vehicles on each downstream edge.
 
 from __future__ import annotations
 
+import zlib
 from collections import Counter
 from collections.abc import Iterable, Sequence
 
@@ -38,22 +42,51 @@ class RouteBank:
         # Agents share downstream edges: each is read from SUMO once and fanned out.
         self._down_unique = tuple(dict.fromkeys(self.down_edges))
         self._down_fan = np.array([self._down_unique.index(e) for e in self.down_edges], dtype=np.intp)
-        self.noncompliant: frozenset[str] = frozenset()
+        # the OD of each (first edge, last edge), for vehicles of a replayed route file
+        self._od_by_ends = {(od.routes[0].edges[0], od.routes[0].edges[-1]): od.index for od in ods}
+        self.noncompliant: frozenset[str] | set[str] = frozenset()
         self._given: list[dict[str, int]] = [{} for _ in self.agents]  # per agent: vehicle -> action it was sent
         self._seen: tuple[float, list[list[str]]] | None = None
+        self._source: tuple[int, float] | None = None  # (seed, compliance) when the route files are replayed
+        self._od: dict[str, int] = {}  # replayed: running vehicle -> its OD
 
-    def reset(self, sim, noncompliant: Iterable[str]) -> None:
-        """Start of an episode in a freshly started simulation: register the route tails."""
-        self.noncompliant = frozenset(noncompliant)
+    def reset(self, sim, noncompliant: Iterable[str] = (), source: tuple[int, float] | None = None) -> None:
+        """Start of an episode in a freshly started simulation: register the route tails. OD model:
+        ``noncompliant`` vehicles keep their route; replayed route files: ``source`` = (episode seed,
+        compliance), vehicles are told apart as they depart (:meth:`note_departed`)."""
+        self.noncompliant = set() if source is not None else frozenset(noncompliant)
+        self._source, self._od = source, {}
         self._given = [{} for _ in self.agents]
         self._seen = None
         for ids, tails in zip(self._tail_ids, self._tails):
             for route, edges in zip(ids, tails):
                 sim.add_route(route, edges)
 
+    def note_departed(self, sim, vehicles: Sequence[str]) -> None:
+        """Replayed route files: the OD and compliance of each vehicle just departed."""
+        if self._source is None:
+            return
+        seed, compliance = self._source
+        for v in vehicles:
+            route = sim.vehicle_route(v)
+            od = self._od_by_ends.get((route[0], route[-1]))
+            if od is None:
+                continue  # a trip of no OD the scenario models: traffic, no agent's
+            self._od[v] = od
+            if zlib.crc32(f"{seed}/{v}".encode()) / 2**32 >= compliance:
+                self.noncompliant.add(v)
+
+    def od_of(self, vehicle: str) -> int | None:
+        """The OD of a vehicle (None: of no OD the scenario models)."""
+        return self._od.get(vehicle) if self._source is not None else od_of(vehicle)
+
     def _controlled(self, sim, i: int) -> list[str]:
-        prefix, skip = self._prefix[i], self.noncompliant
-        return [v for v in sim.edge_vehicles(self.agents[i].upstream) if v.startswith(prefix) and v not in skip]
+        skip, on = self.noncompliant, sim.edge_vehicles(self.agents[i].upstream)
+        if self._source is not None:
+            od = self.agents[i].od
+            return [v for v in on if self._od.get(v) == od and v not in skip]
+        prefix = self._prefix[i]
+        return [v for v in on if v.startswith(prefix) and v not in skip]
 
     def _all_controlled(self, sim) -> list[list[str]]:
         """Controlled vehicles of every agent, read once per simulated time: the env observes
@@ -88,5 +121,14 @@ class RouteBank:
 
     def arrivals(self, arrived_ids: Iterable[str]) -> np.ndarray:
         """Arrived vehicles of each agent's OD, in agent order (Eq. 6)."""
-        counts = Counter(od_of(v) for v in arrived_ids)
+        counts = Counter(map(self.od_of, arrived_ids))
+        if self._source is not None:  # arrived: no longer needed
+            for v in arrived_ids:
+                self._od.pop(v, None)
+                self.noncompliant.discard(v)
+        return np.array([float(counts.get(ra.od, 0)) for ra in self.agents])
+
+    def running(self, sim) -> np.ndarray:
+        """Vehicles of each agent's OD in the network now, in agent order."""
+        counts = Counter(map(self.od_of, sim.running_vehicles()))
         return np.array([float(counts.get(ra.od, 0)) for ra in self.agents])

@@ -16,7 +16,7 @@ import numpy as np
 from sioux_marl.scenario.model import Scenario, Signal
 from sioux_marl.scenario.phases import fixed_time_program, transition_state
 
-SIGNAL_PROGRAMS = ("fixed", "actuated")
+SIGNAL_PROGRAMS = ("fixed", "actuated", "network")
 # SUMO's actuated control (a baseline): greens extend while detectors see traffic, within these bounds
 ACTUATED_MIN_S, ACTUATED_MAX_S = 5.0, 50.0
 
@@ -80,7 +80,10 @@ class LaneWatch:
 
 def install_programs(sim, scenario: Scenario, kind: str = "fixed") -> None:
     """Put every signal on a SUMO-run program built from signals.csv: the fixed-time plan (green_s per
-    phase, then the transition) or SUMO's actuated control over the same phases and transitions."""
+    phase, then the transition) or SUMO's actuated control over the same phases and transitions;
+    ``"network"`` leaves each on the network file's own program, as SUMO alone runs it."""
+    if kind == "network":
+        return
     for sig in scenario.signals:
         plan = fixed_time_program([(p.state, p.green_s) for p in sig.phases], scenario.fixed_yellow_s)
         if kind == "fixed":

@@ -64,7 +64,7 @@ Arguments (``parallel_env(scenario="sioux_falls", mode="joint", render_mode=None
     render_mode: ``None`` | ``"human"`` (sumo-gui if a display exists) | ``"rgb_array"``.
     mode and every other keyword: a field of :class:`~sioux_marl.envs.config.EnvConfig`, where
     each is documented: timing (``control_step_s``, ``transition_s``, ``horizon_s``), demand
-    (``demand_scale``, ``compliance``, ``departures``, ``seed``), SUMO (``time_to_teleport_s``,
+    (``demand_model``, ``demand_scale``, ``compliance``, ``departures``, ``seed``), SUMO (``time_to_teleport_s``,
     ``signal_program``, ``backend``, ``sumo_options``), observations (``wave_range_m``), infos
     (``info_metrics``), and the Table B.3 coefficients, normalisation factors and clips.
 
@@ -83,7 +83,9 @@ Version history
     v1 (0.4.0): the same task; a mode whose agents the scenario lacks is refused (ConfigError).
     Rewards and observations are choices (``signal_reward``, ``route_reward``,
     ``signal_observation``, ``route_observation``); the identity records each that is not the
-    paper's, so with the paper's every v1 result stays valid.
+    paper's, so with the paper's every v1 result stays valid. An imported scenario replays its own
+    route files (``demand_model="source"``, its default; the bundled ones keep the OD model); the
+    identity records a demand model only where it is not the scenario's own.
 """
 
 from __future__ import annotations
@@ -103,7 +105,7 @@ from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrappe
 
 from sioux_marl.envs.config import MAX_SEED, EnvConfig
 from sioux_marl.envs.cooperation import Cooperation
-from sioux_marl.envs.demand import departures, write_routes
+from sioux_marl.envs.demand import episode_demand
 from sioux_marl.envs.episode_log import append_episode
 from sioux_marl.envs.metrics import EpisodeMetrics, summarise
 from sioux_marl.envs.observations import Observations, is_paper
@@ -140,6 +142,12 @@ class SiouxParallelEnv(ParallelEnv):
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
         if cfg.horizon_s is None:
             cfg = cfg.replace(horizon_s=self.scenario.horizon_s)
+        if cfg.demand_model is None:
+            cfg = cfg.replace(demand_model="source" if self.scenario.source_routes else "od")
+        if cfg.demand_model == "source" and not self.scenario.source_routes:
+            raise ConfigError(
+                "demand_model", "source", f"'od': scenario {self.scenario.name!r} has no route files of its own to replay"
+            )
         self.config = cfg
         if cfg.horizon_s > self.scenario.horizon_s:
             raise ConfigError("horizon_s", cfg.horizon_s, f"at most the scenario's horizon {self.scenario.horizon_s}")
@@ -200,13 +208,14 @@ class SiouxParallelEnv(ParallelEnv):
         self._sim = Simulation(cfg.backend)
         self._view_source = ViewSource(
             self._sim, self._watch, self._routes, tuple(lane for lane, _ in out), np.array([i for _, i in out], dtype=np.intp),
-            tuple(f"{ra.od}." for ra in sc.route_agents if ra.agent_id in route_ids), self._lane_lengths,
+            self._lane_lengths,
         )  # fmt: skip
         self._seeds: np.random.Generator | None = None  # seeds of episodes reset without one
         self._renderer = None
         self.agents: list[str] = []
         self._fingerprints: dict[str, np.ndarray] | None = None
         self._paper_obs: dict[str, np.ndarray] = {}
+        self._t0 = 0.0  # SUMO's time at the episode's start
 
     def observation_space(self, agent):
         return self.observation_spaces[self._known(agent)]
@@ -228,28 +237,29 @@ class SiouxParallelEnv(ParallelEnv):
         else:
             seed = int(cfg.seed if seed is None else seed)  # a given seed, or the config seed first
             self._seeds = np.random.default_rng(seed)
-        deps = [
-            d
-            for d in departures(sc, seed, demand_scale=cfg.demand_scale, spacing=cfg.departures, compliance=cfg.compliance)
-            if d.depart < cfg.horizon_s
-        ]
-        routes = write_routes(sc, deps, Path(self._tmp.name) / "routes.rou.xml")
+        demand = episode_demand(sc, cfg, seed, Path(self._tmp.name))
         gui = self.render_mode == "human" and bool(os.environ.get("DISPLAY"))
         if self.render_mode == "human" and not gui:
             warnings.warn("render_mode='human' but no display (DISPLAY unset): running without sumo-gui", stacklevel=2)
         self._sim.start(
-            sc.net_file, routes, seed=seed, time_to_teleport=cfg.time_to_teleport_s, gui=gui, options=cfg.sumo_options
+            sc.net_file,
+            demand.routes,
+            seed=seed,
+            time_to_teleport=cfg.time_to_teleport_s,
+            gui=gui,
+            options=(*demand.options, *cfg.sumo_options),
         )
         if cfg.controls_signals:
             for junction, state in self._signals.reset():
                 self._sim.set_signal_state(junction, state)
         else:
             install_programs(self._sim, sc, cfg.signal_program)
-        self._routes.reset(self._sim, (d.vehicle for d in deps if not d.compliant))
+        self._routes.reset(self._sim, demand.noncompliant, demand.source)
         for part in (*self._local, *self._observers):
             part.reset()
         self._metrics = EpisodeMetrics()
         self._t, self._seed = 0, seed
+        self._t0 = self._sim.time  # a replayed source starts at its own second; episode time starts at 0
         self.agents = list(self.possible_agents)
         self._agent_set = frozenset(self.agents)
         self._fingerprints = None
@@ -348,6 +358,7 @@ class SiouxParallelEnv(ParallelEnv):
             self._routes.apply(sim, act[n_sig:])
         lanes = self._watch.lanes
         run = sim.advance(schedule, lanes)
+        self._routes.note_departed(sim, run.departed_ids)
         wait, halting = run.halting.sum(axis=0), run.halting[-1]
         arrived = run.arrived_ids
         self._metrics.add(
@@ -358,7 +369,7 @@ class SiouxParallelEnv(ParallelEnv):
             halting_total=float(wait.sum()),
             lane_seconds=len(lanes) * len(schedule),
             running=run.running,
-            sim_time=sim.time,
+            sim_time=sim.time - self._t0,
         )
         view = self._view(wait, halting, self._routes.arrivals(arrived))
         local = np.concatenate([self._local[0](view), self._local[1](view)])
@@ -412,7 +423,7 @@ class SiouxParallelEnv(ParallelEnv):
         edges = list(self.scenario.edges)
         queue = dict(zip(edges, self._sim.edge_halting(edges)))
         states = self._sim.signal_states([s.junction for s in self.scenario.signals])
-        return self._renderer.frame(queue, states, self._sim.time)
+        return self._renderer.frame(queue, states, self._sim.time - self._t0)
 
     def __reduce__(self):
         """A copy (pickle, deepcopy: SuperSuit, Ray, worker processes) is a fresh env with the same

@@ -31,7 +31,6 @@ class ViewSource:
     routes: Any  # envs.routing.RouteBank of the routing agents
     out_lanes: tuple[str, ...]  # the controlled signal agents' outgoing lanes ...
     out_owner: np.ndarray  # ... and the index of the agent each belongs to
-    od_prefixes: tuple[str, ...]  # each routing agent's OD's vehicle-id prefix
     lane_lengths: np.ndarray  # per lane of ``watch.lanes`` (m)
 
 
@@ -93,8 +92,7 @@ class TrafficView:
     @cached_property
     def od_running(self) -> np.ndarray:
         """Per routing agent: its OD's vehicles in the network now."""
-        running = self._src.sim.running_vehicles()
-        return np.array([float(sum(v.startswith(p) for v in running)) for p in self._src.od_prefixes])
+        return self._src.routes.running(self._src.sim)
 
     @cached_property
     def od_upstream(self) -> np.ndarray:

@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from sioux_marl.errors import ConfigError
-from sioux_marl.scenario.importer import DEFAULT_K, DEFAULT_PERIOD_S, DEFAULT_ROUTED_ODS, REPORT
+from sioux_marl.scenario.importer import DEFAULT_K, DEFAULT_PERIOD_S, DEFAULT_ROUTED_ODS, DEMANDS, REPORT
 
 
 def _routed_ods(text: str) -> int | str:
@@ -45,6 +45,7 @@ def _import(ns: argparse.Namespace) -> int:
         ods=[tuple(od) for od in ns.od or ()],
         exclude_signals=ns.exclude_signal or (),
         name=ns.name,
+        demand=ns.demand,
         overwrite=ns.overwrite,
     )
     print(report_text(report))
@@ -70,6 +71,13 @@ def register(sub) -> None:
     imp.add_argument("--end", type=float, default=None, help="end of the demand window [the sumocfg's, else after the last]")
     imp.add_argument(
         "--period", type=int, default=DEFAULT_PERIOD_S, help=f"seconds per demand period (profile step) [{DEFAULT_PERIOD_S}]"
+    )
+    imp.add_argument(
+        "--demand",
+        choices=DEMANDS,
+        default="source",
+        help="the env's default demand: the route files replayed as SUMO runs them (source), or drawn per seed from their "
+        "OD counts per period (od) [source]",
     )
     imp.add_argument("--k", type=int, default=DEFAULT_K, help=f"routes per routed OD [{DEFAULT_K}]")
     imp.add_argument(

@@ -24,9 +24,9 @@ from typing import Any
 
 from sioux_marl.errors import ConfigError, EnvVersionError, ScenarioError
 from sioux_marl.scenario.digest import files_digest
-from sioux_marl.scenario.loader import _spec, resolve
+from sioux_marl.scenario.loader import _spec, resolve, spec_files
 from sioux_marl.scenario.model import Scenario
-from sioux_marl.version import ENV_ID, PAPER_CHOICE, TASK_CHOICES, UNVERSIONED_ENV
+from sioux_marl.version import DEMAND_CHOICE, ENV_ID, PAPER_CHOICE, TASK_CHOICES, UNVERSIONED_ENV
 
 
 def loaded_files(folder: str | Path) -> dict[str, Path]:
@@ -35,7 +35,7 @@ def loaded_files(folder: str | Path) -> dict[str, Path]:
     if not (root / "scenario.json").is_file():
         raise ScenarioError(root / "scenario.json", "file not found")
     spec = _spec(root)
-    names = {"scenario.json", *(Path(v).as_posix() for v in spec["files"].values())}
+    names = {"scenario.json", *spec_files(spec)}
     files = {}
     for name in sorted(names):
         path = root / name
@@ -102,17 +102,29 @@ def env_identity(source: Any, config: Any = None) -> dict[str, Any]:
         config = inner.config if config is None else config
     chosen = task_choices(config)
     if isinstance(source, Scenario):
-        return {"env": env, "scenario": source.name, "scenario_hash": source.content_hash, **chosen}
+        demand = _demand_choice(config, bool(source.source_routes))
+        return {"env": env, "scenario": source.name, "scenario_hash": source.content_hash, **chosen, **demand}
     if not isinstance(source, (str, Path)):
         raise ConfigError("source", type(source).__name__, "a sioux_marl env, a Scenario, or a bundled scenario name or folder")
     root = resolve(source)
-    return {"env": env, "scenario": _spec(root)["name"], "scenario_hash": scenario_hash(root), **chosen}
+    spec = _spec(root)
+    demand = _demand_choice(config, bool(spec.get("source_routes")))
+    return {"env": env, "scenario": spec["name"], "scenario_hash": scenario_hash(root), **chosen, **demand}
+
+
+def _demand_choice(config: Any, replays: bool) -> dict[str, str]:
+    """``{"demand_model": ...}`` where ``config`` chose a demand model other than the scenario's
+    own (``replays``: it has route files of its own), else nothing."""
+    if config is None:
+        return {}
+    given = config.get(DEMAND_CHOICE) if isinstance(config, Mapping) else getattr(config, DEMAND_CHOICE, None)
+    return {} if given in (None, "source" if replays else "od") else {DEMAND_CHOICE: given}
 
 
 def same_identity(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
     """Whether two identities are one task: env id, scenario hash, rewards and observations (a
     choice an identity leaves out is the paper's)."""
-    keys = ("env", "scenario_hash")
+    keys = ("env", "scenario_hash", DEMAND_CHOICE)
     return all(a.get(k) == b.get(k) for k in keys) and task_choices(a) == task_choices(b)
 
 

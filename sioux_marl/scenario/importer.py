@@ -16,10 +16,14 @@ What it infers, and what overrides it:
   second 0 is second ``begin`` of the source. The horizon (``scenario.json``'s ``horizon_s``, the
   episode ``parallel_env(folder)`` runs unless ``horizon_s`` says otherwise) is whole ``period_s``
   periods and at least an hour, the episode of the literature's benchmarks.
-* **Demand**: vehicles, trips and flows (:mod:`.route_files`) grouped into ODs by first and last
-  edge and counted per ``period_s`` (:mod:`.od_demand`): an OD's flow profile is its count per
-  period, its peak flow the largest; the env then draws departures from it (``departures=even``
-  or ``poisson``), so counts per period are kept, exact departure times are not.
+* **Demand**: the route files are copied into ``routes/`` and, by default (``demand="source"``),
+  the env replays them as SUMO runs them (``demand_model="source"``): every vehicle, trip and flow
+  at its own time, lane, speed, type and ``via``, from second ``begin`` of the source. They are
+  also grouped into ODs by first and last edge and counted per ``period_s`` (:mod:`.od_demand`):
+  the routing agents' ODs, and the OD model that ``demand="od"`` (or the env's
+  ``demand_model="od"``) runs instead, drawing departures from each OD's count per period
+  (``departures``, ``demand_scale``, a new draw per seed): counts per period are kept, exact
+  departure times are not.
 * **Routes**: an OD's routes from the file where it gives two or more, otherwise its route (or the
   fastest path) and the next fastest, up to ``k``; ``routed_ods`` busiest ODs (``"all"``: every
   one) get alternatives, or exactly the ``ods`` named as (first edge, last edge). Route agents and
@@ -27,7 +31,8 @@ What it infers, and what overrides it:
 * **Vehicle types**: the file's vTypes as they are, in each OD's shares (:mod:`.vtypes`).
 
 Written: ``network.net.xml`` (the network byte for byte), ``signals.csv``, ``od.csv``,
-``profiles.csv``, ``scenario.json``, and ``import_report.json``: what was imported and what was
+``profiles.csv``, ``routes/`` (the route files byte for byte, with ``demand="source"``),
+``scenario.json``, and ``import_report.json``: what was imported and what was
 skipped, and why (not part of the scenario's content hash). Bad input raises a
 :class:`~sioux_marl.errors.ScenarioError` naming the file and the element, before anything is
 written: the loader's caps (peak flow per OD, vehicles per episode) are checked on the source.
@@ -63,6 +68,8 @@ DEFAULT_ROUTED_ODS = 20
 MIN_HORIZON_S = 3600  # an hour: the episode of the bundled scenarios and of RESCO's benchmarks
 REPORT = "import_report.json"
 FILES = {"network": "network.net.xml", "signals": "signals.csv", "demand": "od.csv", "profiles": "profiles.csv"}
+DEMANDS = ("source", "od")  # the env's default demand model for the scenario: its route files replayed, or the OD table
+ROUTES_DIR = "routes"
 
 
 def _read_net(net_file: Path):
@@ -142,7 +149,9 @@ def _check_limits(demand, sets, window: Window, route_paths) -> None:
         )
 
 
-def _check_options(k, period_s, routed_ods) -> None:
+def _check_options(k, period_s, routed_ods, demand) -> None:
+    if demand not in DEMANDS:
+        raise ConfigError("demand", demand, f"one of {DEMANDS}")
     for name, value in (("k", k), ("period_s", period_s)):
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
             raise ConfigError(name, value, "an integer >= 1")
@@ -194,8 +203,18 @@ def _inputs(net, routes, sumocfg):
     return cfg, net_file, route_paths
 
 
+def _copied_routes(route_paths) -> list[str]:
+    """Where the source route files go in the scenario folder: their own names under ``routes/``,
+    numbered where two share one."""
+    names = [p.name for p in route_paths]
+    return [f"{ROUTES_DIR}/{n}" if names.count(n) == 1 else f"{ROUTES_DIR}/{i}-{n}" for i, n in enumerate(names)]
+
+
 def _spec(name: str, net_file: Path, route_paths, window: Window, yellow_s: float, vehicle_types, uncontrolled, options) -> dict:
     sources = ", ".join(p.name for p in (net_file, *route_paths))
+    replay = {}
+    if options["demand"] == "source":
+        replay = {"source_routes": _copied_routes(route_paths), "source_begin_s": window.begin_s}
     return {
         "name": name,
         "format": FORMAT,  # routes as edges too (od.csv's route_edges)
@@ -206,6 +225,7 @@ def _spec(name: str, net_file: Path, route_paths, window: Window, yellow_s: floa
         "fixed_time": {"yellow_s": yellow_s},
         "vehicle_types": vehicle_types,
         "uncontrolled_signals": sorted(uncontrolled, key=natural_key),
+        **replay,
         "import": {
             "network": net_file.name,
             "routes": [p.name for p in route_paths],
@@ -230,13 +250,14 @@ def import_network(
     ods: Sequence[tuple[str, str]] = (),
     exclude_signals: Iterable[str] = (),
     name: str | None = None,
+    demand: str = "source",
     overwrite: bool = False,
 ) -> dict:
     """Write a scenario folder at ``out`` from a network and route files (or a ``sumocfg`` naming
     them); returns the import report, also written as ``out/import_report.json``. ``out`` must be
     new or empty, or, with ``overwrite``, a scenario folder (one holding ``scenario.json``), which
     is then replaced whole once the new one is complete."""
-    _check_options(k, period_s, routed_ods)
+    _check_options(k, period_s, routed_ods, demand)
     out = Path(out)
     _check_out(out, overwrite)
     cfg, net_file, route_paths = _inputs(net, routes, sumocfg)
@@ -245,20 +266,21 @@ def import_network(
     plans, uncontrolled = signal_plans(network, net_file, exclude_signals)
     rf = read_route_files(route_paths)
     window, window_from = _window(rf.items, begin, end, period_s, cfg, route_paths)
-    demand = group_demand(rf, network, window, rf.skipped)
-    sets = route_sets(demand, network, rf.vtypes, _routed(demand, ods, routed_ods, route_paths), k, rf.skipped)
+    grouped = group_demand(rf, network, window, rf.skipped)
+    sets = route_sets(grouped, network, rf.vtypes, _routed(grouped, ods, routed_ods, route_paths), k, rf.skipped)
     if not sets:
         raise ScenarioError(route_paths[0], "no demand left to import (see the skipped reasons)")
-    _check_limits(demand, sets, window, route_paths)
+    _check_limits(grouped, sets, window, route_paths)
     options = {
         "period_s": period_s,
         "k": k,
         "routed_ods": routed_ods,
         "ods": [list(o) for o in ods],
         "exclude_signals": exclude_signals,
+        "demand": demand,
     }
     yellow_s = round(common_transition_s(plans), 3)
-    types = used_types([demand[key] for key in sets], rf)
+    types = used_types([grouped[key] for key in sets], rf)
     spec = _spec(name or out.resolve().name, net_file, route_paths, window, yellow_s, types, uncontrolled, options)
     # Written aside and moved in whole: a failed import leaves no half-written folder behind.
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.importing-", dir=out.parent))
@@ -266,11 +288,14 @@ def import_network(
         shutil.copyfile(net_file, work / FILES["network"])
         signal_rows = [[p.junction, i, n, state, f"{g:g}"] for p in plans for i, (n, state, g) in enumerate(p.phases)]
         _write_csv(work / FILES["signals"], ["junction", "phase", "name", "state", "green_s"], signal_rows)
-        _write_demand(work, network, demand, sets, window)
+        _write_demand(work, network, grouped, sets, window)
+        for path, name in zip(route_paths, spec.get("source_routes", ())):
+            (work / name).parent.mkdir(exist_ok=True)
+            shutil.copyfile(path, work / name)
         (work / "scenario.json").write_text(json.dumps(spec, indent=2) + "\n", encoding="utf-8")
         scenario = load_scenario(work)  # the folder must load as it is
         report = build_report(scenario, out, cfg, (net_file, route_paths), (window, window_from), (plans, uncontrolled, yellow_s))
-        report.update(demand_report(demand, sets, rf, k))
+        report.update(demand_report(grouped, sets, rf, k))
         (work / REPORT).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
         if out.exists():
             shutil.rmtree(out)

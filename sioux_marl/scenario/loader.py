@@ -51,7 +51,8 @@ from sioux_marl.scenario.vtypes import BUILTIN, check_vehicle_types, parse_share
 
 STATE_CHARS = set("rugGyYoOs")
 # scenario.json's "format": 1 (absent: the bundled scenarios) names routes by their junctions; 2 may
-# give them as edges too (od.csv's route_edges), so that parallel edges can be told apart.
+# give them as edges too (od.csv's route_edges), so that parallel edges can be told apart, and may
+# name the source route files that SUMO replays as they are (source_routes, from source_begin_s).
 FORMAT = 2
 FORMATS = (1, 2)
 
@@ -131,7 +132,20 @@ def _spec(path: Path) -> dict:
     uncontrolled = spec.get("uncontrolled_signals", [])
     if not isinstance(uncontrolled, list) or not all(isinstance(j, str) for j in uncontrolled):
         raise ScenarioError(file, f"must be a list of traffic-light ids, got {uncontrolled!r}", field="uncontrolled_signals")
+    sources = spec.get("source_routes", [])
+    if not isinstance(sources, list) or not all(isinstance(f, str) for f in sources):
+        raise ScenarioError(file, f"must be a list of route file names, got {sources!r}", field="source_routes")
+    if sources and spec["format"] < 2:
+        raise ScenarioError(file, f"source_routes needs format {FORMAT}", field="source_routes")
+    if sources:
+        _json_number(file, "source_begin_s", spec.get("source_begin_s", 0), 0.0, math.inf)
     return spec
+
+
+def spec_files(spec: dict) -> list[str]:
+    """The files a scenario.json names, relative to its folder (``/``-separated): what is loaded
+    and hashed."""
+    return [*(Path(v).as_posix() for v in spec["files"].values()), *(Path(v).as_posix() for v in spec.get("source_routes", []))]
 
 
 def _range_text(lo, hi, open_lo: bool = False) -> str:
@@ -349,7 +363,11 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
     ods = _ods(files["demand"], net, nodes, edge_between, profiles, spec["period_s"], spec["vehicle_types"], spec["format"])
     route_agents = derive_route_agents(ods, {n: s.junction for s in signals for n in s.junctions})
     edges = {k: edges[k] for k in sorted(edges)}
-    loaded = {"scenario.json": root / "scenario.json", **{Path(v).as_posix(): root / v for v in spec["files"].values()}}
+    loaded = {"scenario.json": root / "scenario.json", **{name: root / name for name in spec_files(spec)}}
+    source_routes = tuple(root / name for name in spec.get("source_routes", []))
+    for path in source_routes:
+        if not path.is_file():
+            raise ScenarioError(path, "file not found (named in scenario.json's source_routes)")
     return Scenario(
         name=spec["name"],
         root=root,
@@ -370,4 +388,6 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
         edge_between={pair: found[0] for pair, found in edge_between.items() if len(found) == 1},
         vehicle_types=spec["vehicle_types"],
         uncontrolled_signals=tuple(sorted(spec.get("uncontrolled_signals", []), key=natural_key)),
+        source_routes=source_routes,
+        source_begin_s=float(spec.get("source_begin_s", 0)),
     )

@@ -164,6 +164,9 @@ class Scenario:
     vehicle_types: Mapping[str, Mapping[str, str]] = field(default_factory=dict)
     # traffic lights of the network that no agent controls: they run the network's own program
     uncontrolled_signals: tuple[str, ...] = ()
+    # an imported network's own route files, which SUMO replays from source_begin_s (demand_model "source")
+    source_routes: tuple[Path, ...] = ()
+    source_begin_s: float = 0.0
 
     @property
     def signal_ids(self) -> tuple[str, ...]:

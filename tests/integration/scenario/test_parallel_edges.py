@@ -85,7 +85,8 @@ def test_routing_agents_send_their_vehicles_down_the_parallel_edge_they_choose(f
 def test_a_route_named_by_junctions_across_parallel_edges_is_refused(folder, tmp_path):
     copy = shutil.copytree(folder, tmp_path / "by_nodes")
     spec = json.loads((copy / "scenario.json").read_text())
-    del spec["format"]
+    for key in ("format", "source_routes", "source_begin_s"):  # format 1 names no route files either
+        del spec[key]
     (copy / "scenario.json").write_text(json.dumps(spec))
     with pytest.raises(ScenarioError, match="route_edges column, which scenario.json format 2 reads"):
         sioux_marl.load_scenario(copy)

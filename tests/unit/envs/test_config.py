@@ -41,6 +41,8 @@ def test_numpy_scalars_are_accepted_and_stored_as_python_numbers():
         ({"wave_range_m": 0}, "wave_range_m", "(0.0"),
         ({"demand_scale": float("nan")}, "demand_scale", "number"),
         ({"info_metrics": "always"}, "info_metrics", "('end', 'step', 'none')"),
+        ({"demand_model": "trips"}, "demand_model", "('od', 'source')"),
+        ({"demand_model": "source", "departures": "poisson"}, "departures", "replayed vehicles depart"),
     ],
 )
 def test_invalid_values_name_field_and_allowed(kw, field, allowed):

@@ -42,7 +42,7 @@ AGENTS = ("signal_1", "signal_2")
 
 def view(phases=(1, 2), green_s=(5.0, 0.0)):
     watch = LaneWatch(Scenario.signals)
-    source = ViewSource(FakeSim(), watch, None, (), np.zeros(0, np.intp), (), np.array([75.0, 75.0, 15.0]))
+    source = ViewSource(FakeSim(), watch, None, (), np.zeros(0, np.intp), np.array([75.0, 75.0, 15.0]))
     return TrafficView(
         EnvConfig(),
         AGENTS,

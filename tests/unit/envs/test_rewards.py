@@ -25,9 +25,6 @@ class FakeSim:
     acc = {"a": 30.0, "b": 0.0, "c": 50.0}
     speed = {"a": (1.5, 3), "b": (0.5, 1), "c": (0.0, 0)}  # (sum of speed / allowed, vehicles)
 
-    def __init__(self):
-        self.running = ("1.0", "1.1", "2.0", "12.0")
-
     def lead_waiting_times(self, lanes, halting):
         return np.array([7.0, 0.0, 4.0])[: len(lanes)]
 
@@ -40,8 +37,12 @@ class FakeSim:
     def lane_speed_ratios(self, lanes):
         return np.array([self.speed[x][0] for x in lanes]), np.array([float(self.speed[x][1]) for x in lanes])
 
-    def running_vehicles(self):
-        return self.running
+
+class FakeRoutes:
+    """Each routing agent's OD's running vehicles, as RouteBank.running counts them (test_routing)."""
+
+    def running(self, sim):
+        return np.array([2.0, 1.0])
 
 
 def view(sim=None, **config):
@@ -57,7 +58,7 @@ def view(sim=None, **config):
         np.array([3.0, 0.0]),  # arrivals of each routing agent's OD
         np.array([0, 1]),  # phases
         np.array([5.0, 0.0]),  # seconds of green
-        ViewSource(sim or FakeSim(), watch, None, ("x", "y", "z"), np.array([0, 1, 1]), ("1.", "2."), np.full(3, 75.0)),
+        ViewSource(sim or FakeSim(), watch, FakeRoutes(), ("x", "y", "z"), np.array([0, 1, 1]), np.full(3, 75.0)),
     )
 
 
@@ -89,7 +90,7 @@ def test_the_literatures_signal_rewards_by_hand():
 
 
 def test_travel_time_is_the_ods_vehicle_seconds_in_the_step():
-    # OD 1 has 1.0 and 1.1 running (not 12.0), OD 2 has 2.0: -5 s x count
+    # the first agent's OD has two vehicles running, the second's one: -5 s x count
     assert run("route_reward", "travel_time") == [-10.0, -5.0]
 
 

@@ -68,3 +68,64 @@ def test_down_state_and_arrivals():
     assert dict(zip(bank.down_edges[ra2], down[ra2])) == {"2_3": 4.0, "2_5": 0.0, "3_6": 2.0, "5_6": 0.0, "6_D1": 1.0}
     assert bank.arrivals(["1.4", "1.5", "2.9"]).tolist() == [2.0, 2.0, 1.0]
     assert od_of("12.345") == 12
+
+
+class ReplaySim(FakeSim):
+    """Vehicles of a replayed route file: ids of their own, routes read when they depart."""
+
+    def __init__(self, on_edge, vehicle_routes, running=()):
+        super().__init__(on_edge, {})
+        self.vehicle_routes, self.running = vehicle_routes, running
+
+    def vehicle_route(self, v):
+        return self.vehicle_routes[v]
+
+    def running_vehicles(self):
+        return self.running
+
+
+def test_replayed_vehicles_get_their_od_from_their_route_ends():
+    sc = load_scenario("paper_example")
+    od1, od2 = (sc.od(i).routes[0].edges for i in (1, 2))
+    bank = RouteBank(sc.route_agents, sc.ods)
+    sim = ReplaySim(
+        {"O1_1": ("car", "bus"), "O2_2": ("van",)},
+        {"car": od1, "bus": ("O1_1", "1_2"), "van": od2},  # the bus ends where no OD does: no agent's
+        running=("car", "bus", "van"),
+    )
+    bank.reset(sim, source=(7, 1.0))
+    bank.note_departed(sim, ["car", "bus", "van"])
+    assert bank.apply(sim, [2, 1, 0]) == 2
+    assert set(sim.routes) == {"car", "van"}
+    assert sim.routes["car"] == sc.route_agents[0].remaining_edges(sc.od(1))[2]
+    assert bank.running(sim).tolist() == [1.0, 1.0, 1.0]  # route_1 and route_2 share OD 1
+    assert bank.arrivals(["car", "bus"]).tolist() == [1.0, 1.0, 0.0]
+    assert bank.od_of("car") is None  # forgotten once arrived
+
+
+def test_replayed_compliance_is_drawn_per_vehicle_and_seed():
+    sc = load_scenario("paper_example")
+    od1 = sc.od(1).routes[0].edges
+    ids = [f"v{k}" for k in range(400)]
+
+    def kept(seed, compliance):
+        bank = RouteBank(sc.route_agents, sc.ods)
+        sim = ReplaySim({}, dict.fromkeys(ids, od1))
+        bank.reset(sim, source=(seed, compliance))
+        bank.note_departed(sim, ids)
+        return set(bank.noncompliant)
+
+    assert kept(3, 1.0) == set()
+    assert len(kept(3, 0.0)) == 400
+    half = kept(3, 0.5)
+    assert 160 < len(half) < 240  # a binomial(400, 0.5) draw, far inside its 5-sigma range
+    assert kept(3, 0.5) == half and kept(4, 0.5) != half  # the same seed, the same vehicles
+    assert kept(3, 0.25) >= half  # a lower compliance keeps every vehicle a higher one kept
+
+
+def test_od_model_running_counts_by_vehicle_id():
+    sc = load_scenario("paper_example")
+    bank = RouteBank(sc.route_agents, sc.ods)
+    sim = ReplaySim({}, {}, running=("1.0", "1.1", "2.0", "12.0"))
+    bank.reset(sim, noncompliant=())
+    assert bank.running(sim).tolist() == [2.0, 2.0, 1.0]

@@ -136,3 +136,13 @@ def test_an_identity_with_another_reward_is_another_task():
         require_same_task(env_identity("paper_example"), "paper_example", "x.json", {"route_observation": "my_obs:Obs"})
     assert (err.value.field, err.value.value) == ("route_observation", "paper")
     assert same_identity(recorded, {**recorded}) and not same_identity(recorded, env_identity("paper_example"))
+
+
+def test_a_demand_model_enters_the_identity_only_where_it_is_not_the_scenarios_own():
+    base = env_identity("paper_example")
+    assert env_identity("paper_example", {"demand_model": "od"}) == env_identity("paper_example", {"demand_model": None}) == base
+    replayed = env_identity("paper_example", {"demand_model": "source"})
+    assert replayed == {**base, "demand_model": "source"} and not same_identity(replayed, base)
+    with pytest.raises(EnvVersionError, match="demand_model 'source'") as err:
+        require_same_task(replayed, "paper_example", "run/checkpoint.pt")
+    assert (err.value.field, err.value.value, err.value.allowed) == ("demand_model", "source", None)
