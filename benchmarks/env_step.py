@@ -28,7 +28,7 @@ from tqdm import tqdm
 
 import sioux_marl
 from sioux_marl.envs.config import EnvConfig
-from sioux_marl.envs.demand import departures, write_routes
+from sioux_marl.envs.demand import episode_demand
 from sioux_marl.envs.signals import SignalBank, install_programs
 from sioux_marl.sim import install_program
 from sioux_marl.sumo_bin import sumo_command
@@ -63,20 +63,29 @@ STATISTICS_OPTION = "--duration-log.statistics"  # followed by its value on the 
 
 
 def run_raw(
-    scenario: str, plan, seed: int, bare: bool = False, mode: str = "joint", before_steps=None, transition_s: int = 5
+    scenario: str,
+    plan,
+    seed: int,
+    bare: bool = False,
+    mode: str = "joint",
+    before_steps=None,
+    transition_s: int = 5,
+    timer=time.perf_counter,
 ) -> tuple[float, float]:
-    """Seconds and arrivals of ``plan`` (one action dict per control step, the agents of ``mode``)
-    driven through raw libsumo: in routing mode the signals run the env's default fixed-time
-    programs, in signal mode vehicles keep their pre-defined routes, as in the env (with its
-    ``transition_s``). ``before_steps`` is called once SUMO is ready, just before the timed steps
-    (e.g. a barrier of concurrent runs)."""
+    """Seconds (of ``timer``) and arrivals of ``plan`` (one action dict per control step, the agents
+    of ``mode``) driven through raw libsumo: in routing mode the signals run the env's default
+    fixed-time programs, in signal mode vehicles keep their pre-defined routes, as in the env (with
+    its ``transition_s``); the env's demand (the OD model's departures, or a replayed scenario's
+    route files). ``before_steps`` is called once SUMO is ready, just before the timed steps (e.g. a
+    barrier of concurrent runs)."""
     import libsumo
 
     sc = sioux_marl.load_scenario(scenario)
+    cfg = EnvConfig(mode=mode, transition_s=transition_s).for_scenario(sc)
     sets_signals, reroutes = mode != "routing", mode != "signal"
     with tempfile.TemporaryDirectory(prefix="bench_") as tmp:
-        routes = write_routes(sc, departures(sc, seed), Path(tmp) / "routes.rou.xml")
-        cmd = sumo_command(sc.net_file, routes, seed=seed, time_to_teleport=EnvConfig().time_to_teleport_s)  # the env's own
+        demand = episode_demand(sc, cfg, seed, Path(tmp))
+        cmd = sumo_command(sc.net_file, demand.routes, seed=seed, time_to_teleport=cfg.time_to_teleport_s, options=demand.options)
         if bare:
             at = cmd.index(STATISTICS_OPTION)
             del cmd[at : at + 2]
@@ -89,22 +98,29 @@ def run_raw(
         install_programs(SimpleNamespace(install_program=partial(install_program, libsumo)), sc, "fixed")
     ras = sc.route_agents if reroutes else []
     tails = [ra.remaining_edges(sc.od(ra.od)) for ra in ras]
+    replayed = demand.source is not None
+    ends = {(od.routes[0].edges[0], od.routes[0].edges[-1]): od.index for od in sc.ods}
+    od_of: dict[str, int | None] = {}  # replayed: a vehicle's OD, read from its route as it departs
     arrived = 0
     if before_steps is not None:
         before_steps()
-    t0 = time.perf_counter()
+    t0 = timer()
     for actions in plan:
         schedule = bank.plan([actions[s] for s in sc.signal_ids]) if sets_signals else [()] * bank.control_step_s
         for i, ra in enumerate(ras):
             for v in libsumo.edge.getLastStepVehicleIDs(ra.upstream):
-                if int(v.split(".")[0]) == ra.od:
+                if (od_of.get(v) if replayed else int(v.split(".")[0])) == ra.od:
                     libsumo.vehicle.setRoute(v, tails[i][actions[ra.agent_id]])
         for second in schedule:
             for j, state in second:
                 libsumo.trafficlight.setRedYellowGreenState(j, state)
             libsumo.simulationStep()
             arrived += libsumo.simulation.getArrivedNumber()
-    dt = time.perf_counter() - t0
+            if replayed and ras:
+                for v in libsumo.simulation.getDepartedIDList():
+                    route = libsumo.vehicle.getRoute(v)
+                    od_of[v] = ends.get((route[0], route[-1]))
+    dt = timer() - t0
     libsumo.close()
     return dt, arrived
 

@@ -1,21 +1,24 @@
-"""Side by side with sumo-rl on RESCO grid4x4: one signal timing through this env, through sumo-rl's
-``SumoEnvironment`` (libsumo) and through raw libsumo, printed as ratios.
+"""Side by side with sumo-rl on RESCO networks: one signal timing through this env, through
+sumo-rl's ``SumoEnvironment`` (libsumo) and through raw libsumo, printed as ratios.
 
-    python -m benchmarks.sumo_rl_compare [--repeats 3] [--json results/v1/imported/sumo_rl_compare.json]
+    python -m benchmarks.sumo_rl_compare [--networks grid4x4 arterial4x4 cologne8 ingolstadt7] [--repeats 3]
+        [--json results/v1/imported/sumo_rl_compare.json]
 
 The timing: every signal shows its green phases in program order, 30 s each, with a 3 s
-transition (sumo-rl's ``yellow_time``; the programs' own), control steps of 5 s, one hour. Both
-envs find the same green phases in the network's programs (checked). Each env is measured against
-raw libsumo driving the *same* simulation with no observations or rewards: SUMO started with that
-env's own command line and demand, the same signal states set at the same seconds, then
-``simulationStep``; arrivals must match, so the traffic is the same. This env runs the imported
-scenario (its demand regenerated per OD and period, :mod:`sioux_marl.scenario.importer`), in
-signal mode (no route agents, as sumo-rl has none); sumo-rl runs the source route file with its
-defaults (observation, ``diff-waiting-time`` reward, system and per-agent infos) and this env's
-teleport time. Reported: each env's overhead over its raw run, (env - raw) / raw, and their ratio
-(target: this env's at most half of sumo-rl's). Only the control steps are timed, not SUMO's
-start. Runs alternate, ``--repeats`` times; the fastest of each kind and the median of
-back-to-back pairs are given (the machine is shared and noisy).
+transition (sumo-rl's ``yellow_time``), control steps of 5 s, one hour from the source's start.
+Both envs must find the same green phases in the network's programs (checked; a network where
+they do not is skipped, saying so). Both run the *same* demand: the source route file, which this
+env replays (the import's default, ``demand_model="source"``) and sumo-rl reads. Each env is
+measured against raw libsumo driving the same simulation with no observations or rewards: SUMO
+started with that env's own command line and demand, the same signal states set at the same
+seconds, then ``simulationStep``; arrivals must match, so the traffic is the same. This env runs
+in signal mode (no route agents, as sumo-rl has none); sumo-rl with its defaults (observation,
+``diff-waiting-time`` reward, system and per-agent infos) and this env's teleport time.
+Reported: each env's overhead over its raw run, (env - raw) / raw, and their ratio (target: this
+env's at most half of sumo-rl's). Only the control steps are timed, not SUMO's start, in CPU
+seconds of this process (every run drives libsumo in-process, so other load on the machine does
+not count). Runs alternate, ``--repeats`` times; the fastest of each kind and the median of
+back-to-back pairs are given.
 """
 
 from __future__ import annotations
@@ -33,13 +36,18 @@ import numpy as np
 
 import sioux_marl
 from benchmarks.env_step import run_raw
-from benchmarks.sumo_rl_nets import nets_dir, network_files
+from benchmarks.sumo_rl_nets import ALL_NETWORKS, nets_dir, network_files
 from sioux_marl.envs.config import EnvConfig
 from sioux_marl.scenario.importer import import_network
+from sioux_marl.scenario.sumocfg import read_sumocfg
 from sioux_marl.sumo_bin import find_binary, sumo_home
 
 HOLD_STEPS, STEP_S, YELLOW_S = 6, 5, 3
 TELEPORT_S = EnvConfig().time_to_teleport_s
+# CPU seconds of this process: both envs and both raw runs drive libsumo in-process, so this counts
+# all their work and none of what else the machine runs (wall time would count that too).
+TIMER = time.process_time
+DEFAULT_NETWORKS = ("grid4x4", "arterial4x4", "cologne8", "ingolstadt7")
 
 
 def plan(n_phases: dict[str, int], steps: int) -> list[dict[str, int]]:
@@ -49,10 +57,11 @@ def plan(n_phases: dict[str, int], steps: int) -> list[dict[str, int]]:
 def run_env(folder: Path, actions, seed: int) -> tuple[float, float]:
     env = sioux_marl.parallel_env(folder, mode="signal", transition_s=YELLOW_S, control_step_s=STEP_S)
     env.reset(seed=seed)
-    t0 = time.perf_counter()
+    ids = {s.junction: s.agent_id for s in env.scenario.signals}
+    t0 = TIMER()
     for a in actions:
-        env.step({f"signal_{tl}": k for tl, k in a.items()})
-    dt = time.perf_counter() - t0
+        env.step({ids[tl]: k for tl, k in a.items()})
+    dt = TIMER() - t0
     arrived = env.episode_metrics()["arrived"]
     env.close()
     return dt, arrived
@@ -60,21 +69,21 @@ def run_env(folder: Path, actions, seed: int) -> tuple[float, float]:
 
 def run_raw_env(folder: Path, actions, seed: int) -> tuple[float, float]:
     """The env's simulation without the env: its command line, its demand, its phase machine."""
-    return run_raw(
-        str(folder), [{f"signal_{tl}": k for tl, k in a.items()} for a in actions], seed, mode="signal", transition_s=YELLOW_S
-    )
+    ids = {s.junction: s.agent_id for s in sioux_marl.load_scenario(folder).signals}
+    steps = [{ids[tl]: k for tl, k in a.items()} for a in actions]
+    return run_raw(str(folder), steps, seed, mode="signal", transition_s=YELLOW_S, timer=TIMER)
 
 
 def _raw_loop(libsumo, schedule_of, actions) -> tuple[float, float]:
     arrived = 0
-    t0 = time.perf_counter()
+    t0 = TIMER()
     for a in actions:
         for second in schedule_of(a):
             for j, state in second:
                 libsumo.trafficlight.setRedYellowGreenState(j, state)
             libsumo.simulationStep()
             arrived += libsumo.simulation.getArrivedNumber()
-    dt = time.perf_counter() - t0
+    dt = TIMER() - t0
     libsumo.close()
     return dt, arrived
 
@@ -87,10 +96,11 @@ def _sumo_rl():
     return SumoEnvironment
 
 
-def sumo_rl_env(net: Path, routes: Path, seed: int, seconds: int):
+def sumo_rl_env(net: Path, routes: Path, seed: int, seconds: int, begin: float = 0.0):
     return _sumo_rl()(
         net_file=str(net),
         route_file=str(routes),
+        begin_time=int(begin),
         num_seconds=seconds,
         delta_time=STEP_S,
         yellow_time=YELLOW_S,
@@ -101,8 +111,8 @@ def sumo_rl_env(net: Path, routes: Path, seed: int, seconds: int):
     )
 
 
-def run_sumo_rl(net: Path, routes: Path, actions, seed: int) -> tuple[float, float]:
-    env = sumo_rl_env(net, routes, seed, len(actions) * STEP_S)
+def run_sumo_rl(net: Path, routes: Path, actions, seed: int, begin: float) -> tuple[float, float]:
+    env = sumo_rl_env(net, routes, seed, len(actions) * STEP_S, begin)
     env.reset()
     arrived, step = [0], env._sumo_step
 
@@ -111,10 +121,10 @@ def run_sumo_rl(net: Path, routes: Path, actions, seed: int) -> tuple[float, flo
         arrived[0] += env.sumo.simulation.getArrivedNumber()
 
     env._sumo_step = counted_step
-    t0 = time.perf_counter()
+    t0 = TIMER()
     for a in actions:
         env.step(a)
-    dt = time.perf_counter() - t0
+    dt = TIMER() - t0
     env.close()
     return dt, float(arrived[0])
 
@@ -124,12 +134,14 @@ def sumo_rl_yellow(p1: str, p2: str) -> str:
     return "".join("y" if a in "Gg" and b in "rs" else a for a, b in zip(p1, p2))
 
 
-def run_raw_sumo_rl(net: Path, routes: Path, greens: dict[str, list[str]], actions, seed: int) -> tuple[float, float]:
+def run_raw_sumo_rl(
+    net: Path, routes: Path, greens: dict[str, list[str]], actions, seed: int, begin: float
+) -> tuple[float, float]:
     """sumo-rl's simulation without sumo-rl: its command line, the source demand, its signal states."""
     import libsumo
 
-    cmd = [find_binary("sumo"), "-n", str(net), "-r", str(routes), "--max-depart-delay", "-1", "--waiting-time-memory"]
-    cmd += ["1000", "--time-to-teleport", f"{int(TELEPORT_S)}", "--seed", str(seed), "--no-warnings"]
+    cmd = [find_binary("sumo"), "-n", str(net), "-r", str(routes), "-b", f"{int(begin)}", "--max-depart-delay", "-1"]
+    cmd += ["--waiting-time-memory", "1000", "--time-to-teleport", f"{int(TELEPORT_S)}", "--seed", str(seed), "--no-warnings"]
     libsumo.start(cmd)
     shown = {tl: 0 for tl in greens}
     for tl, states in greens.items():
@@ -147,52 +159,44 @@ def run_raw_sumo_rl(net: Path, routes: Path, greens: dict[str, list[str]], actio
     return _raw_loop(libsumo, schedule, actions)
 
 
-def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--repeats", type=int, default=3)
-    p.add_argument("--seconds", type=int, default=3600, help="simulated seconds per run [3600]")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
-    a = p.parse_args()
-    files = network_files(nets_dir(), "grid4x4")
-    net, routes = files["net"], files["routes"][0]
-    with tempfile.TemporaryDirectory(prefix="compare_") as tmp:
-        folder = Path(tmp) / "grid4x4"
-        import_network(**files, out=folder)
-        sc = sioux_marl.load_scenario(folder)
-        greens = {s.junction: [ph.state for ph in s.phases] for s in sc.signals}
-        probe = sumo_rl_env(net, routes, a.seed, STEP_S)
-        theirs = {tl: [ph.state for ph in ts.green_phases] for tl, ts in probe.traffic_signals.items()}
-        if theirs != greens:
-            raise SystemExit("sumo-rl and the import found different green phases; the timing would differ")
-        actions = plan({tl: len(g) for tl, g in greens.items()}, a.seconds // STEP_S)
-        times: dict[str, list[float]] = {k: [] for k in ("raw_env", "env", "raw_sumo_rl", "sumo_rl")}
-        arrived = {}
-        for _ in range(a.repeats):
-            for key, run in (
-                ("raw_env", lambda: run_raw_env(folder, actions, a.seed)),
-                ("env", lambda: run_env(folder, actions, a.seed)),
-                ("raw_sumo_rl", lambda: run_raw_sumo_rl(net, routes, greens, actions, a.seed)),
-                ("sumo_rl", lambda: run_sumo_rl(net, routes, actions, a.seed)),
-            ):
-                dt, arrived[key] = run()
-                times[key].append(dt)
-                print(f"  {key:<12} {dt:6.2f} s  arrived {arrived[key]:.0f}", flush=True)
+def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work: Path) -> dict:
+    """One network: the four runs alternated ``repeats`` times, and the overheads."""
+    cfg = read_sumocfg(files["sumocfg"]) if files["sumocfg"] else None
+    net, routes = (cfg.net, cfg.routes[0]) if cfg else (files["net"], files["routes"][0])
+    begin = (cfg.begin or 0.0) if cfg else 0.0
+    folder = work / name
+    import_network(**files, out=folder, begin=begin, end=begin + seconds)
+    sc = sioux_marl.load_scenario(folder)
+    greens = {s.junction: [ph.state for ph in s.phases] for s in sc.signals}
+    probe = sumo_rl_env(net, routes, seed, STEP_S, begin)
+    theirs = {tl: [ph.state for ph in ts.green_phases] for tl, ts in probe.traffic_signals.items()}
+    probe.close()
+    if theirs != greens:
+        return {"network": name, "skipped": "sumo-rl and the import found different green phases: the timing would differ"}
+    actions = plan({tl: len(g) for tl, g in greens.items()}, seconds // STEP_S)
+    times: dict[str, list[float]] = {k: [] for k in ("raw_env", "env", "raw_sumo_rl", "sumo_rl")}
+    arrived = {}
+    for _ in range(repeats):
+        for key, run in (
+            ("raw_env", lambda: run_raw_env(folder, actions, seed)),
+            ("env", lambda: run_env(folder, actions, seed)),
+            ("raw_sumo_rl", lambda: run_raw_sumo_rl(net, routes, greens, actions, seed, begin)),
+            ("sumo_rl", lambda: run_sumo_rl(net, routes, actions, seed, begin)),
+        ):
+            dt, arrived[key] = run()
+            times[key].append(dt)
+            print(f"  {name:<12} {key:<12} {dt:6.2f} s  arrived {arrived[key]:.0f}", flush=True)
     best = {k: min(v) for k, v in times.items()}
-    overhead = {
-        "env": best["env"] / best["raw_env"] - 1,
-        "sumo_rl": best["sumo_rl"] / best["raw_sumo_rl"] - 1,
-    }
+    overhead = {"env": best["env"] / best["raw_env"] - 1, "sumo_rl": best["sumo_rl"] / best["raw_sumo_rl"] - 1}
     pairs = [
         (e / r - 1) / (s / q - 1) for e, r, s, q in zip(times["env"], times["raw_env"], times["sumo_rl"], times["raw_sumo_rl"])
     ]
-    result = {
-        "network": "RESCO grid4x4 (sumo-rl 1.4.5)",
-        "command": " ".join(["python -m benchmarks.sumo_rl_compare", shlex.join(sys.argv[1:])]).strip(),
+    return {
+        "network": name,
+        "signals": len(greens),
         "control_steps": len(actions),
-        "repeats": a.repeats,
-        "times_s": times,
-        "fastest_s": best,
+        "cpu_s": times,
+        "fastest_cpu_s": best,
         "arrived": arrived,
         "env_over_raw": best["env"] / best["raw_env"],
         "sumo_rl_over_raw": best["sumo_rl"] / best["raw_sumo_rl"],
@@ -201,16 +205,37 @@ def main() -> None:
         "median_pair_overhead_ratio": float(np.median(pairs)),
         "raw_env_over_raw_sumo_rl": best["raw_env"] / best["raw_sumo_rl"],
     }
-    print(f"grid4x4, {len(actions)} control steps of {STEP_S} s, fastest of {a.repeats} runs each")
-    print(f"  this env  / raw libsumo  {result['env_over_raw']:.3f}  (overhead {overhead['env']:+.1%})")
-    print(f"  sumo-rl   / raw libsumo  {result['sumo_rl_over_raw']:.3f}  (overhead {overhead['sumo_rl']:+.1%})")
-    print(
-        f"  overhead ratio           {result['overhead_ratio']:.3f}  (this env's / sumo-rl's; target <= 0.5); "
-        f"median of pairs {result['median_pair_overhead_ratio']:.3f}"
-    )
-    print(f"  raw runs: this env's simulation / sumo-rl's {result['raw_env_over_raw_sumo_rl']:.3f} (demand and options differ)")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--networks", nargs="+", default=list(DEFAULT_NETWORKS), choices=list(ALL_NETWORKS))
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--seconds", type=int, default=3600, help="simulated seconds per run [3600]")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
+    a = p.parse_args()
+    nets = nets_dir()
+    results = []
+    with tempfile.TemporaryDirectory(prefix="compare_") as tmp:
+        for name in a.networks:
+            r = compare(name, network_files(nets, name), a.seconds, a.repeats, a.seed, Path(tmp))
+            results.append(r)
+            if "skipped" in r:
+                print(f"{name}: skipped, {r['skipped']}")
+                continue
+            print(f"{name}, {r['control_steps']} control steps of {STEP_S} s, fastest of {a.repeats} runs each (CPU seconds)")
+            print(f"  this env  / raw libsumo  {r['env_over_raw']:.3f}  (overhead {r['overhead']['env']:+.1%})")
+            print(f"  sumo-rl   / raw libsumo  {r['sumo_rl_over_raw']:.3f}  (overhead {r['overhead']['sumo_rl']:+.1%})")
+            print(
+                f"  overhead ratio           {r['overhead_ratio']:.3f}  (this env's / sumo-rl's; target <= 0.5); "
+                f"median of pairs {r['median_pair_overhead_ratio']:.3f}"
+            )
+            print(f"  raw runs: this env's simulation / sumo-rl's {r['raw_env_over_raw_sumo_rl']:.3f}; arrivals {r['arrived']}")
     if a.json:
-        a.json.write_text(json.dumps(result, indent=2) + "\n")
+        command = " ".join(["python -m benchmarks.sumo_rl_compare", shlex.join(sys.argv[1:])]).strip()
+        out = {"command": command, "sumo_rl": "1.4.5", "repeats": a.repeats, "seed": a.seed, "networks": results}
+        a.json.write_text(json.dumps(out, indent=2) + "\n")
 
 
 if __name__ == "__main__":

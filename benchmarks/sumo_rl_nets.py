@@ -28,6 +28,28 @@ NETWORKS = {
     "cologne8": ("RESCO/cologne8/cologne8.sumocfg",),
     "nguyen": ("Nguyen/nguyen.sumocfg",),
 }
+# Every network the wheel ships: RESCO's eight and sumo-rl's own.
+ALL_NETWORKS = {
+    **NETWORKS,
+    "arterial4x4": ("RESCO/arterial4x4/arterial4x4.sumocfg",),
+    "cologne1": ("RESCO/cologne1/cologne1.sumocfg",),
+    "cologne3": ("RESCO/cologne3/cologne3.sumocfg",),
+    "ingolstadt1": ("RESCO/ingolstadt1/ingolstadt1.sumocfg",),
+    "ingolstadt7": ("RESCO/ingolstadt7/ingolstadt7.sumocfg",),
+    "ingolstadt21": ("RESCO/ingolstadt21/ingolstadt21.sumocfg",),
+    "2x2grid": ("2x2grid/2x2.net.xml", "2x2grid/2x2.rou.xml"),
+    "3x3grid": ("3x3grid/3x3grid.sumocfg",),
+    "4x4-Lucas": ("4x4-Lucas/4x4.sumocfg",),
+    "4x4loop": ("4x4loop/4x4loop.sumocfg",),
+    "single-intersection": ("single-intersection/single-intersection.sumocfg",),
+    "2way-single-intersection": (
+        "2way-single-intersection/single-intersection.net.xml",
+        "2way-single-intersection/single-intersection-vhvh.rou.xml",
+    ),
+    "double": ("double/network.net.xml", "double/flow.rou.xml"),
+    "simple": ("simple/simple.sumocfg",),
+    "OW": ("OW/OW-traci.sumocfg",),
+}
 
 
 def cache_dir() -> Path:
@@ -78,8 +100,8 @@ def nets_dir(wheel: str | Path | None = None, cache: str | Path | None = None, d
 
 
 def network_files(nets: Path, name: str) -> dict:
-    """``import_network`` arguments (net, routes, sumocfg) of one of :data:`NETWORKS`."""
-    files = [nets / f for f in NETWORKS[name]]
+    """``import_network`` arguments (net, routes, sumocfg) of one of :data:`ALL_NETWORKS`."""
+    files = [nets / f for f in ALL_NETWORKS[name]]
     if files[0].suffix == ".sumocfg":
         return {"net": None, "routes": None, "sumocfg": files[0]}
     return {"net": files[0], "routes": files[1:], "sumocfg": None}

@@ -47,6 +47,7 @@ class Stretch(NamedTuple):
     running: int  # at the end
     halting: np.ndarray  # (seconds, watched lanes): halting vehicles after each second
     departed_ids: list[str]  # in departure order
+    departed_routes: list[tuple[str, ...]]  # each one's route as it departed (only if asked for)
 
 
 @dataclass(frozen=True)
@@ -184,10 +185,11 @@ class Simulation:
     def time(self) -> float:
         return self.api.simulation.getTime()
 
-    def advance(self, schedule: Sequence[Sequence[tuple[str, str]]], lanes: Sequence[str]) -> Stretch:
+    def advance(self, schedule: Sequence[Sequence[tuple[str, str]]], lanes: Sequence[str], routes: bool = False) -> Stretch:
         """One simulated second per entry of ``schedule`` (the (junction, state) settings due at its
-        start). One tight loop, as it runs every simulated second."""
-        hot, alive = self._hot, self._alive
+        start); ``routes``: read each departing vehicle's route the second it departs (a vehicle may
+        be gone by the stretch's end). One tight loop, as it runs every simulated second."""
+        hot, alive, get_route = self._hot, self._alive, self.api.vehicle.getRoute
         step, departed_ids, arrived_ids, teleported, set_state, halting, loaded_ids = (
             hot.step,
             hot.departed,
@@ -200,6 +202,7 @@ class Simulation:
         rows: list[list[int]] = []
         arrived: list[str] = []
         departed_list: list[str] = []
+        departed_routes: list[tuple[str, ...]] = []
         vehicle_seconds = teleports = 0
         time, note_loaded = hot.time, self._note_loaded
         now = self._read_loaded()  # vehicles added through the API since the last step count too
@@ -221,6 +224,8 @@ class Simulation:
             for v in gone:
                 del alive[v]
             departed_list += new
+            if routes and new:
+                departed_routes += [tuple(get_route(v)) for v in new]
             arrived += gone
             self._arrived_total += len(gone)
             vehicle_seconds += len(alive)
@@ -235,6 +240,7 @@ class Simulation:
             len(alive),
             np.array(rows, dtype=float).reshape(len(schedule), len(lanes)),
             departed_list,
+            departed_routes,
         )
 
     # Plain getters rather than subscriptions: with libsumo a direct call costs less than the
@@ -296,10 +302,6 @@ class Simulation:
             if vehicles:
                 out[i] = wait(vehicles[-1])  # SUMO lists a lane's vehicles back to front
         return out
-
-    def vehicle_route(self, vehicle: str) -> tuple[str, ...]:
-        """The edges of a vehicle's route now."""
-        return tuple(self.api.vehicle.getRoute(vehicle))
 
     def add_route(self, route_id: str, edges: Sequence[str]) -> None:
         """Register a route (its first edge is where vehicles switched to it must be)."""

@@ -200,6 +200,21 @@ class EnvConfig(Coefficients):
     def replace(self, **changes) -> EnvConfig:
         return dataclasses.replace(self, **changes)
 
+    def for_scenario(self, scenario: Scenario) -> EnvConfig:
+        """This config as an env on ``scenario`` runs it: ``horizon_s`` and ``demand_model`` filled
+        in with the scenario's own where ``None``, and checked against what it has."""
+        cfg = self
+        if cfg.horizon_s is None:
+            cfg = cfg.replace(horizon_s=scenario.horizon_s)
+        if cfg.horizon_s > scenario.horizon_s:
+            raise ConfigError("horizon_s", cfg.horizon_s, f"at most the scenario's horizon {scenario.horizon_s}")
+        if cfg.demand_model is None:
+            cfg = cfg.replace(demand_model="source" if scenario.source_routes else "od")
+        if cfg.demand_model == "source" and not scenario.source_routes:
+            lacking = f"'od': scenario {scenario.name!r} has no route files of its own to replay"
+            raise ConfigError("demand_model", "source", lacking)
+        return cfg
+
     @property
     def num_steps(self) -> int:
         """Control steps per episode (720 with the defaults); the env's config knows it, a config

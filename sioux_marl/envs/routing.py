@@ -62,13 +62,17 @@ class RouteBank:
             for route, edges in zip(ids, tails):
                 sim.add_route(route, edges)
 
-    def note_departed(self, sim, vehicles: Sequence[str]) -> None:
-        """Replayed route files: the OD and compliance of each vehicle just departed."""
-        if self._source is None:
+    @property
+    def replaying(self) -> bool:
+        """Whether vehicles are told apart by their routes as they depart (:meth:`note_departed`)."""
+        return self._source is not None and bool(self.agents)
+
+    def note_departed(self, vehicles: Sequence[str], routes: Sequence[Sequence[str]]) -> None:
+        """Replayed route files: the OD and compliance of each vehicle just departed, on ``routes``."""
+        if not self.replaying:
             return
         seed, compliance = self._source
-        for v in vehicles:
-            route = sim.vehicle_route(v)
+        for v, route in zip(vehicles, routes):
             od = self._od_by_ends.get((route[0], route[-1]))
             if od is None:
                 continue  # a trip of no OD the scenario models: traffic, no agent's
@@ -121,6 +125,8 @@ class RouteBank:
 
     def arrivals(self, arrived_ids: Iterable[str]) -> np.ndarray:
         """Arrived vehicles of each agent's OD, in agent order (Eq. 6)."""
+        if not self.agents:
+            return np.zeros(0)
         counts = Counter(map(self.od_of, arrived_ids))
         if self._source is not None:  # arrived: no longer needed
             for v in arrived_ids:
@@ -130,5 +136,7 @@ class RouteBank:
 
     def running(self, sim) -> np.ndarray:
         """Vehicles of each agent's OD in the network now, in agent order."""
+        if not self.agents:
+            return np.zeros(0)
         counts = Counter(map(self.od_of, sim.running_vehicles()))
         return np.array([float(counts.get(ra.od, 0)) for ra in self.agents])

@@ -138,19 +138,8 @@ class SiouxParallelEnv(ParallelEnv):
     ):
         if render_mode is not None and render_mode not in RENDER_MODES:
             raise ConfigError("render_mode", render_mode, f"None or one of {RENDER_MODES}")
-        cfg = EnvConfig.from_kwargs(mode=mode, **config)
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-        if cfg.horizon_s is None:
-            cfg = cfg.replace(horizon_s=self.scenario.horizon_s)
-        if cfg.demand_model is None:
-            cfg = cfg.replace(demand_model="source" if self.scenario.source_routes else "od")
-        if cfg.demand_model == "source" and not self.scenario.source_routes:
-            raise ConfigError(
-                "demand_model", "source", f"'od': scenario {self.scenario.name!r} has no route files of its own to replay"
-            )
-        self.config = cfg
-        if cfg.horizon_s > self.scenario.horizon_s:
-            raise ConfigError("horizon_s", cfg.horizon_s, f"at most the scenario's horizon {self.scenario.horizon_s}")
+        self.config = cfg = EnvConfig.from_kwargs(mode=mode, **config).for_scenario(self.scenario)
         self.render_mode = render_mode
         sc = self.scenario
         _require_agents(sc, cfg)
@@ -357,8 +346,8 @@ class SiouxParallelEnv(ParallelEnv):
         if cfg.controls_routes:
             self._routes.apply(sim, act[n_sig:])
         lanes = self._watch.lanes
-        run = sim.advance(schedule, lanes)
-        self._routes.note_departed(sim, run.departed_ids)
+        run = sim.advance(schedule, lanes, routes=self._routes.replaying)
+        self._routes.note_departed(run.departed_ids, run.departed_routes)
         wait, halting = run.halting.sum(axis=0), run.halting[-1]
         arrived = run.arrived_ids
         self._metrics.add(

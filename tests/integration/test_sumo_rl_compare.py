@@ -12,12 +12,15 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.skipif(find_spec("sumo_rl") is None, reason="sumo-rl is not installed (the dev extra)")
-def test_the_comparison_drives_the_same_traffic_and_reports_the_overhead_ratio(tmp_path):
+def test_the_comparison_drives_the_same_traffic_in_both_envs_and_reports_the_overhead_ratio(tmp_path):
     out = subprocess.run(
         [
             sys.executable,
             "-m",
             "benchmarks.sumo_rl_compare",
+            "--networks",
+            "grid4x4",
+            "cologne8",
             "--repeats",
             "1",
             "--seconds",
@@ -31,8 +34,11 @@ def test_the_comparison_drives_the_same_traffic_and_reports_the_overhead_ratio(t
         timeout=300,
     )
     assert out.returncode == 0, out.stderr
-    r = json.loads((tmp_path / "r.json").read_text())
-    assert r["control_steps"] == 12 and r["arrived"]["env"] == r["arrived"]["raw_env"]
-    assert r["arrived"]["sumo_rl"] == r["arrived"]["raw_sumo_rl"]
-    assert r["overhead_ratio"] == pytest.approx(r["overhead"]["env"] / r["overhead"]["sumo_rl"])
-    assert "target <= 0.5" in out.stdout
+    results = json.loads((tmp_path / "r.json").read_text())["networks"]
+    assert [r["network"] for r in results] == ["grid4x4", "cologne8"]
+    for r in results:
+        assert r["control_steps"] == 12
+        # one demand, the source file's, and one signal timing: the same arrivals in all four runs
+        assert len(set(r["arrived"].values())) == 1, r["arrived"]
+        assert r["overhead_ratio"] == pytest.approx(r["overhead"]["env"] / r["overhead"]["sumo_rl"])
+    assert out.stdout.count("target <= 0.5") == 2

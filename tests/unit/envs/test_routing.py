@@ -71,14 +71,14 @@ def test_down_state_and_arrivals():
 
 
 class ReplaySim(FakeSim):
-    """Vehicles of a replayed route file: ids of their own, routes read when they depart."""
+    """Vehicles of a replayed route file: ids of their own, and their routes as they departed."""
 
     def __init__(self, on_edge, vehicle_routes, running=()):
         super().__init__(on_edge, {})
         self.vehicle_routes, self.running = vehicle_routes, running
 
-    def vehicle_route(self, v):
-        return self.vehicle_routes[v]
+    def departed(self, ids):
+        return ids, [self.vehicle_routes[v] for v in ids]
 
     def running_vehicles(self):
         return self.running
@@ -94,7 +94,7 @@ def test_replayed_vehicles_get_their_od_from_their_route_ends():
         running=("car", "bus", "van"),
     )
     bank.reset(sim, source=(7, 1.0))
-    bank.note_departed(sim, ["car", "bus", "van"])
+    bank.note_departed(*sim.departed(["car", "bus", "van"]))
     assert bank.apply(sim, [2, 1, 0]) == 2
     assert set(sim.routes) == {"car", "van"}
     assert sim.routes["car"] == sc.route_agents[0].remaining_edges(sc.od(1))[2]
@@ -112,7 +112,7 @@ def test_replayed_compliance_is_drawn_per_vehicle_and_seed():
         bank = RouteBank(sc.route_agents, sc.ods)
         sim = ReplaySim({}, dict.fromkeys(ids, od1))
         bank.reset(sim, source=(seed, compliance))
-        bank.note_departed(sim, ids)
+        bank.note_departed(*sim.departed(ids))
         return set(bank.noncompliant)
 
     assert kept(3, 1.0) == set()
@@ -129,3 +129,13 @@ def test_od_model_running_counts_by_vehicle_id():
     sim = ReplaySim({}, {}, running=("1.0", "1.1", "2.0", "12.0"))
     bank.reset(sim, noncompliant=())
     assert bank.running(sim).tolist() == [2.0, 2.0, 1.0]
+
+
+def test_without_agents_nothing_is_read_or_counted():
+    sc = load_scenario("paper_example")
+    bank = RouteBank((), sc.ods)
+    sim = ReplaySim({}, {"x_1": sc.od(1).routes[0].edges}, running=("x_1",))
+    bank.reset(sim, source=(0, 1.0))
+    assert not bank.replaying
+    bank.note_departed(*sim.departed(["x_1"]))
+    assert bank.od_of("x_1") is None and bank.arrivals(["x_1"]).size == bank.running(sim).size == 0
