@@ -27,24 +27,12 @@ import numpy as np
 from tqdm import tqdm
 
 import sioux_marl
+from benchmarks.plans import action_plan
 from sioux_marl.envs.config import EnvConfig
 from sioux_marl.envs.demand import episode_demand
 from sioux_marl.envs.signals import SignalBank, install_programs
 from sioux_marl.sim import install_program
 from sioux_marl.sumo_bin import sumo_command
-
-
-def action_plan(env, steps: int, seed: int = 0) -> list[dict[str, int]]:
-    rng = np.random.default_rng(seed)
-    plan = []
-    for t in range(steps):
-        plan.append(
-            {
-                a: (t // 6) % env.action_space(a).n if a.startswith("signal_") else int(rng.integers(env.action_space(a).n))
-                for a in env.possible_agents
-            }
-        )
-    return plan
 
 
 def run_env(scenario: str, plan, seed: int) -> tuple[float, float]:

@@ -1,15 +1,16 @@
-"""The env's per-step cost at two code versions: :mod:`benchmarks.env_step` run by each, in turn.
+"""The env's per-step cost at two code versions, in CPU seconds, pair by pair.
 
     python -m benchmarks.env_step_versions --before REV [--after REV] [--pairs 3] [--repeats 3] [--scenario sioux_falls]
 
 ``--before`` (a commit, a tag) is checked out into a temporary git worktree, and so is ``--after``
-(default: this checkout as it is, uncommitted changes included); then ``--pairs`` times,
-``benchmarks.env_step`` runs once from each, back to back, each
-in a fresh process with its own package on ``PYTHONPATH``. Each run times the same episode (same
-actions, same traffic) through the env and through raw libsumo, so each gives the env's ratio over
-raw stepping; the ratio of the two versions' env seconds is taken pair by pair. Printed and written
-(``--json``): per pair both versions' env seconds, env/raw ratios and their quotient, and the
-medians. Both versions must run the same traffic (equal arrivals), or the comparison is refused.
+(default: this checkout as it is, uncommitted changes included). Then ``--pairs`` times, each
+version times the same episode (the actions of :func:`benchmarks.plans.action_plan`, seed 0, the
+paper's rewards and observations) through its own env, back to back, each in a fresh process with
+its own package first on ``PYTHONPATH``: the fastest of ``--repeats`` episodes, in this process's
+CPU seconds (libsumo runs in-process, so SUMO's work counts and the machine's other load does
+not). The ratio after / before is taken pair by pair. Both versions must run the same traffic
+(equal arrivals), or the comparison is refused. Printed and written (``--json``): per pair both
+versions' CPU seconds and their quotient, and the median.
 """
 
 from __future__ import annotations
@@ -21,29 +22,59 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parents[1]
 
 
-def _run(root: Path, args: argparse.Namespace, out: Path) -> dict:
-    cmd = [sys.executable, "-m", "benchmarks.env_step", "--scenario", args.scenario, "--repeats", str(args.repeats)]
-    env = {**os.environ, "PYTHONPATH": str(root)}
-    done = subprocess.run([*cmd, "--json", str(out)], cwd=root, env=env, capture_output=True, text=True)
+def time_env(scenario: str, repeats: int) -> dict:
+    """The fastest of ``repeats`` episodes through the env of the sioux_marl first on the path."""
+    from plans import action_plan  # this file's folder is the script's path entry
+
+    import sioux_marl
+
+    env = sioux_marl.parallel_env(scenario)
+    plan = action_plan(env, env.config.num_steps)
+    best = float("inf")
+    for _ in range(repeats):
+        env.reset(seed=0)
+        t0 = time.process_time()
+        for actions in plan:
+            env.step(actions)
+        best = min(best, time.process_time() - t0)
+    arrived = env.episode_metrics()["arrived"]
+    env.close()
+    return {"cpu_s": best, "arrived": arrived, "package": str(Path(sioux_marl.__file__).parents[1])}
+
+
+def _run(root: Path, args: argparse.Namespace) -> dict:
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--time-env", "--scenario", args.scenario]
+    cmd += ["--repeats", str(args.repeats)]
+    done = subprocess.run(cmd, cwd=root, env={**os.environ, "PYTHONPATH": str(root)}, capture_output=True, text=True)
     if done.returncode:
-        raise SystemExit(f"benchmarks.env_step failed in {root} (status {done.returncode}):\n{done.stderr}")
-    return json.loads(out.read_text())
+        raise SystemExit(f"timing the env of {root} failed (status {done.returncode}):\n{done.stderr}")
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    if Path(out["package"]) != root:
+        raise SystemExit(f"the run meant for {root} imported sioux_marl from {out['package']}")
+    return out
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--before", required=True, help="the commit or tag to compare with")
+    p.add_argument("--before", help="the commit or tag to compare with")
     p.add_argument("--after", help="the commit or tag to compare it with [this checkout as it is]")
     p.add_argument("--pairs", type=int, default=3)
-    p.add_argument("--repeats", type=int, default=3, help="episodes each env_step run times (its fastest counts)")
+    p.add_argument("--repeats", type=int, default=3, help="episodes each version times per pair (its fastest counts)")
     p.add_argument("--scenario", default="sioux_falls")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
+    p.add_argument("--time-env", action="store_true", help=argparse.SUPPRESS)  # one version's timing, in its own process
     a = p.parse_args()
+    if a.time_env:
+        print(json.dumps(time_env(a.scenario, a.repeats)))
+        return
+    if not a.before:
+        p.error("--before is required")
     with tempfile.TemporaryDirectory() as tmp:
         trees = {"before": a.before, "after": a.after}
         roots = {name: Path(tmp) / name if rev else HERE for name, rev in trees.items()}
@@ -53,36 +84,29 @@ def main() -> None:
         try:
             pairs = []
             for k in range(a.pairs):
-                old = _run(roots["before"], a, Path(tmp) / f"before_{k}.json")
-                new = _run(roots["after"], a, Path(tmp) / f"after_{k}.json")
-                if old.get("arrived") != new.get("arrived"):
-                    raise SystemExit(f"the versions ran different traffic: {old.get('arrived')} vs {new.get('arrived')} arrived")
-                pairs.append({"before": old, "after": new, "env_ratio": new["env_s"] / old["env_s"]})
-                print(f"pair {k}: env {old['env_s']:.2f} s -> {new['env_s']:.2f} s ({pairs[-1]['env_ratio']:.3f}); "
-                      f"env/raw {old['ratio']:.3f} -> {new['ratio']:.3f}")  # fmt: skip
+                old, new = _run(roots["before"], a), _run(roots["after"], a)
+                if old["arrived"] != new["arrived"]:
+                    raise SystemExit(f"the versions ran different traffic: {old['arrived']} vs {new['arrived']} arrived")
+                pairs.append({"before_cpu_s": old["cpu_s"], "after_cpu_s": new["cpu_s"], "ratio": new["cpu_s"] / old["cpu_s"]})
+                print(f"pair {k}: env {old['cpu_s']:.2f} -> {new['cpu_s']:.2f} CPU s ({pairs[-1]['ratio']:.3f})", flush=True)
         finally:
             for name, rev in trees.items():
                 if rev:
                     subprocess.run(["git", "-C", str(HERE), "worktree", "remove", "--force", str(roots[name])], check=False)
+    head = subprocess.run(["git", "-C", str(HERE), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
     result = {
+        "command": " ".join(["python -m benchmarks.env_step_versions", *sys.argv[1:]]),
         "before": a.before,
-        "after": a.after
-        or subprocess.run(
-            ["git", "-C", str(HERE), "rev-parse", "--short", "HEAD"], capture_output=True, text=True
-        ).stdout.strip(),
+        "after": a.after or f"{head.stdout.strip()} (checkout)",
         "scenario": a.scenario,
+        "arrived": old["arrived"],
         "pairs": pairs,
-        "median_env_ratio": statistics.median(p["env_ratio"] for p in pairs),
-        "median_env_raw_before": statistics.median(p["before"]["ratio"] for p in pairs),
-        "median_env_raw_after": statistics.median(p["after"]["ratio"] for p in pairs),
+        "median_ratio": statistics.median(p["ratio"] for p in pairs),
     }
-    print(
-        f"median over {a.pairs} pairs: env seconds after / before {result['median_env_ratio']:.3f}; env/raw "
-        f"{result['median_env_raw_before']:.3f} before, {result['median_env_raw_after']:.3f} after"
-    )
+    print(f"median over {a.pairs} pairs: env CPU seconds after / before {result['median_ratio']:.3f}")
     if a.json:
         a.json.parent.mkdir(parents=True, exist_ok=True)
-        a.json.write_text(json.dumps(result, indent=2))
+        a.json.write_text(json.dumps(result, indent=2) + "\n")
 
 
 if __name__ == "__main__":

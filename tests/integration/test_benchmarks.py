@@ -219,3 +219,15 @@ def test_side_by_side_reports_each_episodes_ratio_to_a_run_alone(tmp_path):
     for run, ratios in zip(result["together_s"], result["ratio"]):
         assert ratios == pytest.approx([t / a for t, a in zip(run, result["alone_s"])])
     assert "episode 1: alone" in out.stdout
+
+
+def test_env_step_versions_times_each_version_with_its_own_package(tmp_path):
+    out = run_module(
+        "env_step_versions", "--before", "HEAD", "--pairs", "1", "--repeats", "1", "--scenario", "paper_example",
+        "--json", str(tmp_path / "r.json"),
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    r = json.loads((tmp_path / "r.json").read_text())
+    (pair,) = r["pairs"]
+    assert r["arrived"] > 0 and pair["ratio"] == pair["after_cpu_s"] / pair["before_cpu_s"] == r["median_ratio"]
+    assert "env CPU seconds after / before" in out.stdout
