@@ -1,6 +1,7 @@
-"""The env's per-step cost at two code versions, in CPU seconds, pair by pair.
+"""The env's per-step cost at two code versions, in CPU seconds pair by pair, or in instructions.
 
     python -m benchmarks.env_step_versions --before REV [--after REV] [--pairs 3] [--repeats 3] [--scenario sioux_falls]
+    python -m benchmarks.env_step_versions --before REV [--after REV] --instructions [--steps 240]
 
 ``--before`` (a commit, a tag) is checked out into a temporary git worktree, and so is ``--after``
 (default: this checkout as it is, uncommitted changes included). Then ``--pairs`` times, each
@@ -11,6 +12,11 @@ CPU seconds (libsumo runs in-process, so SUMO's work counts and the machine's ot
 not). The ratio after / before is taken pair by pair. Both versions must run the same traffic
 (equal arrivals), or the comparison is refused. Printed and written (``--json``): per pair both
 versions' CPU seconds and their quotient, and the median.
+
+CPU seconds still move with the machine's load (another process on the same physical core, caches,
+clock): on a busy machine, ``--instructions`` counts with valgrind's callgrind instead, the same
+count whatever else runs, for the first ``--steps`` control steps (a run with them less a run
+without, so that imports and SUMO's start do not count); about ten times slower than running.
 """
 
 from __future__ import annotations
@@ -18,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -28,14 +35,15 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parents[1]
 
 
-def time_env(scenario: str, repeats: int) -> dict:
-    """The fastest of ``repeats`` episodes through the env of the sioux_marl first on the path."""
+def time_env(scenario: str, repeats: int, steps: int | None = None) -> dict:
+    """The fastest of ``repeats`` episodes (their first ``steps`` control steps) through the env of
+    the sioux_marl first on the path."""
     from plans import action_plan  # this file's folder is the script's path entry
 
     import sioux_marl
 
     env = sioux_marl.parallel_env(scenario)
-    plan = action_plan(env, env.config.num_steps)
+    plan = action_plan(env, env.config.num_steps)[:steps]
     best = float("inf")
     for _ in range(repeats):
         env.reset(seed=0)
@@ -60,6 +68,32 @@ def _run(root: Path, args: argparse.Namespace) -> dict:
     return out
 
 
+def _instructions(root: Path, args: argparse.Namespace, steps: int) -> tuple[int, float]:
+    """Instructions (callgrind's count) of one process that makes the env and runs ``steps`` control
+    steps of one episode, and its arrivals."""
+    cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", sys.executable, str(Path(__file__).resolve())]
+    cmd += ["--time-env", "--scenario", args.scenario, "--repeats", "1", "--steps", str(steps)]
+    done = subprocess.run(cmd, cwd=root, env={**os.environ, "PYTHONPATH": str(root)}, capture_output=True, text=True)
+    found = re.search(r"Collected : (\d+)", done.stderr)
+    if done.returncode or not found:
+        raise SystemExit(f"callgrind on the env of {root} failed (status {done.returncode}):\n{done.stderr[-2000:]}")
+    return int(found.group(1)), json.loads(done.stdout.strip().splitlines()[-1])["arrived"]
+
+
+def count_instructions(roots: dict[str, Path], args: argparse.Namespace) -> dict:
+    """Per version, the instructions of ``args.steps`` control steps: a run with them less a run
+    with none (making the env, importing, starting SUMO), so only the stepping counts."""
+    out = {}
+    for name, root in roots.items():
+        with_steps, arrived = _instructions(root, args, args.steps)
+        without, _ = _instructions(root, args, 0)
+        out[name] = {"instructions": with_steps - without, "arrived": arrived}
+        print(f"{name}: {out[name]['instructions'] / 1e9:.3f} G instructions for {args.steps} steps", flush=True)
+    if out["before"]["arrived"] != out["after"]["arrived"]:
+        raise SystemExit(f"the versions ran different traffic: {out['before']['arrived']} vs {out['after']['arrived']} arrived")
+    return {**out, "steps": args.steps, "ratio": out["after"]["instructions"] / out["before"]["instructions"]}
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--before", help="the commit or tag to compare with")
@@ -69,9 +103,15 @@ def main() -> None:
     p.add_argument("--scenario", default="sioux_falls")
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     p.add_argument("--time-env", action="store_true", help=argparse.SUPPRESS)  # one version's timing, in its own process
+    p.add_argument(
+        "--instructions",
+        action="store_true",
+        help="count instructions with valgrind's callgrind instead of timing: the same count however loaded the machine",
+    )
+    p.add_argument("--steps", type=int, default=None, help="control steps per episode [all; with --instructions 240]")
     a = p.parse_args()
     if a.time_env:
-        print(json.dumps(time_env(a.scenario, a.repeats)))
+        print(json.dumps(time_env(a.scenario, a.repeats, a.steps)))
         return
     if not a.before:
         p.error("--before is required")
@@ -82,8 +122,11 @@ def main() -> None:
             if rev:
                 subprocess.run(["git", "-C", str(HERE), "worktree", "add", "--detach", "-q", str(roots[name]), rev], check=True)
         try:
+            if a.instructions:
+                a.steps = a.steps or 240
+                counted = count_instructions(roots, a)
             pairs = []
-            for k in range(a.pairs):
+            for k in range(0 if a.instructions else a.pairs):
                 old, new = _run(roots["before"], a), _run(roots["after"], a)
                 if old["arrived"] != new["arrived"]:
                     raise SystemExit(f"the versions ran different traffic: {old['arrived']} vs {new['arrived']} arrived")
@@ -99,11 +142,13 @@ def main() -> None:
         "before": a.before,
         "after": a.after or f"{head.stdout.strip()} (checkout)",
         "scenario": a.scenario,
-        "arrived": old["arrived"],
-        "pairs": pairs,
-        "median_ratio": statistics.median(p["ratio"] for p in pairs),
     }
-    print(f"median over {a.pairs} pairs: env CPU seconds after / before {result['median_ratio']:.3f}")
+    if a.instructions:
+        result["instructions"] = counted
+        print(f"env instructions after / before {counted['ratio']:.4f} ({a.steps} control steps)")
+    else:
+        result |= {"arrived": old["arrived"], "pairs": pairs, "median_ratio": statistics.median(p["ratio"] for p in pairs)}
+        print(f"median over {a.pairs} pairs: env CPU seconds after / before {result['median_ratio']:.3f}")
     if a.json:
         a.json.parent.mkdir(parents=True, exist_ok=True)
         a.json.write_text(json.dumps(result, indent=2) + "\n")
