@@ -165,11 +165,14 @@ def _json_number(file, field, value, lo, hi, *, integer=False, open_lo=False):
 def _signals(file: Path, net, uncontrolled: list[str], spec_file: Path) -> tuple[Signal, ...]:
     """The phase sets of signals.csv; every traffic light of the network has one, except those
     scenario.json lists as ``uncontrolled_signals`` (they keep the network's own program)."""
-    links, out_links, nodes = {}, {}, {}
+    links, out_links, nodes, gaps = {}, {}, {}, {}
     for tls in net.getTrafficLights():
         by_index = {idx: (lane.getID(), out.getID()) for lane, out, idx in tls.getConnections()}
-        links[tls.getID()] = tuple(by_index[i][0] for i in range(len(by_index)))
-        out_links[tls.getID()] = tuple(by_index[i][1] for i in range(len(by_index)))
+        n = max(by_index, default=-1) + 1
+        if len(by_index) < n:  # a light no agent can control (the importer leaves it uncontrolled)
+            gaps[tls.getID()] = sorted(set(range(n)) - set(by_index))
+        links[tls.getID()] = tuple(by_index.get(i, ("", ""))[0] for i in range(n))
+        out_links[tls.getID()] = tuple(by_index.get(i, ("", ""))[1] for i in range(n))
         covered = sorted({lane.getEdge().getToNode().getID() for lane, _, _ in tls.getConnections()}, key=natural_key)
         nodes[tls.getID()] = () if covered == [tls.getID()] else tuple(covered)
     phases: dict[str, dict[int, Phase]] = {}
@@ -179,6 +182,14 @@ def _signals(file: Path, net, uncontrolled: list[str], spec_file: Path) -> tuple
             raise ScenarioError(
                 file,
                 f"unknown traffic-light junction {j!r}; the network has {sorted(links, key=natural_key)}",
+                row=i,
+                field="junction",
+            )
+        if j in gaps:
+            raise ScenarioError(
+                file,
+                f"traffic light {j!r} has no link numbered {gaps[j][:3]}: no agent can control it; "
+                "list it in scenario.json's uncontrolled_signals",
                 row=i,
                 field="junction",
             )

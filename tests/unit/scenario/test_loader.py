@@ -1,4 +1,5 @@
 import csv
+import json
 
 import pytest
 
@@ -102,3 +103,20 @@ def test_unreadable_network(scenario_copy):
     (root / "network.net.xml").write_text("<net><edge")
     with pytest.raises(ScenarioError, match="not a readable SUMO network"):
         load_scenario(root)
+
+
+def test_a_light_whose_links_skip_an_index_is_refused_unless_uncontrolled(scenario_copy):
+    folder = scenario_copy("paper_example")
+    net = folder / "network.net.xml"
+    text = net.read_text()
+    conn = 'via=":1_0_0" tl="1" linkIndex="0"'
+    assert text.count(conn) == 1
+    net.write_text(text.replace(conn, 'via=":1_0_0"'))  # SUMO numbers a light's links; here 0 is missing
+    with pytest.raises(ScenarioError, match=r"traffic light '1' has no link numbered \[0\].*uncontrolled_signals") as err:
+        load_scenario(folder)
+    assert err.value.field == "junction"
+    rows = (folder / "signals.csv").read_text().splitlines()
+    (folder / "signals.csv").write_text("\n".join(r for r in rows if not r.startswith("1,")) + "\n")
+    spec = json.loads((folder / "scenario.json").read_text())
+    (folder / "scenario.json").write_text(json.dumps({**spec, "uncontrolled_signals": ["1"]}))
+    assert "signal_1" not in load_scenario(folder).signal_ids
