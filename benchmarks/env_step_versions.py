@@ -7,9 +7,9 @@
 (default: this checkout as it is, uncommitted changes included). Then ``--pairs`` times, each
 version times the same episode (the actions of :func:`benchmarks.plans.action_plan`, seed 0, the
 paper's rewards and observations) through its own env, back to back, each in a fresh process with
-its own package first on ``PYTHONPATH``: the fastest of ``--repeats`` episodes, in this process's
-CPU seconds (libsumo runs in-process, so SUMO's work counts and the machine's other load does
-not). The ratio after / before is taken pair by pair. Both versions must run the same traffic
+its own package first on ``PYTHONPATH``: the fastest of ``--repeats`` episodes, in that process's
+CPU seconds (libsumo runs in-process, so SUMO's work counts, and time spent waiting for a core
+does not). The ratio after / before is taken pair by pair. Both versions must run the same traffic
 (equal arrivals), or the comparison is refused. Printed and written (``--json``): per pair both
 versions' CPU seconds and their quotient, and the median.
 

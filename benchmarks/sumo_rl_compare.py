@@ -16,8 +16,9 @@ in signal mode (no route agents, as sumo-rl has none); sumo-rl with its defaults
 ``diff-waiting-time`` reward, system and per-agent infos) and this env's teleport time.
 Reported: each env's overhead over its raw run, (env - raw) / raw, and their ratio (target: this
 env's at most half of sumo-rl's). Only the control steps are timed, not SUMO's start, in CPU
-seconds of this process (every run drives libsumo in-process, so other load on the machine does
-not count). Runs alternate, ``--repeats`` times; the fastest of each kind and the median of
+seconds of this process (every run drives libsumo in-process, so SUMO's work counts and time
+spent waiting for a core does not; a busy machine still slows the work itself through shared cores
+and caches). Runs alternate, ``--repeats`` times; the fastest of each kind and the median of
 back-to-back pairs are given.
 """
 
