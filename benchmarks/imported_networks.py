@@ -7,10 +7,8 @@ Per network: the import (its report and content hash), then one episode of 3600 
 ``EVAL_SEED_BASE``, a held-out seed) of
 
 * ``source (SUMO)``: SUMO on the *source* files (their demand, the network's own programs), with
-  the env's SUMO options: what the import should come close to;
-* ``source, env insertion``: the same, but vehicles enter as the env inserts them (best lane,
-  maximum speed; the source's own ``departLane``/``departSpeed`` are not imported), which on a
-  saturated network (Nguyen) lets more vehicles in;
+  the env's SUMO options; the env replays the same files (the import's default demand), so with
+  the network's programs it gives these figures exactly (:mod:`benchmarks.source_replay`);
 * ``fixed_time``: the imported fixed-time plan run by SUMO, everyone on the pre-defined route;
 * ``random``: random actions for every agent (joint mode);
 * ``max_pressure``: max-pressure for the signal agents (signal mode);
@@ -49,13 +47,10 @@ POLICIES = {
 }
 
 
-ENV_INSERTION = ("--default.departlane", "best", "--default.departspeed", "max")  # what envs.demand.write_routes writes
-
-
-def source_run(report: dict, horizon_s: int, seed: int, insertion: tuple[str, ...] = ()) -> dict:
+def source_run(report: dict, horizon_s: int, seed: int) -> dict:
     """SUMO alone on the source network and route files over the imported window."""
     begin = report["window"]["begin_s"]
-    options = ("--begin", f"{begin:g}", "--end", f"{begin + horizon_s:g}", *insertion)
+    options = ("--begin", f"{begin:g}", "--end", f"{begin + horizon_s:g}")
     sim = Simulation("libsumo")
     sim.start(
         report["sources"]["network"],
@@ -171,10 +166,7 @@ def main() -> None:
             report = import_network(**network_files(nets, name), out=folder)
             scenario = sioux_marl.load_scenario(folder)
             horizon_s = scenario.horizon_s  # the env's episode: the scenario's horizon
-            runs = {
-                "source (SUMO)": source_run(report, horizon_s, seed),
-                "source, env insertion": source_run(report, horizon_s, seed, ENV_INSERTION),
-            }
+            runs = {"source (SUMO)": source_run(report, horizon_s, seed)}
             for policy_name in POLICIES:
                 runs[policy_name] = env_run(folder, policy_name, seed)
                 print(name, policy_name, runs[policy_name], flush=True)

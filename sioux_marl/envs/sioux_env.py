@@ -96,13 +96,13 @@ import os
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
-from typing import NoReturn
 
 import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrapper
 
+from sioux_marl.envs.actions import check_actions, check_fingerprints
 from sioux_marl.envs.config import MAX_SEED, EnvConfig
 from sioux_marl.envs.cooperation import Cooperation
 from sioux_marl.envs.demand import episode_demand
@@ -120,14 +120,7 @@ from sioux_marl.scenario.model import Scenario, agent_kind
 from sioux_marl.sim import Simulation
 from sioux_marl.version import ENV_ID
 
-
-def _in_range(p: np.ndarray) -> np.ndarray:
-    return (p >= 0) & (p <= 1)
-
-
 RENDER_MODES = ("human", "rgb_array")
-# Exact types, so bools (a subclass of int) take the checked path and are refused there.
-_INTEGER_TYPES = frozenset({int, *(t for t in np.sctypeDict.values() if issubclass(t, np.integer))})
 
 
 class SiouxParallelEnv(ParallelEnv):
@@ -288,59 +281,12 @@ class SiouxParallelEnv(ParallelEnv):
 
         Call before :meth:`step`; agents left out fall back to the one-hot of their action.
         """
-        checked = {}
-        for agent, p in probabilities.items():
-            n = self.action_space(agent).n  # an unknown agent is an InvalidActionError
-            try:
-                checked[agent] = np.asarray(p, dtype=np.float64)
-            except (TypeError, ValueError):
-                self._bad_fingerprint(agent, p)
-            if checked[agent].shape != (n,):
-                self._bad_fingerprint(agent, p)
-        # Every agent's values in one vectorised pass, as this runs every control step; NaN fails
-        # both comparisons, so this also rejects non-finite values.
-        if checked and not np.all(_in_range(np.concatenate(list(checked.values())))):
-            self._bad_fingerprint(*next((a, p) for a, p in checked.items() if not np.all(_in_range(p))))
-        self._fingerprints = checked
-
-    def _bad_fingerprint(self, agent: str, p) -> NoReturn:
-        n = self.action_space(agent).n
-        raise InvalidActionError(f"fingerprint of {agent!r} must be {n} probabilities in [0, 1], got {p!r}")
-
-    def _actions(self, actions) -> np.ndarray:
-        if not self.agents:
-            raise EpisodeEndedError("the episode has ended (or reset() was never called); call reset()")
-        if not isinstance(actions, Mapping):
-            raise InvalidActionError(f"actions must be a dict agent -> int, got {type(actions).__name__}")
-        if actions.keys() != self._agent_set:
-            unknown = sorted(set(actions) - self._agent_set, key=str)
-            if unknown:
-                raise InvalidActionError(f"unknown agent(s) {unknown}; live agents: {self.agents}")
-            missing = [a for a in self.agents if a not in actions]
-            raise InvalidActionError(f"no action for agent(s) {missing}; every live agent must act")
-        values = list(map(actions.__getitem__, self.agents))
-        if all(type(v) in _INTEGER_TYPES for v in values):  # the common case, checked in one vectorised pass
-            try:
-                out = np.array(values, dtype=np.int64)
-            except OverflowError:  # beyond int64 (2**70, a large uint64): the loop below names the agent
-                pass
-            else:
-                if np.all((out >= 0) & (out < self._n_actions[: len(out)])):
-                    return out
-        out = np.empty(len(self.agents), dtype=np.int64)
-        for i, a in enumerate(self.agents):
-            v, n = actions[a], self.action_spaces[a].n
-            if isinstance(v, np.ndarray) and v.shape == ():
-                v = v.item()
-            if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
-                raise InvalidActionError(f"action of {a!r} must be an integer in [0, {n - 1}], got {v!r} ({type(v).__name__})")
-            if not 0 <= v < n:
-                raise InvalidActionError(f"action of {a!r} is {v}, outside [0, {n - 1}]")
-            out[i] = v
-        return out
+        self._fingerprints = check_fingerprints(probabilities, lambda agent: self.action_space(agent).n)
 
     def step(self, actions):
-        act = self._actions(actions)
+        if not self.agents:
+            raise EpisodeEndedError("the episode has ended (or reset() was never called); call reset()")
+        act = check_actions(actions, self.agents, self._agent_set, self._n_actions)
         cfg, sim, n_sig = self.config, self._sim, len(self._signal_ids)
         schedule = self._signals.plan(act[:n_sig]) if cfg.controls_signals else [[] for _ in range(cfg.control_step_s)]
         if cfg.controls_routes:
