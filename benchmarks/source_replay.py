@@ -11,8 +11,11 @@ start (the sumocfg's begin, else 0), then one episode of that hour, seed ``EVAL_
 * ``env``: the env in routing mode on the network's own programs (``signal_program="network"``),
   ``compliance=0`` (so no vehicle leaves its own route) and random routing actions: arrivals,
   mean time loss and waiting time of arrived trips, and their relative difference to ``sumo``
-  (targets: arrivals within 1 %, time loss and waiting time within 2 %). Networks whose import
-  gives no routing agent have no routing mode: the row says so;
+  (targets: arrivals within 1 %, time loss and waiting time within 2 %);
+* ``signal_plan``, where the import gives no routing agent (so no routing mode) but signal agents:
+  the env in signal mode, every signal cycling its green phases 30 s each
+  (:func:`benchmarks.plans.action_plan`), against raw libsumo on the same files setting the same
+  signal states at the same seconds (:func:`benchmarks.env_step.run_raw`): arrivals must be equal;
 * the PettingZoo parallel API test (joint mode where it has both kinds of agent), an episode under
   max-pressure (signal mode) and a short MAA2C run (``--maa2c-steps`` control steps of
   ``--maa2c-horizon`` s episodes, joint mode), to show each runs.
@@ -33,9 +36,11 @@ from pathlib import Path
 from pettingzoo.test import parallel_api_test
 
 import sioux_marl
+from benchmarks.env_step import run_raw
 from benchmarks.generated_nets import NAMES as GENERATED
 from benchmarks.generated_nets import generate
 from benchmarks.imported_networks import maa2c_run, source_run
+from benchmarks.plans import action_plan
 from benchmarks.sumo_rl_nets import ALL_NETWORKS, nets_dir, network_files
 from sioux_marl.benchmark import EVAL_SEED_BASE, RandomPolicy, play_episode
 from sioux_marl.benchmark.baselines import MaxPressurePolicy
@@ -76,8 +81,15 @@ def check(name: str, files: dict, work: Path, seed: int, maa2c: tuple[int, int] 
         row["env"] = {**{k: m[k] for k in keys}, "steps_per_s": env.config.num_steps / wall}
         row["difference"] = {k: _rel(row["env"][k], row["sumo"][k]) for k in TARGETS}
         row["within_targets"] = all(abs(row["difference"][k]) <= tol for k, tol in TARGETS.items())
+    elif row["signals"]:
+        row["env"] = "no routing agent (no OD with a second route): no routing mode; see signal_plan"
+        env = sioux_marl.parallel_env(folder, mode="signal")
+        plan = action_plan(env, env.config.num_steps)
+        arrived = play_plan(env, plan, seed)
+        row["signal_plan"] = {"env_arrived": arrived, "raw_arrived": run_raw(str(folder), plan, seed, mode="signal")[1]}
     else:
-        row["env"] = "no routing agent: the import found no OD with a second route, so no routing mode to replay in"
+        row["env"] = "no agent: no traffic light to control and no OD with a second route"
+        return row
     modes = [m for m, n in (("joint", row["signals"] and row["route_agents"]), ("signal", row["signals"])) if n]
     modes = modes or ["routing"]
     api_env = sioux_marl.parallel_env(folder, mode=modes[0], horizon_s=min(horizon, 600))
@@ -92,6 +104,15 @@ def check(name: str, files: dict, work: Path, seed: int, maa2c: tuple[int, int] 
     if maa2c and row["signals"] and row["route_agents"]:
         row["maa2c"] = maa2c_run(folder, maa2c[0], maa2c[1], work / f"{name}_maa2c")
     return row
+
+
+def play_plan(env, plan, seed: int) -> float:
+    env.reset(seed=seed)
+    for actions in plan:
+        env.step(actions)
+    arrived = env.episode_metrics()["arrived"]
+    env.close()
+    return arrived
 
 
 def _cell(row: dict, key: str) -> str:
@@ -115,8 +136,13 @@ def markdown(rows: list[dict], command: str) -> str:
             continue
         if isinstance(r["env"], dict):
             cells = " | ".join(_cell(r, k) for k in TARGETS) + f" | {'yes' if r['within_targets'] else 'no'}"
+        elif "signal_plan" in r:
+            sp = r["signal_plan"]
+            same = "yes" if sp["env_arrived"] == sp["raw_arrived"] else "no"
+            cells = f"no routing agent; signal plan: raw {sp['raw_arrived']:.0f} / env {sp['env_arrived']:.0f} | | | {same}"
         else:
-            cells = f"SUMO {r['sumo']['arrived']:.0f}; {r['env']} | | | –"
+            lines.append(f"| {r['network']} | 0 | 0 | {r['env']} | | | | | | |")
+            continue
         mp = f"{r['max_pressure']['arrived']:.0f}" if "max_pressure" in r else "–"
         maa2c = f"{r['maa2c']['episodes']} episodes, {r['maa2c']['control_steps']} steps" if "maa2c" in r else "–"
         lines.append(f"| {r['network']} | {r['signals']} | {r['route_agents']} | {cells} | {r['api_test']} | {mp} | {maa2c} |")
