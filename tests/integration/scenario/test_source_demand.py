@@ -14,7 +14,7 @@ import sioux_marl
 from sioux_marl.benchmark import RandomPolicy, play_episode
 from sioux_marl.envs.config import EnvConfig
 from sioux_marl.errors import ConfigError, ScenarioError
-from sioux_marl.scenario.identity import env_identity
+from sioux_marl.scenario.identity import env_identity, scenario_hash
 from sioux_marl.scenario.importer import import_network
 from sioux_marl.scenario.loader import assets_root
 from sioux_marl.sim import Simulation
@@ -127,6 +127,16 @@ def first_departed(out):
     departed = play_episode(RandomPolicy(), env, 0)["departed"]
     env.close()
     return departed
+
+
+def test_the_replayed_route_files_are_part_of_the_scenarios_content(replayed, tmp_path):
+    out, _ = replayed
+    copy = tmp_path / "edited"
+    shutil.copytree(out, copy)
+    assert scenario_hash(copy) == scenario_hash(out)
+    routes = copy / "routes" / "day.rou.xml"
+    routes.write_text(routes.read_text().replace('period="7"', 'period="8"'))
+    assert scenario_hash(copy) != scenario_hash(out)
 
 
 def test_a_missing_source_route_file_is_a_scenario_error(replayed, tmp_path):
