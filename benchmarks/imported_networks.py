@@ -47,11 +47,11 @@ POLICIES = {
 }
 
 
-def source_run(report: dict, horizon_s: int, seed: int) -> dict:
+def source_run(report: dict, horizon_s: int, seed: int, backend: str = "libsumo") -> dict:
     """SUMO alone on the source network and route files over the imported window."""
     begin = report["window"]["begin_s"]
     options = ("--begin", f"{begin:g}", "--end", f"{begin + horizon_s:g}")
-    sim = Simulation("libsumo")
+    sim = Simulation(backend)
     sim.start(
         report["sources"]["network"],
         ",".join(report["sources"]["routes"]),

@@ -4,7 +4,7 @@ one Markdown table.
 
     python -m benchmarks.source_replay [--out results/v1/imported/source_replay] [--networks ...] [--no-maa2c]
 
-Per network: the import (its default, ``demand_model="source"``) over one hour from the source's
+Per network, in a fresh process: the import (its default, ``demand_model="source"``) over one hour from the source's
 start (the sumocfg's begin, else 0), then one episode of that hour, seed ``EVAL_SEED_BASE``, of
 
 * ``sumo``: SUMO alone on the source network and route files, with the env's SUMO options;
@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import shlex
+import subprocess
 import sys
 import tempfile
 import time
@@ -70,7 +71,10 @@ def check(name: str, files: dict, work: Path, seed: int, maa2c: tuple[int, int] 
     row = {"network": name, "signals": report["agents"]["signal"], "route_agents": report["agents"]["route"]}
     row["vehicles_in_window"] = report["demand"]["vehicles_imported"]
     horizon = sioux_marl.load_scenario(folder).horizon_s
-    row["sumo"] = source_run(report, horizon, seed)
+    # The compared runs are each the first SUMO of its process (libsumo's first start here, TraCI's
+    # own sumo): on cologne1 a libsumo started again in one process drifted from the first run in
+    # about one start of three, with the same command (docs/scenarios.md).
+    row["sumo"] = source_run(report, horizon, seed, backend="traci")
     if row["route_agents"]:
         env = sioux_marl.parallel_env(folder, mode="routing", signal_program="network", compliance=0.0)
         t0 = time.perf_counter()
@@ -83,7 +87,7 @@ def check(name: str, files: dict, work: Path, seed: int, maa2c: tuple[int, int] 
         row["within_targets"] = all(abs(row["difference"][k]) <= tol for k, tol in TARGETS.items())
     elif row["signals"]:
         row["env"] = "no routing agent (no OD with a second route): no routing mode; see signal_plan"
-        env = sioux_marl.parallel_env(folder, mode="signal")
+        env = sioux_marl.parallel_env(folder, mode="signal", backend="traci")
         plan = action_plan(env, env.config.num_steps)
         arrived = play_plan(env, plan, seed)
         row["signal_plan"] = {"env_arrived": arrived, "raw_arrived": run_raw(str(folder), plan, seed, mode="signal")[1]}
@@ -123,7 +127,8 @@ def markdown(rows: list[dict], command: str) -> str:
     lines = [
         "# Imported networks replayed: the env against SUMO alone on the source files",
         "",
-        "One hour from the source's start, seed 1000; env: routing mode, the network's own programs, compliance 0.",
+        f"One hour from the source's start, seed {EVAL_SEED_BASE}; env: routing mode, the network's own programs, "
+        "compliance 0; each network in a fresh process.",
         "Cells: SUMO / env (difference). Targets: arrivals within 1 %, time loss and waiting time within 2 %.",
         "",
         "| network | signals | routing agents | arrived | time loss (s) | waiting (s) | within | API test "
@@ -156,14 +161,24 @@ def main() -> None:
     p.add_argument("--maa2c-steps", type=int, default=240)
     p.add_argument("--maa2c-horizon", type=int, default=600)
     p.add_argument("--no-maa2c", action="store_true")
+    p.add_argument("--one", metavar="DIR", help=argparse.SUPPRESS)  # check the one network named, in DIR, print its row
     a = p.parse_args()
-    command = " ".join(["python -m benchmarks.source_replay", shlex.join(sys.argv[1:])]).strip()
-    nets = nets_dir() if any(n in ALL_NETWORKS for n in a.networks) else None
     maa2c = None if a.no_maa2c else (a.maa2c_steps, a.maa2c_horizon)
+    if a.one:
+        (name,) = a.networks
+        nets = nets_dir() if name in ALL_NETWORKS else None
+        print(json.dumps(check(name, _files(name, nets, Path(a.one) / "generated"), Path(a.one), EVAL_SEED_BASE, maa2c)))
+        return
+    command = " ".join(["python -m benchmarks.source_replay", shlex.join(sys.argv[1:])]).strip()
     rows = []
     with tempfile.TemporaryDirectory(prefix="replay_") as tmp:
         for name in a.networks:
-            rows.append(check(name, _files(name, nets, Path(tmp) / "generated"), Path(tmp), EVAL_SEED_BASE, maa2c))
+            cmd = [sys.executable, "-m", "benchmarks.source_replay", "--networks", name, "--one", tmp]
+            cmd += ["--maa2c-steps", str(a.maa2c_steps), "--maa2c-horizon", str(a.maa2c_horizon)] + (["--no-maa2c"] * a.no_maa2c)
+            done = subprocess.run(cmd, capture_output=True, text=True)
+            if done.returncode:
+                raise SystemExit(f"{name}: the check failed (status {done.returncode}):\n{done.stderr[-3000:]}")
+            rows.append(json.loads(done.stdout.strip().splitlines()[-1]))
             print(json.dumps(rows[-1]), flush=True)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.with_suffix(".json").write_text(json.dumps({"command": command, "seed": EVAL_SEED_BASE, "rows": rows}, indent=2) + "\n")
