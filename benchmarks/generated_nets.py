@@ -83,10 +83,11 @@ def generate(name: str, out: Path) -> dict:
     net = _net(name, folder)
     trips = folder / f"{name}.trips.xml"
     period = NETGENERATE[name][1] if name in NETGENERATE else 3.0
+    # run in the network's folder: randomTrips also writes a routes.rou.xml where it runs
     subprocess.run(
         [sys.executable, str(_tools() / "randomTrips.py"), "-n", str(net), "-e", "3600", "-p", f"{period:g}",
          "--seed", str(TRIP_SEED), "--fringe-factor", "10", "--min-distance", "100", "-o", str(trips)],
-        check=True, capture_output=True,
+        check=True, capture_output=True, cwd=folder,
     )  # fmt: skip
     return {"net": net, "routes": [trips], "sumocfg": None}
 

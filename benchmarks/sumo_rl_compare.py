@@ -27,7 +27,9 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shlex
+import subprocess
 import sys
 import tempfile
 import time
@@ -160,31 +162,98 @@ def run_raw_sumo_rl(
     return _raw_loop(libsumo, schedule, actions)
 
 
-def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work: Path) -> dict:
-    """One network: the four runs alternated ``repeats`` times, and the overheads."""
+KINDS = ("raw_env", "env", "raw_sumo_rl", "sumo_rl")
+
+
+def _sources(files: dict) -> tuple[Path, Path, float]:
+    """The source network, route file and first second (the sumocfg's begin, else 0)."""
     cfg = read_sumocfg(files["sumocfg"]) if files["sumocfg"] else None
     net, routes = (cfg.net, cfg.routes[0]) if cfg else (files["net"], files["routes"][0])
-    begin = (cfg.begin or 0.0) if cfg else 0.0
-    folder = work / name
-    import_network(**files, out=folder, begin=begin, end=begin + seconds)
+    return net, routes, (cfg.begin or 0.0) if cfg else 0.0
+
+
+def _plan_of(folder: Path, seconds: int):
     sc = sioux_marl.load_scenario(folder)
     greens = {s.junction: [ph.state for ph in s.phases] for s in sc.signals}
+    return greens, plan({tl: len(g) for tl, g in greens.items()}, seconds // STEP_S)
+
+
+def run_kind(kind: str, files: dict, folder: Path, actions, greens, seed: int) -> tuple[float, float]:
+    net, routes, begin = _sources(files)
+    if kind == "raw_env":
+        return run_raw_env(folder, actions, seed)
+    if kind == "env":
+        return run_env(folder, actions, seed)
+    if kind == "raw_sumo_rl":
+        return run_raw_sumo_rl(net, routes, greens, actions, seed, begin)
+    return run_sumo_rl(net, routes, actions, seed, begin)
+
+
+def prepare(name: str, files: dict, seconds: int, seed: int, work: Path) -> tuple[Path | None, str | None]:
+    """Import the network into ``work``; the folder, or why the comparison cannot run on it."""
+    net, routes, begin = _sources(files)
+    folder = work / name
+    import_network(**files, out=folder, begin=begin, end=begin + seconds)
+    greens, _ = _plan_of(folder, seconds)
     probe = sumo_rl_env(net, routes, seed, STEP_S, begin)
     theirs = {tl: [ph.state for ph in ts.green_phases] for tl, ts in probe.traffic_signals.items()}
     probe.close()
     if theirs != greens:
-        return {"network": name, "skipped": "sumo-rl and the import found different green phases: the timing would differ"}
-    actions = plan({tl: len(g) for tl, g in greens.items()}, seconds // STEP_S)
-    times: dict[str, list[float]] = {k: [] for k in ("raw_env", "env", "raw_sumo_rl", "sumo_rl")}
+        return None, "sumo-rl and the import found different green phases: the timing would differ"
+    return folder, None
+
+
+def _valgrind(kind: str, name: str, folder: Path, seconds: int, seed: int, steps: int) -> tuple[int, float]:
+    """Instructions of one process that runs ``steps`` control steps of ``kind``, and its arrivals."""
+    cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", sys.executable, "-m", "benchmarks.sumo_rl_compare"]
+    cmd += ["--count-one", kind, "--networks", name, "--folder", str(folder), "--seconds", str(seconds)]
+    cmd += ["--seed", str(seed), "--steps", str(steps)]
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=Path(__file__).resolve().parents[1])
+    found = re.search(r"Collected : (\d+)", done.stderr)
+    if done.returncode or not found:
+        raise SystemExit(f"callgrind on {kind} ({name}) failed (status {done.returncode}):\n{done.stderr[-2000:]}")
+    return int(found.group(1)), json.loads(done.stdout.strip().splitlines()[-1])["arrived"]
+
+
+def count(name: str, files: dict, seconds: int, seed: int, work: Path) -> dict:
+    """One network, in instructions: each kind's steps (a run with them less one without)."""
+    folder, skipped = prepare(name, files, seconds, seed, work)
+    if skipped:
+        return {"network": name, "skipped": skipped}
+    steps = seconds // STEP_S
+    instructions, arrived = {}, {}
+    for kind in KINDS:
+        with_steps, arrived[kind] = _valgrind(kind, name, folder, seconds, seed, steps)
+        instructions[kind] = with_steps - _valgrind(kind, name, folder, seconds, seed, 0)[0]
+        print(f"  {name:<12} {kind:<12} {instructions[kind] / 1e9:7.3f} G instructions  arrived {arrived[kind]:.0f}", flush=True)
+    overhead = {
+        "env": instructions["env"] / instructions["raw_env"] - 1,
+        "sumo_rl": instructions["sumo_rl"] / instructions["raw_sumo_rl"] - 1,
+    }
+    return {
+        "network": name,
+        "control_steps": steps,
+        "instructions": instructions,
+        "arrived": arrived,
+        "env_over_raw": instructions["env"] / instructions["raw_env"],
+        "sumo_rl_over_raw": instructions["sumo_rl"] / instructions["raw_sumo_rl"],
+        "overhead": overhead,
+        "overhead_ratio": overhead["env"] / overhead["sumo_rl"],
+        "raw_env_over_raw_sumo_rl": instructions["raw_env"] / instructions["raw_sumo_rl"],
+    }
+
+
+def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work: Path) -> dict:
+    """One network: the four runs alternated ``repeats`` times, and the overheads."""
+    folder, skipped = prepare(name, files, seconds, seed, work)
+    if skipped:
+        return {"network": name, "skipped": skipped}
+    greens, actions = _plan_of(folder, seconds)
+    times: dict[str, list[float]] = {k: [] for k in KINDS}
     arrived = {}
     for _ in range(repeats):
-        for key, run in (
-            ("raw_env", lambda: run_raw_env(folder, actions, seed)),
-            ("env", lambda: run_env(folder, actions, seed)),
-            ("raw_sumo_rl", lambda: run_raw_sumo_rl(net, routes, greens, actions, seed, begin)),
-            ("sumo_rl", lambda: run_sumo_rl(net, routes, actions, seed, begin)),
-        ):
-            dt, arrived[key] = run()
+        for key in KINDS:
+            dt, arrived[key] = run_kind(key, files, folder, actions, greens, seed)
             times[key].append(dt)
             print(f"  {name:<12} {key:<12} {dt:6.2f} s  arrived {arrived[key]:.0f}", flush=True)
     best = {k: min(v) for k, v in times.items()}
@@ -215,27 +284,46 @@ def main() -> None:
     p.add_argument("--seconds", type=int, default=3600, help="simulated seconds per run [3600]")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", type=Path, help="also write the figures to this JSON file")
+    p.add_argument(
+        "--instructions",
+        action="store_true",
+        help="count instructions with valgrind's callgrind instead of timing (one run of each; the same count however "
+        "loaded the machine, about ten times slower)",
+    )
+    p.add_argument("--count-one", choices=KINDS, help=argparse.SUPPRESS)  # one run, in its own process, under callgrind
+    p.add_argument("--folder", type=Path, help=argparse.SUPPRESS)
+    p.add_argument("--steps", type=int, help=argparse.SUPPRESS)
     a = p.parse_args()
     nets = nets_dir()
+    if a.count_one:
+        files = network_files(nets, a.networks[0])
+        greens, actions = _plan_of(a.folder, a.seconds)
+        print(json.dumps({"arrived": run_kind(a.count_one, files, a.folder, actions[: a.steps], greens, a.seed)[1]}))
+        return
+    unit = "instructions" if a.instructions else f"fastest of {a.repeats} runs each (CPU seconds)"
     results = []
     with tempfile.TemporaryDirectory(prefix="compare_") as tmp:
         for name in a.networks:
-            r = compare(name, network_files(nets, name), a.seconds, a.repeats, a.seed, Path(tmp))
+            files = network_files(nets, name)
+            if a.instructions:
+                r = count(name, files, a.seconds, a.seed, Path(tmp))
+            else:
+                r = compare(name, files, a.seconds, a.repeats, a.seed, Path(tmp))
             results.append(r)
             if "skipped" in r:
                 print(f"{name}: skipped, {r['skipped']}")
                 continue
-            print(f"{name}, {r['control_steps']} control steps of {STEP_S} s, fastest of {a.repeats} runs each (CPU seconds)")
+            print(f"{name}, {r['control_steps']} control steps of {STEP_S} s, {unit}")
             print(f"  this env  / raw libsumo  {r['env_over_raw']:.3f}  (overhead {r['overhead']['env']:+.1%})")
             print(f"  sumo-rl   / raw libsumo  {r['sumo_rl_over_raw']:.3f}  (overhead {r['overhead']['sumo_rl']:+.1%})")
-            print(
-                f"  overhead ratio           {r['overhead_ratio']:.3f}  (this env's / sumo-rl's; target <= 0.5); "
-                f"median of pairs {r['median_pair_overhead_ratio']:.3f}"
-            )
+            pairs = f"; median of pairs {r['median_pair_overhead_ratio']:.3f}" if "median_pair_overhead_ratio" in r else ""
+            print(f"  overhead ratio           {r['overhead_ratio']:.3f}  (this env's / sumo-rl's; target <= 0.5){pairs}")
             print(f"  raw runs: this env's simulation / sumo-rl's {r['raw_env_over_raw_sumo_rl']:.3f}; arrivals {r['arrived']}")
     if a.json:
         command = " ".join(["python -m benchmarks.sumo_rl_compare", shlex.join(sys.argv[1:])]).strip()
-        out = {"command": command, "sumo_rl": "1.4.5", "repeats": a.repeats, "seed": a.seed, "networks": results}
+        measure = "instructions (callgrind)" if a.instructions else "CPU seconds"
+        out = {"command": command, "sumo_rl": "1.4.5", "measure": measure, "repeats": a.repeats, "seed": a.seed}
+        out["networks"] = results
         a.json.write_text(json.dumps(out, indent=2) + "\n")
 
 
