@@ -84,8 +84,13 @@ def verdicts(rows: Sequence[dict]) -> list[str]:
     """Lines saying which learners beat the fixed-time plan and max-pressure in arrivals, and the
     probability of improvement between the two best."""
     baselines = {r["policy"]: r["summary"]["arrived"]["mean"] for r in rows if r["learner"] == "baseline"}
-    learners = sorted((r for r in rows if r["learner"] != "baseline" and len(_seed_arrivals(r)) > 1), key=_order)
+    trained = sorted((r for r in rows if r["learner"] != "baseline"), key=_order)
+    learners = [r for r in trained if len(_seed_arrivals(r)) > 1]
     lines = []
+    # An interval across seeds needs two of them; a one-seed row is named, not left out of every list.
+    single = [r["policy"] for r in trained if len(_seed_arrivals(r)) == 1]
+    if single and baselines:
+        lines.append(f"- Not judged against the baselines (one training seed, no interval across seeds): {', '.join(single)}.")
     for name in ("fixed_time", "max_pressure"):
         if name not in baselines:
             continue

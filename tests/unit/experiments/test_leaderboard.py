@@ -145,6 +145,25 @@ def test_the_one_budget_table_says_who_beats_the_baselines_with_curves(tmp_path)
     assert (tmp_path / "lb_sioux_marl_v1_sioux_falls_curves.png").stat().st_size > 10_000
 
 
+def test_a_learner_with_one_seed_is_named_as_not_judged_rather_than_left_out(tmp_path):
+    pytest.importorskip("scipy")
+    pytest.importorskip("matplotlib")
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    for learner, seeds in (("maa2c", (2,)), ("ippo", (0, 1))):
+        for seed in seeds:
+            third_party(runs / f"{learner}_s{seed}.json", learner, seed, V1, [3300 + seed, 3302 + seed], 20.0)
+            report = json.loads((runs / f"{learner}_s{seed}.json").read_text()) | {"budget_steps": 72000}
+            (runs / f"{learner}_s{seed}.json").write_text(json.dumps(report))
+    table2 = tmp_path / "table2.json"
+    table2.write_text(json.dumps({**V1, "summary": {"max_pressure": summary(3441), "fixed_time": summary(3088)}}))
+    md = tmp_path / "lb.md"
+    assert main(["table", "--results", str(runs), "--md", str(md), "--baselines", str(table2), "--maa2c"]) == 0
+    text = md.read_text()
+    assert "- Not judged against the baselines (one training seed, no interval across seeds): maa2c." in text
+    assert "- Against fixed_time (3088 arrived): beat it ippo (+214 ± 6); " in text  # the two-seed learner is judged
+
+
 def test_probability_of_improvement_by_hand():
     from sioux_marl.experiments.leaderboard_report import probability_of_improvement
 
