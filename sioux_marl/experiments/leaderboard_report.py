@@ -197,7 +197,7 @@ def curves_png(rows: Sequence[dict], path: Path, title: str) -> Path | None:
         n = min(len(c) for c in row["curves"])
         steps = np.array([s for s, _ in row["curves"][0][:n]])
         ys = np.array([[a for _, a in c[:n]] for c in row["curves"]])
-        ax.plot(steps, ys.mean(axis=0), color=f"C{i}", label=f"{row['policy']} ({len(ys)} seeds)")
+        ax.plot(steps, ys.mean(axis=0), color=f"C{i}", label=f"{row['policy']} ({len(ys)} seed{'s' if len(ys) > 1 else ''})")
         if len(ys) > 1:
             ax.fill_between(steps, ys.min(axis=0), ys.max(axis=0), color=f"C{i}", alpha=0.2, linewidth=0)
     for j, row in enumerate(r for r in rows if r["learner"] == "baseline" and r["policy"] in ("fixed_time", "max_pressure")):
