@@ -226,20 +226,18 @@ def count(name: str, files: dict, seconds: int, seed: int, work: Path) -> dict:
         with_steps, arrived[kind] = _valgrind(kind, name, folder, seconds, seed, steps)
         instructions[kind] = with_steps - _valgrind(kind, name, folder, seconds, seed, 0)[0]
         print(f"  {name:<12} {kind:<12} {instructions[kind] / 1e9:7.3f} G instructions  arrived {arrived[kind]:.0f}", flush=True)
-    overhead = {
-        "env": instructions["env"] / instructions["raw_env"] - 1,
-        "sumo_rl": instructions["sumo_rl"] / instructions["raw_sumo_rl"] - 1,
-    }
+    return {"network": name, "control_steps": steps, "instructions": instructions, "arrived": arrived, **_ratios(instructions)}
+
+
+def _ratios(cost: dict) -> dict:
+    """Each env's cost over its raw run, their overheads and the overheads' ratio, from one cost per kind."""
+    overhead = {"env": cost["env"] / cost["raw_env"] - 1, "sumo_rl": cost["sumo_rl"] / cost["raw_sumo_rl"] - 1}
     return {
-        "network": name,
-        "control_steps": steps,
-        "instructions": instructions,
-        "arrived": arrived,
-        "env_over_raw": instructions["env"] / instructions["raw_env"],
-        "sumo_rl_over_raw": instructions["sumo_rl"] / instructions["raw_sumo_rl"],
+        "env_over_raw": cost["env"] / cost["raw_env"],
+        "sumo_rl_over_raw": cost["sumo_rl"] / cost["raw_sumo_rl"],
         "overhead": overhead,
         "overhead_ratio": overhead["env"] / overhead["sumo_rl"],
-        "raw_env_over_raw_sumo_rl": instructions["raw_env"] / instructions["raw_sumo_rl"],
+        "raw_env_over_raw_sumo_rl": cost["raw_env"] / cost["raw_sumo_rl"],
     }
 
 
@@ -257,7 +255,6 @@ def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work:
             times[key].append(dt)
             print(f"  {name:<12} {key:<12} {dt:6.2f} s  arrived {arrived[key]:.0f}", flush=True)
     best = {k: min(v) for k, v in times.items()}
-    overhead = {"env": best["env"] / best["raw_env"] - 1, "sumo_rl": best["sumo_rl"] / best["raw_sumo_rl"] - 1}
     pairs = [
         (e / r - 1) / (s / q - 1) for e, r, s, q in zip(times["env"], times["raw_env"], times["sumo_rl"], times["raw_sumo_rl"])
     ]
@@ -268,12 +265,8 @@ def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work:
         "cpu_s": times,
         "fastest_cpu_s": best,
         "arrived": arrived,
-        "env_over_raw": best["env"] / best["raw_env"],
-        "sumo_rl_over_raw": best["sumo_rl"] / best["raw_sumo_rl"],
-        "overhead": overhead,
-        "overhead_ratio": overhead["env"] / overhead["sumo_rl"],
+        **_ratios(best),
         "median_pair_overhead_ratio": float(np.median(pairs)),
-        "raw_env_over_raw_sumo_rl": best["raw_env"] / best["raw_sumo_rl"],
     }
 
 
