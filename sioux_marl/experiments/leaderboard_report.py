@@ -119,15 +119,19 @@ def _order(row: dict) -> tuple:
     return (kind, FIRST.index(name) if name in FIRST else 9, row["policy"])
 
 
-def compact_table(rows: Sequence[dict]) -> str:
-    header = ["policy", "learner", "budget (control steps)", "seeds", *(h for _, h in COMPACT), "training steps/s"]
+def compact_table(rows: Sequence[dict], with_mode: bool = False) -> str:
+    """The Markdown table of ``rows``; ``with_mode`` adds the control mode, for a table whose heading
+    does not fix it."""
+    header = ["policy", "learner", *(["mode"] if with_mode else []), "budget (control steps)", "seeds"]
+    header += [*(h for _, h in COMPACT), "training steps/s"]
     lines = ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"]
     for row in sorted(rows, key=_order):
         cells = [fmt(*c) if (c := cell(row, k)) else "" for k, _ in COMPACT]
         budget = f"{row['budget']:,}" if row.get("budget") else "—"
         policy = row["policy"] if row["learner"] == "baseline" else f"{row['policy']}, {row['actions']}"
+        mode = [row["mode"]] if with_mode else []
         lines.append(
-            f"| {policy} | {row['learner']} | {budget} | {row['seeds']} | "
+            f"| {' | '.join([policy, row['learner'], *mode, budget, str(row['seeds'])])} | "
             + " | ".join(cells)
             + f" | {row['training steps/s']} |"
         )
@@ -149,7 +153,7 @@ def groups(rows: Sequence[dict], budget: int) -> list[tuple[str, list[dict]]]:
     if full:
         out.append(("MAA2C at the paper's full budget (Table 2's runs)", full))
     if rest:
-        out.append(("Other budgets", rest))
+        out.append(("Other budgets and modes", rest))
     return [(heading, members) for heading, members in out if members]
 
 
@@ -225,7 +229,8 @@ def write_report(rows: Sequence[dict], md: Path, budget: int, note: str = "") ->
         recorded = f"scenario_hash {digest[:12] + '…' if digest else 'not recorded'}" + (f"; {chosen}" if chosen else "")
         parts.append(f"## env {env}, scenario {scenario} ({recorded})\n")
         for heading, members in groups(group, budget):
-            parts.append(f"### {heading}\n\n{compact_table(members)}")
+            mixed = not heading.startswith("Every learner") and any(r["learner"] != "baseline" for r in members)
+            parts.append(f"### {heading}\n\n{compact_table(members, with_mode=mixed)}")
             said = verdicts(members) if heading.startswith("Every learner") else []
             if said:
                 parts.append("\n".join(said) + "\n")

@@ -89,26 +89,26 @@ def test_leaderboard_pools_seeds_and_never_mixes_env_versions(tmp_path, files, c
     assert [s.split(",")[0] for s in sections] == ["sioux_marl_v0", "sioux_marl_v1"]
     v0, v1 = sections
     assert "| ippo, sampled |" in v0 and "mappo" not in v0 and "max_pressure" not in v0
-    rows = {
-        line.split(" | ")[0].strip("| "): line.split(" | ")
-        for line in v1.splitlines()
-        if line.startswith("| ") and "---" not in line
-    }
-    assert set(rows) == {
-        "policy",
-        "mappo, sampled",
-        "maa2c (v1), sampled",
-        "max_pressure",
-    }  # table2's MAA2C key is not a baseline
-    header = rows["policy"]
-    col = {name.strip("| "): i for i, name in enumerate(header)}
-    mappo, maa2c_row, baseline = rows["mappo, sampled"], rows["maa2c (v1), sampled"], rows["max_pressure"]
+    tables = {}
+    for block in v1.split("### ")[1:]:
+        lines = [line.split(" | ") for line in block.splitlines() if line.startswith("| ") and "---" not in line]
+        col = {name.strip("| "): i for i, name in enumerate(lines[0])}
+        tables[block.splitlines()[0]] = (col, {cells[0].strip("| "): cells for cells in lines[1:]})
+    assert set(tables) == {"Baselines", "Other budgets and modes"}
+    base_col, base_rows = tables["Baselines"]
+    col, rows = tables["Other budgets and modes"]
+    # table2's MAA2C key is not a baseline; the baselines' table has no mode to say
+    assert set(rows) == {"mappo, sampled", "maa2c (v1), sampled"} and set(base_rows) == {"max_pressure"}
+    assert "mode" not in base_col
+    mappo, maa2c_row, baseline = rows["mappo, sampled"], rows["maa2c (v1), sampled"], base_rows["max_pressure"]
+    # a table without a mode in its heading says each row's: the 72 000-step MAA2C row is signal-only
+    assert mappo[col["mode"]] == "joint" and maa2c_row[col["mode"]] == "signal"
     assert mappo[col["seeds"]] == "0 1" and mappo[col["training steps/s"]].strip("| ") == "20.0 / 10.0"
     # the seeds' means 3050 and 3250: 3150 ± t(0.975, 1) * 100 = 12.706 * 100
     assert mappo[col["budget (control steps)"]] == "7,200" and mappo[col["arrived (veh)"]] == "3150 ± 1271"
     assert maa2c_row[col["training steps/s"]].strip("| ") == "40.0"  # 72 000 steps / 1800 s
     assert maa2c_row[col["arrived (veh)"]] == "2830.00 ± 0.50" and maa2c_row[col["seeds"]] == "0"
-    assert baseline[col["budget (control steps)"]] == "—" and "### Baselines" in v1 and "### Other budgets" in v1
+    assert baseline[base_col["budget (control steps)"]] == "—"
     assert "python -m sioux_marl.experiments.leaderboard run" in v1
     csv_rows = (tmp_path / "leaderboard_sioux_marl_v1_sioux_falls.csv").read_text().splitlines()
     assert csv_rows[0].startswith("env,scenario,policy,learner,mode,budget,seeds,actions,interval,arrived,arrived_ci95")
