@@ -1,7 +1,9 @@
-"""What the paper's Eq. 1 costs on an imported network: one hour of SUMO steps alone, with the
-halting count of every watched approach lane read each second (a call per lane, as the env reads
-them), and with the same counts from one lane subscription per second instead; CPU seconds of
-this process, runs alternated.
+"""What the paper's Eq. 1 costs on an imported network: one hour of SUMO steps alone; with the
+halting count of every watched approach lane read each second (a call per lane, as the env's
+``halting_counts="per_second"`` reads them); with the same counts from one lane subscription per
+second; and the env's simulation wrapper stepping the hour in control steps of 5 s both ways
+(``Simulation.advance``, ``per_second`` and ``lane_data``: SUMO's laneData sums, read once per
+control step). CPU seconds of this process, runs alternated.
 
     python -m benchmarks.halting_reads [--network grid4x4] [--repeats 2]
 """
@@ -17,12 +19,17 @@ import sioux_marl
 from benchmarks.sumo_rl_nets import nets_dir, network_files
 from sioux_marl.envs.signals import LaneWatch
 from sioux_marl.scenario.importer import import_network
+from sioux_marl.sim import Simulation, lane_data_xml
 from sioux_marl.sumo_bin import sumo_command
 
 HALTING = 0x14  # TraCI's LAST_STEP_VEHICLE_HALTING_NUMBER
+STEP_S = 5
+WAYS = ("steps alone", "calls", "subscription", "advance, per_second", "advance, lane_data")
 
 
-def run(scenario, lanes: list[str], how: str, seconds: int) -> float:
+def run(scenario, lanes: list[str], how: str, seconds: int, work: Path) -> float:
+    if how.startswith("advance"):
+        return run_advance(scenario, lanes, how.endswith("lane_data"), seconds, work)
     import libsumo
 
     libsumo.start(sumo_command(scenario.net_file, scenario.source_routes, seed=0, time_to_teleport=600))
@@ -43,6 +50,28 @@ def run(scenario, lanes: list[str], how: str, seconds: int) -> float:
     return dt
 
 
+def run_advance(scenario, lanes: list[str], lane_data: bool, seconds: int, work: Path) -> float:
+    """The network's own programs run the signals, so every second's schedule is empty."""
+    additional = work / "halting.add.xml"
+    additional.write_text(lane_data_xml(lanes))
+    sim = Simulation("libsumo")
+    sim.start(
+        scenario.net_file,
+        scenario.source_routes,
+        seed=0,
+        time_to_teleport=600,
+        additional=(str(additional),) if lane_data else (),
+        lane_data=lanes if lane_data else None,
+    )
+    schedule = [[] for _ in range(STEP_S)]
+    t0 = time.process_time()
+    for _ in range(seconds // STEP_S):
+        sim.advance(schedule, lanes)
+    dt = time.process_time() - t0
+    sim.close()
+    return dt
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--network", default="grid4x4")
@@ -55,8 +84,8 @@ def main() -> None:
         lanes = list(LaneWatch(scenario.signals).lanes)
         print(f"{a.network}: {len(lanes)} watched lanes, {a.seconds} s")
         for _ in range(a.repeats):
-            for how in ("steps alone", "calls", "subscription"):
-                print(f"  {how:<12} {run(scenario, lanes, how, a.seconds):6.2f} CPU s", flush=True)
+            for how in WAYS:
+                print(f"  {how:<20} {run(scenario, lanes, how, a.seconds, Path(tmp)):6.2f} CPU s", flush=True)
 
 
 if __name__ == "__main__":

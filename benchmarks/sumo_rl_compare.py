@@ -2,6 +2,7 @@
 sumo-rl's ``SumoEnvironment`` (libsumo) and through raw libsumo, printed as ratios.
 
     python -m benchmarks.sumo_rl_compare [--networks grid4x4 arterial4x4 cologne8 ingolstadt7] [--repeats 3]
+        [--kinds raw_env env env_per_second raw_sumo_rl sumo_rl] [--instructions]
         [--json results/v1/imported/sumo_rl_compare.json]
 
 The timing: every signal shows its green phases in program order, 30 s each, with a 3 s
@@ -15,10 +16,13 @@ seconds, then ``simulationStep``; arrivals must match, so the traffic is the sam
 in signal mode (no route agents, as sumo-rl has none); sumo-rl with its defaults (observation,
 ``diff-waiting-time`` reward, system and per-agent infos) and this env's teleport time.
 Reported: each env's overhead over its raw run, (env - raw) / raw, and their ratio (target: this
-env's at most half of sumo-rl's). Only the control steps are timed, not SUMO's start, in CPU
-seconds of this process (every run drives libsumo in-process, so SUMO's work counts and time
-spent waiting for a core does not; a busy machine still slows the work itself through shared cores
-and caches). Runs alternate, ``--repeats`` times; the fastest of each kind and the median of
+env's at most half of sumo-rl's). This env runs as imported (its halting counts summed by SUMO,
+``halting_counts="lane_data"``) and, as ``env_per_second``, reading every approach lane each second;
+its raw run has no laneData, so that SUMO's work for the sums counts as the env's. Only the
+control steps are timed, not SUMO's start, in CPU seconds of this process (every run drives
+libsumo in-process, so SUMO's work counts and time spent waiting for a core does not; a busy
+machine still slows the work itself through shared cores and caches), or with ``--instructions``
+counted by callgrind. Runs alternate, ``--repeats`` times; the fastest of each kind and the median of
 back-to-back pairs are given.
 """
 
@@ -51,14 +55,18 @@ TELEPORT_S = EnvConfig().time_to_teleport_s
 # all their work and none of what else the machine runs (wall time would count that too).
 TIMER = time.process_time
 DEFAULT_NETWORKS = ("grid4x4", "arterial4x4", "cologne8", "ingolstadt7")
+RAW_OF = {"env": "raw_env", "env_per_second": "raw_env", "sumo_rl": "raw_sumo_rl"}  # each env's raw run
+LABELS = {"env": "this env", "env_per_second": "this env, per second", "sumo_rl": "sumo-rl"}
 
 
 def plan(n_phases: dict[str, int], steps: int) -> list[dict[str, int]]:
     return [{tl: (t // HOLD_STEPS) % n for tl, n in n_phases.items()} for t in range(steps)]
 
 
-def run_env(folder: Path, actions, seed: int) -> tuple[float, float]:
-    env = sioux_marl.parallel_env(folder, mode="signal", transition_s=YELLOW_S, control_step_s=STEP_S)
+def run_env(folder: Path, actions, seed: int, halting_counts: str | None = None) -> tuple[float, float]:
+    env = sioux_marl.parallel_env(
+        folder, mode="signal", transition_s=YELLOW_S, control_step_s=STEP_S, halting_counts=halting_counts
+    )
     env.reset(seed=seed)
     ids = {s.junction: s.agent_id for s in env.scenario.signals}
     t0 = TIMER()
@@ -162,7 +170,7 @@ def run_raw_sumo_rl(
     return _raw_loop(libsumo, schedule, actions)
 
 
-KINDS = ("raw_env", "env", "raw_sumo_rl", "sumo_rl")
+KINDS = ("raw_env", "env", "env_per_second", "raw_sumo_rl", "sumo_rl")
 
 
 def _sources(files: dict) -> tuple[Path, Path, float]:
@@ -184,6 +192,8 @@ def run_kind(kind: str, files: dict, folder: Path, actions, greens, seed: int) -
         return run_raw_env(folder, actions, seed)
     if kind == "env":
         return run_env(folder, actions, seed)
+    if kind == "env_per_second":
+        return run_env(folder, actions, seed, "per_second")
     if kind == "raw_sumo_rl":
         return run_raw_sumo_rl(net, routes, greens, actions, seed, begin)
     return run_sumo_rl(net, routes, actions, seed, begin)
@@ -215,14 +225,14 @@ def _valgrind(kind: str, name: str, folder: Path, seconds: int, seed: int, steps
     return int(found.group(1)), json.loads(done.stdout.strip().splitlines()[-1])["arrived"]
 
 
-def count(name: str, files: dict, seconds: int, seed: int, work: Path) -> dict:
+def count(name: str, files: dict, seconds: int, seed: int, work: Path, kinds=KINDS) -> dict:
     """One network, in instructions: each kind's steps (a run with them less one without)."""
     folder, skipped = prepare(name, files, seconds, seed, work)
     if skipped:
         return {"network": name, "skipped": skipped}
     steps = seconds // STEP_S
     instructions, arrived = {}, {}
-    for kind in KINDS:
+    for kind in kinds:
         with_steps, arrived[kind] = _valgrind(kind, name, folder, seconds, seed, steps)
         instructions[kind] = with_steps - _valgrind(kind, name, folder, seconds, seed, 0)[0]
         print(f"  {name:<12} {kind:<12} {instructions[kind] / 1e9:7.3f} G instructions  arrived {arrived[kind]:.0f}", flush=True)
@@ -230,34 +240,37 @@ def count(name: str, files: dict, seconds: int, seed: int, work: Path) -> dict:
 
 
 def _ratios(cost: dict) -> dict:
-    """Each env's cost over its raw run, their overheads and the overheads' ratio, from one cost per kind."""
-    overhead = {"env": cost["env"] / cost["raw_env"] - 1, "sumo_rl": cost["sumo_rl"] / cost["raw_sumo_rl"] - 1}
-    return {
-        "env_over_raw": cost["env"] / cost["raw_env"],
-        "sumo_rl_over_raw": cost["sumo_rl"] / cost["raw_sumo_rl"],
-        "overhead": overhead,
-        "overhead_ratio": overhead["env"] / overhead["sumo_rl"],
-        "raw_env_over_raw_sumo_rl": cost["raw_env"] / cost["raw_sumo_rl"],
-    }
+    """Each env's cost over its raw run, their overheads and the overheads' ratio, from one cost per
+    kind (of the kinds measured)."""
+    over = {env: cost[env] / cost[raw] for env, raw in RAW_OF.items() if env in cost and raw in cost}
+    out: dict = {f"{env}_over_raw": r for env, r in over.items()}
+    out["overhead"] = {env: r - 1 for env, r in over.items()}
+    if "env" in over and "sumo_rl" in over:
+        out["overhead_ratio"] = out["overhead"]["env"] / out["overhead"]["sumo_rl"]
+    if "raw_env" in cost and "raw_sumo_rl" in cost:
+        out["raw_env_over_raw_sumo_rl"] = cost["raw_env"] / cost["raw_sumo_rl"]
+    return out
 
 
-def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work: Path) -> dict:
+def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work: Path, kinds=KINDS) -> dict:
     """One network: the four runs alternated ``repeats`` times, and the overheads."""
     folder, skipped = prepare(name, files, seconds, seed, work)
     if skipped:
         return {"network": name, "skipped": skipped}
     greens, actions = _plan_of(folder, seconds)
-    times: dict[str, list[float]] = {k: [] for k in KINDS}
+    times: dict[str, list[float]] = {k: [] for k in kinds}
     arrived = {}
     for _ in range(repeats):
-        for key in KINDS:
+        for key in kinds:
             dt, arrived[key] = run_kind(key, files, folder, actions, greens, seed)
             times[key].append(dt)
             print(f"  {name:<12} {key:<12} {dt:6.2f} s  arrived {arrived[key]:.0f}", flush=True)
     best = {k: min(v) for k, v in times.items()}
-    pairs = [
-        (e / r - 1) / (s / q - 1) for e, r, s, q in zip(times["env"], times["raw_env"], times["sumo_rl"], times["raw_sumo_rl"])
-    ]
+    pairs = {}
+    if {"env", "raw_env", "sumo_rl", "raw_sumo_rl"} <= set(kinds):
+        runs = zip(*(times[k] for k in ("env", "raw_env", "sumo_rl", "raw_sumo_rl")))
+        ratios = [(e / r - 1) / (s / q - 1) for e, r, s, q in runs]
+        pairs = {"median_pair_overhead_ratio": float(np.median(ratios))}
     return {
         "network": name,
         "signals": len(greens),
@@ -266,7 +279,7 @@ def compare(name: str, files: dict, seconds: int, repeats: int, seed: int, work:
         "fastest_cpu_s": best,
         "arrived": arrived,
         **_ratios(best),
-        "median_pair_overhead_ratio": float(np.median(pairs)),
+        **pairs,
     }
 
 
@@ -283,6 +296,7 @@ def main() -> None:
         help="count instructions with valgrind's callgrind instead of timing (one run of each; the same count however "
         "loaded the machine, about ten times slower)",
     )
+    p.add_argument("--kinds", nargs="+", default=list(KINDS), choices=KINDS, help="the runs to make [all]")
     p.add_argument("--count-one", choices=KINDS, help=argparse.SUPPRESS)  # one run, in its own process, under callgrind
     p.add_argument("--folder", type=Path, help=argparse.SUPPRESS)
     p.add_argument("--steps", type=int, help=argparse.SUPPRESS)
@@ -299,19 +313,23 @@ def main() -> None:
         for name in a.networks:
             files = network_files(nets, name)
             if a.instructions:
-                r = count(name, files, a.seconds, a.seed, Path(tmp))
+                r = count(name, files, a.seconds, a.seed, Path(tmp), a.kinds)
             else:
-                r = compare(name, files, a.seconds, a.repeats, a.seed, Path(tmp))
+                r = compare(name, files, a.seconds, a.repeats, a.seed, Path(tmp), a.kinds)
             results.append(r)
             if "skipped" in r:
                 print(f"{name}: skipped, {r['skipped']}")
                 continue
             print(f"{name}, {r['control_steps']} control steps of {STEP_S} s, {unit}")
-            print(f"  this env  / raw libsumo  {r['env_over_raw']:.3f}  (overhead {r['overhead']['env']:+.1%})")
-            print(f"  sumo-rl   / raw libsumo  {r['sumo_rl_over_raw']:.3f}  (overhead {r['overhead']['sumo_rl']:+.1%})")
-            pairs = f"; median of pairs {r['median_pair_overhead_ratio']:.3f}" if "median_pair_overhead_ratio" in r else ""
-            print(f"  overhead ratio           {r['overhead_ratio']:.3f}  (this env's / sumo-rl's; target <= 0.5){pairs}")
-            print(f"  raw runs: this env's simulation / sumo-rl's {r['raw_env_over_raw_sumo_rl']:.3f}; arrivals {r['arrived']}")
+            for env, label in LABELS.items():
+                if env in r["overhead"]:
+                    print(f"  {label:<23}/ raw libsumo  {r[f'{env}_over_raw']:.3f}  (overhead {r['overhead'][env]:+.1%})")
+            if "overhead_ratio" in r:
+                pairs = f"; median of pairs {r['median_pair_overhead_ratio']:.3f}" if "median_pair_overhead_ratio" in r else ""
+                print(f"  overhead ratio           {r['overhead_ratio']:.3f}  (this env's / sumo-rl's; target <= 0.5){pairs}")
+            if "raw_env_over_raw_sumo_rl" in r:
+                print(f"  raw runs: this env's simulation / sumo-rl's {r['raw_env_over_raw_sumo_rl']:.3f}")
+            print(f"  arrivals {r['arrived']}")
     if a.json:
         command = " ".join(["python -m benchmarks.sumo_rl_compare", shlex.join(sys.argv[1:])]).strip()
         measure = "instructions (callgrind)" if a.instructions else "CPU seconds"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 
-from sioux_marl.version import DEMAND_CHOICE, PAPER_CHOICE, TASK_CHOICES
+from sioux_marl.version import PAPER_CHOICE, SCENARIO_CHOICES, TASK_CHOICES
 
 
 class SiouxMarlError(Exception):
@@ -58,7 +58,8 @@ class EnvVersionError(ConfigError):
 
     def __init__(self, path: str, recorded: dict, current: dict, note: str = ""):
         self.path, self.recorded, self.current, self.note = str(path), dict(recorded), dict(current), note
-        fields = {"env": None, "scenario_hash": None, **dict.fromkeys(TASK_CHOICES, PAPER_CHOICE), DEMAND_CHOICE: None}
+        choices = {**dict.fromkeys(TASK_CHOICES, PAPER_CHOICE), **dict.fromkeys(SCENARIO_CHOICES)}
+        fields = {"env": None, "scenario_hash": None, **choices}
         self.field = next((k for k, d in fields.items() if recorded.get(k, d) != current.get(k, d)), "env")
         self.value, self.allowed = recorded.get(self.field, fields[self.field]), current.get(self.field, fields[self.field])
         # ValueError's own init: ConfigError's message would not say which checkpoint or why.
@@ -259,8 +260,7 @@ def _rebuild_scenario_error(file: str, message: str, row: int | None, field: str
 def _identity_text(identity: dict) -> str:
     digest = identity.get("scenario_hash")
     chosen = "".join(f", {k} {identity[k]!r}" for k in TASK_CHOICES if identity.get(k, PAPER_CHOICE) != PAPER_CHOICE)
-    if identity.get(DEMAND_CHOICE) is not None:
-        chosen += f", {DEMAND_CHOICE} {identity[DEMAND_CHOICE]!r}"
+    chosen += "".join(f", {k} {identity[k]!r}" for k in SCENARIO_CHOICES if identity.get(k) is not None)
     return (
         f"env {identity.get('env')} with scenario {identity.get('scenario')!r} "
         f"(scenario_hash {digest[:12] + '...' if digest else 'not recorded'}{chosen})"

@@ -7,9 +7,12 @@ libsumo when the process has no live libsumo simulation and otherwise falls back
 Two envs never share one simulation.
 
 :meth:`Simulation.advance` runs the seconds of one control step, applying the signal settings due
-at each second and reading the watched lanes' halting counts after each, and returns the stretch's
-network counters (:class:`Stretch`); trip averages come from SUMO's tripinfo statistics
-(``--duration-log.statistics``), so they equal what tripinfo output would give.
+at each second, and returns the stretch's network counters (:class:`Stretch`), the watched lanes'
+halting vehicle-seconds among them: read after each second (``halting_counts="per_second"``), or
+summed by SUMO itself in a laneData (``"lane_data"``, :func:`lane_data_xml`; one read per stretch,
+plus the vehicles inserted halting, which a laneData does not see in their first second). Trip
+averages come from SUMO's tripinfo statistics (``--duration-log.statistics``), so they equal what
+tripinfo output would give.
 :meth:`Simulation.demand` adds what tripinfo with ``--tripinfo-output.write-unfinished`` and
 ``--tripinfo-output.write-undeparted`` would add: the vehicles due by now (scheduled departure
 <= now, SUMO's rule for an undeparted trip), including those SUMO could not insert yet.
@@ -20,11 +23,13 @@ from __future__ import annotations
 import contextlib
 import io
 import itertools
+import os
 import subprocess
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
+from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
@@ -33,6 +38,8 @@ from sioux_marl.errors import ConfigError, SimulationInUseError, SimulationStart
 from sioux_marl.sumo_bin import sumo_command
 
 BACKENDS = ("auto", "libsumo", "traci")
+LANE_DATA_ID = "sioux_marl_halting"
+HALTING_SPEED_M_S = 0.1  # SUMO's halting threshold: lane.getLastStepHaltingNumber's and laneData's default
 _libsumo_owner: weakref.ref | None = None
 _labels = itertools.count()
 
@@ -45,7 +52,8 @@ class Stretch(NamedTuple):
     vehicle_seconds: int  # running vehicles summed over the seconds
     teleports: int
     running: int  # at the end
-    halting: np.ndarray  # (seconds, watched lanes): halting vehicles after each second
+    halting_seconds: np.ndarray  # per watched lane: vehicle-seconds halting over the stretch
+    halting: np.ndarray  # per watched lane: halting vehicles after its last second
     departed_ids: list[str]  # in departure order
     departed_routes: list[tuple[str, ...]]  # each one's route as it departed (only if asked for)
 
@@ -101,6 +109,22 @@ class _HotCalls:
         self.time_loss = pick("vehicle_getTimeLoss", api.vehicle.getTimeLoss)
         self.time = pick("simulation_getTime", api.simulation.getTime)
         self.set_signal_state = pick("trafficlight_setRedYellowGreenState", api.trafficlight.setRedYellowGreenState)
+        self.lane_id = pick("vehicle_getLaneID", api.vehicle.getLaneID)
+        self.speed = pick("vehicle_getSpeed", api.vehicle.getSpeed)
+
+
+def lane_data_xml(lanes: Sequence[str]) -> str:
+    """A SUMO additional file with one laneData over the edges of ``lanes`` that sums, per lane, the
+    seconds its vehicles spend halting (``waitingTime``, below :data:`HALTING_SPEED_M_S`) from the
+    start, never reset: :meth:`Simulation.start` with ``lane_data=lanes`` reads it. SUMO counts a
+    vehicle on the lane it moved on in a second, where ``getLastStepHaltingNumber`` counts it on the
+    lane the second left it on: the two differ when a vehicle crawling below the threshold crosses a
+    lane's end (3 vehicle-seconds of 97 302 in grid4x4's hour)."""
+    edges = " ".join(dict.fromkeys(lane.rsplit("_", 1)[0] for lane in lanes))
+    return (
+        f'<additional>\n    <laneData id="{LANE_DATA_ID}" file={quoteattr(os.devnull)} edges={quoteattr(edges)} '
+        f'speedThreshold="{HALTING_SPEED_M_S}" writeAttributes="waitingTime"/>\n</additional>\n'
+    )
 
 
 class Simulation:
@@ -140,7 +164,10 @@ class Simulation:
         time_to_teleport: float,
         gui: bool = False,
         options: Sequence[str] = (),
+        lane_data: Sequence[str] | None = None,
     ) -> None:
+        """``lane_data``: the watched lanes, where ``additional`` holds :func:`lane_data_xml` of them,
+        so that :meth:`advance` takes their halting vehicle-seconds from SUMO's sums."""
         if self.running:
             self.close()
         cmd = sumo_command(
@@ -167,6 +194,7 @@ class Simulation:
         self._due = DueDepartures()
         self._loaded_at, self._loaded_seen = float("nan"), 0  # when SUMO's loaded list was last read, and its length then
         self._read_loaded()  # SUMO loads the first vehicles while starting
+        self._lane_data = None if lane_data is None else _LaneData(self.api, self._hot, lane_data)
 
     def close(self) -> None:
         """Idempotent: closing a closed simulation does nothing."""
@@ -189,7 +217,11 @@ class Simulation:
         """One simulated second per entry of ``schedule`` (the (junction, state) settings due at its
         start); ``routes``: read each departing vehicle's route the second it departs (a vehicle may
         be gone by the stretch's end). One tight loop, as it runs every simulated second."""
-        hot, alive, get_route = self._hot, self._alive, self.api.vehicle.getRoute
+        hot, alive, get_route, summed = self._hot, self._alive, self.api.vehicle.getRoute, self._lane_data
+        if summed is not None and tuple(lanes) != summed.lanes:
+            raise ValueError("advance() must watch the lanes that start(lane_data=...) gave SUMO's laneData")
+        per_second = summed is None
+        inserted_halting = summed.inserted_halting if summed is not None else None
         step, departed_ids, arrived_ids, teleported, set_state, halting, loaded_ids = (
             hot.step,
             hot.departed,
@@ -214,6 +246,8 @@ class Simulation:
             new, gone = departed_ids(), arrived_ids()
             if new:
                 departure_sum += len(new) * now  # SUMO inserts at the step's start time
+                if not per_second:
+                    inserted_halting(new)
             now = time()
             # SUMO reads the route file ahead in batches (--route-steps), so this is mostly empty.
             loaded = loaded_ids()
@@ -230,15 +264,22 @@ class Simulation:
             self._arrived_total += len(gone)
             vehicle_seconds += len(alive)
             teleports += teleported()
-            rows.append(list(map(halting, lanes)))
+            if per_second:
+                rows.append(list(map(halting, lanes)))
         self._departure_sum += departure_sum
+        if per_second:
+            seconds = np.array(rows, dtype=float).reshape(len(schedule), len(lanes))
+            halting_seconds, last = seconds.sum(axis=0), seconds[-1]
+        else:
+            halting_seconds, last = summed.take(), self.lane_halting(lanes)
         return Stretch(
             len(departed_list),
             arrived,
             vehicle_seconds,
             teleports,
             len(alive),
-            np.array(rows, dtype=float).reshape(len(schedule), len(lanes)),
+            halting_seconds,
+            last,
             departed_list,
             departed_routes,
         )
@@ -391,6 +432,46 @@ class Simulation:
 
     def set_signal_state(self, junction: str, state: str) -> None:
         self._hot.set_signal_state(junction, state)
+
+
+class _LaneData:
+    """The watched lanes' halting vehicle-seconds from SUMO's laneData (:func:`lane_data_xml`): its
+    running sums read once per stretch, less the last read, plus the vehicles inserted halting on a
+    watched lane (counted by the per-second reads in their first second, not yet by the laneData)."""
+
+    def __init__(self, api, hot: _HotCalls, lanes: Sequence[str]):
+        values = getattr(api.meandata, "getAttributeValues", None)
+        if values is None:
+            raise SimulationStartError(
+                "halting_counts='lane_data' needs SUMO's meandata.getAttributeValues, which this SUMO lacks: "
+                "upgrade libsumo/eclipse-sumo, or use halting_counts='per_second'"
+            )
+        order = {lane: i for i, lane in enumerate(api.meandata.getIDs(LANE_DATA_ID))}
+        missing = [lane for lane in lanes if lane not in order]
+        if missing:
+            raise SimulationStartError(f"SUMO's laneData {LANE_DATA_ID!r} does not cover the watched lanes {missing[:5]}")
+        self.lanes = tuple(lanes)
+        self._values, self._index = values, np.array([order[lane] for lane in lanes], dtype=int)
+        self._where: dict[str, list[int]] = {}
+        for i, lane in enumerate(self.lanes):
+            self._where.setdefault(lane, []).append(i)
+        self._lane_id, self._speed = hot.lane_id, hot.speed
+        self._sums = np.asarray(values(LANE_DATA_ID, "waitingTime"), dtype=float)[self._index]
+        self._inserted = np.zeros(len(self.lanes))
+
+    def inserted_halting(self, vehicles: Sequence[str]) -> None:
+        where, lane_id, speed = self._where, self._lane_id, self._speed
+        for v in vehicles:
+            at = where.get(lane_id(v))
+            if at is not None and speed(v) < HALTING_SPEED_M_S:
+                self._inserted[at] += 1
+
+    def take(self) -> np.ndarray:
+        """The vehicle-seconds since the last take."""
+        sums = np.asarray(self._values(LANE_DATA_ID, "waitingTime"), dtype=float)[self._index]
+        out = sums - self._sums + self._inserted
+        self._sums, self._inserted = sums, np.zeros(len(self.lanes))
+        return out
 
 
 def install_program(

@@ -11,6 +11,8 @@ UNVERSIONED_ENV = "sioux_marl_v0"
 # was before these were choices, and every result recorded then stays valid.
 TASK_CHOICES = ("signal_reward", "route_reward", "signal_observation", "route_observation")
 PAPER_CHOICE = "paper"
-# The demand model is part of the task too, recorded only where it is not the scenario's own
-# ("source" for a scenario with route files of its own, else "od"): so as not to change identities.
-DEMAND_CHOICE = "demand_model"
+# Settings whose default is the scenario's own are part of the task too, each recorded only where it
+# is not the scenario's, so as not to change identities: the demand model ("source" for a scenario
+# with route files of its own, else "od") and how halting is counted (scenario.json's
+# halting_counts, "per_second" where it has none).
+SCENARIO_CHOICES = ("demand_model", "halting_counts")

@@ -15,7 +15,7 @@ from sioux_marl.envs.demand import DEPARTURE_MODES
 from sioux_marl.envs.signals import SIGNAL_PROGRAMS
 from sioux_marl.errors import ConfigError
 from sioux_marl.scenario.loader import MAX_HORIZON_S, _spec, resolve
-from sioux_marl.scenario.model import Scenario
+from sioux_marl.scenario.model import HALTING_COUNTS, Scenario
 from sioux_marl.sim import BACKENDS
 
 MODES = ("joint", "signal", "routing")
@@ -56,6 +56,15 @@ class EnvConfig(Coefficients):
     ``source_begin_s``. ``None``: ``"source"`` where the scenario has route files of its own (an
     import's default), else ``"od"`` (the bundled scenarios). Either way a routing agent acts on
     its OD's vehicles (first and last edge) at its fork, and ``compliance`` is drawn per vehicle."""
+    halting_counts: str | None = None
+    """How the halting vehicle-seconds of each approach lane over a control step (Eq. 1's wait, the
+    ``wait`` observation, ``view.halting_seconds``) are counted. ``"per_second"``: the env reads each
+    lane's halting vehicles after every simulated second. ``"lane_data"``: SUMO sums them itself in a
+    laneData and the env reads the sums once per step, which costs a fraction of the per-second reads
+    on networks with many approach lanes; it counts a vehicle crawling below 0.1 m/s across a lane's
+    end on the lane it left, not the one it reached (3 vehicle-seconds of 97 302 in grid4x4's hour).
+    ``None``: the scenario's own (``scenario.json``'s ``halting_counts``): ``"per_second"`` for the
+    bundled scenarios, ``"lane_data"`` for imports."""
     demand_scale: float = 1.0
     """Multiplies every OD flow (Fig. 12); at most 1000, and at most 10**6 expected vehicles per
     episode (checked at reset, where the scenario's demand is known). With ``demand_model="source"``
@@ -141,6 +150,8 @@ class EnvConfig(Coefficients):
         if self.demand_model == "source":
             replayed = "'even' (the default) with demand_model='source': replayed vehicles depart when their route files say"
             need("departures", self.departures == "even", replayed)
+        counts_ok = self.halting_counts is None or self.halting_counts in HALTING_COUNTS
+        need("halting_counts", counts_ok, f"None or one of {HALTING_COUNTS}")
         need("backend", self.backend in BACKENDS, f"one of {BACKENDS}")
         need("signal_program", self.signal_program in SIGNAL_PROGRAMS, f"one of {SIGNAL_PROGRAMS}")
         need("info_metrics", self.info_metrics in INFO_METRICS, f"one of {INFO_METRICS}")
@@ -201,8 +212,8 @@ class EnvConfig(Coefficients):
         return dataclasses.replace(self, **changes)
 
     def for_scenario(self, scenario: Scenario) -> EnvConfig:
-        """This config as an env on ``scenario`` runs it: ``horizon_s`` and ``demand_model`` filled
-        in with the scenario's own where ``None``, and checked against what it has."""
+        """This config as an env on ``scenario`` runs it: ``horizon_s``, ``demand_model`` and
+        ``halting_counts`` filled in with the scenario's own where ``None``, and checked against what it has."""
         cfg = self
         if cfg.horizon_s is None:
             cfg = cfg.replace(horizon_s=scenario.horizon_s)
@@ -213,6 +224,8 @@ class EnvConfig(Coefficients):
         if cfg.demand_model == "source" and not scenario.source_routes:
             lacking = f"'od': scenario {scenario.name!r} has no route files of its own to replay"
             raise ConfigError("demand_model", "source", lacking)
+        if cfg.halting_counts is None:
+            cfg = cfg.replace(halting_counts=scenario.halting_counts)
         return cfg
 
     @property

@@ -28,7 +28,8 @@ Observations (Eqs. 7-8, or a plug-in: :mod:`~sioux_marl.envs.observations`)
     relevant RAs, ``fingerprint``; RA ``arrival`` (own, then relevant RAs'), ``down``, ``wave`` of
     relevant SAs, ``fingerprint``. ``env.observation_layout[agent]`` maps block name -> slice, so a
     trainer can feed each state type to its own layer. wave = vehicles on the approach lane (or
-    within ``wave_range_m`` of the stop line); wait = halting vehicles summed over the control step's seconds; arrival = compliant
+    within ``wave_range_m`` of the stop line); wait = halting vehicles summed over the control step's seconds
+    (counted as ``halting_counts`` says); arrival = compliant
     vehicles of the RA's OD on its upstream edge; down = sigma**d * vehicles on each downstream edge.
     Fingerprints are the relevant agents' action probabilities at t-1: a trainer passes them with
     :meth:`SiouxParallelEnv.set_fingerprints` before ``step``; otherwise the one-hot of the last
@@ -85,7 +86,10 @@ Version history
     ``signal_observation``, ``route_observation``); the identity records each that is not the
     paper's, so with the paper's every v1 result stays valid. An imported scenario replays its own
     route files (``demand_model="source"``, its default; the bundled ones keep the OD model); the
-    identity records a demand model only where it is not the scenario's own.
+    identity records a demand model only where it is not the scenario's own. How the approach
+    lanes' halting is counted is a choice too (``halting_counts``: ``"per_second"``, the bundled
+    scenarios' and this version's before it, or ``"lane_data"``, SUMO's own sums, an import's
+    default), recorded only where it is not the scenario's own.
 """
 
 from __future__ import annotations
@@ -117,7 +121,7 @@ from sioux_marl.envs.traffic_view import TrafficView, ViewSource
 from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario, agent_kind
-from sioux_marl.sim import Simulation
+from sioux_marl.sim import Simulation, lane_data_xml
 from sioux_marl.version import ENV_ID
 
 RENDER_MODES = ("human", "rgb_array")
@@ -177,6 +181,10 @@ class SiouxParallelEnv(ParallelEnv):
         lengths = {lane: e.length for e in sc.edges.values() for lane in e.lanes}
         self._lane_lengths = np.array([lengths[lane] for lane in self._watch.lanes])
         self._tmp = OwnedTempDir()  # also removes the folders of envs whose process was killed
+        self._lane_data: Path | None = None
+        if cfg.halting_counts == "lane_data" and self._watch.lanes:
+            self._lane_data = Path(self._tmp.name) / "halting.add.xml"
+            self._lane_data.write_text(lane_data_xml(self._watch.lanes), encoding="utf-8")
         self._steps_run = self._episodes_run = 0  # over all episodes: the episode log's x axis
         # Fingerprint pool: each listened-to agent's slice, and its position among the agents.
         self._fp_slices = fp = self.cooperation.fingerprint_slices
@@ -230,6 +238,8 @@ class SiouxParallelEnv(ParallelEnv):
             time_to_teleport=cfg.time_to_teleport_s,
             gui=gui,
             options=(*demand.options, *cfg.sumo_options),
+            additional=() if self._lane_data is None else (str(self._lane_data),),
+            lane_data=None if self._lane_data is None else self._watch.lanes,
         )
         if cfg.controls_signals:
             for junction, state in self._signals.reset():
@@ -294,7 +304,7 @@ class SiouxParallelEnv(ParallelEnv):
         lanes = self._watch.lanes
         run = sim.advance(schedule, lanes, routes=self._routes.replaying)
         self._routes.note_departed(run.departed_ids, run.departed_routes)
-        wait, halting = run.halting.sum(axis=0), run.halting[-1]
+        wait, halting = run.halting_seconds, run.halting
         arrived = run.arrived_ids
         self._metrics.add(
             departed=run.departed,

@@ -31,7 +31,7 @@ from sioux_marl.benchmark.stats import METRICS, summarise, write_report
 from sioux_marl.envs.worker import allowed_cpus
 from sioux_marl.errors import ConfigError
 from sioux_marl.scenario.identity import task_choices
-from sioux_marl.version import DEMAND_CHOICE, UNVERSIONED_ENV
+from sioux_marl.version import SCENARIO_CHOICES, UNVERSIONED_ENV
 
 DEFAULT_BASELINES = Path("results/v1/baselines/table2.json")
 DEFAULT_MAA2C = (
@@ -128,8 +128,8 @@ def _per_seed(episodes_by_seed: dict[Any, list[dict]]) -> dict[str, dict[str, fl
 
 def _identity(report: dict) -> tuple[str, str, str | None, str]:
     """Env id, scenario, scenario hash, and the rewards and observations that are not the paper's
-    and a demand model not the scenario's (``""`` for none): rows of two identities never share a table."""
-    demand = {DEMAND_CHOICE: report[DEMAND_CHOICE]} if report.get(DEMAND_CHOICE) else {}
+    and the scenario settings not the scenario's own (``""`` for none): rows of two identities never share a table."""
+    demand = {k: report[k] for k in SCENARIO_CHOICES if report.get(k)}
     chosen = ", ".join(f"{k} {v}" for k, v in {**task_choices(report), **demand}.items())
     return report.get("env", UNVERSIONED_ENV), report.get("scenario", "?"), report.get("scenario_hash"), chosen
 

@@ -38,7 +38,7 @@ from sioux_marl.experiments.episodes import EpisodeTask, run_episode
 from sioux_marl.experiments.parallel import run_tasks
 from sioux_marl.experiments.table2_report import write_report
 from sioux_marl.scenario.identity import require_same_task
-from sioux_marl.version import DEMAND_CHOICE, TASK_CHOICES
+from sioux_marl.version import SCENARIO_CHOICES, TASK_CHOICES
 
 
 @dataclass(frozen=True)
@@ -243,7 +243,7 @@ def recorded_identity(report: dict) -> dict | None:
     """The identity a result file records (None where it records none: made before versioning)."""
     if "env" not in report:
         return None
-    chosen = {k: report[k] for k in (*TASK_CHOICES, DEMAND_CHOICE) if k in report}
+    chosen = {k: report[k] for k in (*TASK_CHOICES, *SCENARIO_CHOICES) if k in report}
     return {k: report.get(k) for k in ("env", "scenario", "scenario_hash")} | chosen
 
 

@@ -25,8 +25,8 @@ from typing import Any
 from sioux_marl.errors import ConfigError, EnvVersionError, ScenarioError
 from sioux_marl.scenario.digest import files_digest
 from sioux_marl.scenario.loader import _spec, resolve, spec_files
-from sioux_marl.scenario.model import Scenario
-from sioux_marl.version import DEMAND_CHOICE, ENV_ID, PAPER_CHOICE, TASK_CHOICES, UNVERSIONED_ENV
+from sioux_marl.scenario.model import HALTING_COUNTS, Scenario
+from sioux_marl.version import ENV_ID, PAPER_CHOICE, SCENARIO_CHOICES, TASK_CHOICES, UNVERSIONED_ENV
 
 
 def loaded_files(folder: str | Path) -> dict[str, Path]:
@@ -102,29 +102,38 @@ def env_identity(source: Any, config: Any = None) -> dict[str, Any]:
         config = inner.config if config is None else config
     chosen = task_choices(config)
     if isinstance(source, Scenario):
-        demand = _demand_choice(config, bool(source.source_routes))
-        return {"env": env, "scenario": source.name, "scenario_hash": source.content_hash, **chosen, **demand}
+        own = _scenario_choices(config, _scenario_defaults(bool(source.source_routes), source.halting_counts))
+        return {"env": env, "scenario": source.name, "scenario_hash": source.content_hash, **chosen, **own}
     if not isinstance(source, (str, Path)):
         raise ConfigError("source", type(source).__name__, "a sioux_marl env, a Scenario, or a bundled scenario name or folder")
     root = resolve(source)
     spec = _spec(root)
-    demand = _demand_choice(config, bool(spec.get("source_routes")))
-    return {"env": env, "scenario": spec["name"], "scenario_hash": scenario_hash(root), **chosen, **demand}
+    own = _scenario_choices(
+        config, _scenario_defaults(bool(spec.get("source_routes")), spec.get("halting_counts", HALTING_COUNTS[0]))
+    )
+    return {"env": env, "scenario": spec["name"], "scenario_hash": scenario_hash(root), **chosen, **own}
 
 
-def _demand_choice(config: Any, replays: bool) -> dict[str, str]:
-    """``{"demand_model": ...}`` where ``config`` chose a demand model other than the scenario's
-    own (``replays``: it has route files of its own), else nothing."""
+def _scenario_defaults(replays: bool, halting_counts: str) -> dict[str, str]:
+    """A scenario's own value of each of :data:`~sioux_marl.version.SCENARIO_CHOICES` (``replays``:
+    it has route files of its own)."""
+    return dict(zip(SCENARIO_CHOICES, ("source" if replays else "od", halting_counts), strict=True))
+
+
+def _scenario_choices(config: Any, own: Mapping[str, str]) -> dict[str, str]:
+    """Each of :data:`~sioux_marl.version.SCENARIO_CHOICES` where ``config`` chose other than the
+    scenario's ``own``."""
     if config is None:
         return {}
-    given = config.get(DEMAND_CHOICE) if isinstance(config, Mapping) else getattr(config, DEMAND_CHOICE, None)
-    return {} if given in (None, "source" if replays else "od") else {DEMAND_CHOICE: given}
+    get = config.get if isinstance(config, Mapping) else (lambda k: getattr(config, k, None))
+    given = {k: get(k) for k in SCENARIO_CHOICES}
+    return {k: v for k, v in given.items() if v not in (None, own[k])}
 
 
 def same_identity(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
     """Whether two identities are one task: env id, scenario hash, rewards and observations (a
     choice an identity leaves out is the paper's)."""
-    keys = ("env", "scenario_hash", DEMAND_CHOICE)
+    keys = ("env", "scenario_hash", *SCENARIO_CHOICES)
     return all(a.get(k) == b.get(k) for k in keys) and task_choices(a) == task_choices(b)
 
 

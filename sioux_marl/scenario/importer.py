@@ -29,6 +29,9 @@ What it infers, and what overrides it:
   one) get alternatives, or exactly the ``ods`` named as (first edge, last edge). Route agents and
   the relevance graph follow as for every scenario (:mod:`.route_agents`, :mod:`.relevance`).
 * **Vehicle types**: the file's vTypes as they are, in each OD's shares (:mod:`.vtypes`).
+* **Halting counts**: ``halting_counts="lane_data"``: the env takes the approach lanes' halting
+  vehicle-seconds from a SUMO laneData rather than reading each lane every second (the env's
+  ``halting_counts`` chooses otherwise; see :class:`~sioux_marl.envs.config.EnvConfig`).
 
 Written: ``network.net.xml`` (the network byte for byte), ``signals.csv``, ``od.csv``,
 ``profiles.csv``, ``routes/`` (the route files byte for byte, with ``demand="source"``),
@@ -225,6 +228,9 @@ def _spec(name: str, net_file: Path, route_paths, window: Window, yellow_s: floa
         "fixed_time": {"yellow_s": yellow_s},
         "vehicle_types": vehicle_types,
         "uncontrolled_signals": sorted(uncontrolled, key=natural_key),
+        # a city network watches hundreds of approach lanes: SUMO sums their halting at a fraction of
+        # the cost of reading each lane every second (EnvConfig.halting_counts)
+        "halting_counts": "lane_data",
         **replay,
         "import": {
             "network": net_file.name,

@@ -24,8 +24,10 @@ total scheduled demand                     (0, 10**6] vehicles (:data:`MAX_EPISO
 =========================================  =================================================
 
 Imported networks (:mod:`.importer`) may add ``vehicle_types`` to ``scenario.json`` with a
-``vehicle_types`` column in od.csv (:mod:`.vtypes`), and ``uncontrolled_signals``: traffic lights
-that keep the network's own program and need no phases in signals.csv.
+``vehicle_types`` column in od.csv (:mod:`.vtypes`), ``uncontrolled_signals``: traffic lights
+that keep the network's own program and need no phases in signals.csv, and ``halting_counts``:
+how an env counts the approach lanes' halting vehicle-seconds unless told
+(:attr:`~sioux_marl.envs.config.EnvConfig.halting_counts`; ``"per_second"`` if absent).
 
 The total scheduled demand is the expected number of departures of one episode: the sum over ODs
 of peak_flow_veh_h x (sum of the profile's ratios) x period_s / 3600. A table with no demand rows,
@@ -42,7 +44,7 @@ from pathlib import Path
 
 from sioux_marl.errors import ScenarioError, UnknownScenarioError
 from sioux_marl.scenario.digest import files_digest
-from sioux_marl.scenario.model import OD, Edge, Phase, Route, Scenario, Signal, Vehicle, natural_key
+from sioux_marl.scenario.model import HALTING_COUNTS, OD, Edge, Phase, Route, Scenario, Signal, Vehicle, natural_key
 from sioux_marl.scenario.net_file import read_network
 from sioux_marl.scenario.relevance import relevance_graph
 from sioux_marl.scenario.route_agents import derive_route_agents
@@ -139,6 +141,9 @@ def _spec(path: Path) -> dict:
         raise ScenarioError(file, f"source_routes needs format {FORMAT}", field="source_routes")
     if sources:
         _json_number(file, "source_begin_s", spec.get("source_begin_s", 0), 0.0, math.inf)
+    counts = spec.get("halting_counts", HALTING_COUNTS[0])
+    if counts not in HALTING_COUNTS:
+        raise ScenarioError(file, f"{counts!r} is not one of {list(HALTING_COUNTS)}", field="halting_counts")
     return spec
 
 
@@ -401,4 +406,5 @@ def load_scenario(scenario: str | Path = "sioux_falls") -> Scenario:
         uncontrolled_signals=tuple(sorted(spec.get("uncontrolled_signals", []), key=natural_key)),
         source_routes=source_routes,
         source_begin_s=float(spec.get("source_begin_s", 0)),
+        halting_counts=spec.get("halting_counts", HALTING_COUNTS[0]),
     )

@@ -141,6 +141,10 @@ class Vehicle:
     max_speed_m_s: float = 20.0
 
 
+# How an env counts the approach lanes' halting vehicle-seconds (EnvConfig.halting_counts)
+HALTING_COUNTS = ("per_second", "lane_data")
+
+
 @dataclass(frozen=True)
 class Scenario:
     name: str
@@ -167,6 +171,8 @@ class Scenario:
     # an imported network's own route files, which SUMO replays from source_begin_s (demand_model "source")
     source_routes: tuple[Path, ...] = ()
     source_begin_s: float = 0.0
+    # how the env counts approach lanes' halting vehicle-seconds unless told (EnvConfig.halting_counts)
+    halting_counts: str = "per_second"
 
     @property
     def signal_ids(self) -> tuple[str, ...]:

@@ -231,3 +231,17 @@ def test_env_step_versions_times_each_version_with_its_own_package(tmp_path):
     (pair,) = r["pairs"]
     assert r["arrived"] > 0 and pair["ratio"] == pair["after_cpu_s"] / pair["before_cpu_s"] == r["median_ratio"]
     assert "env CPU seconds after / before" in out.stdout
+
+
+def test_halting_reads_times_every_way_of_counting_on_an_imported_network():
+    from benchmarks.sumo_rl_nets import nets_dir
+
+    try:
+        nets_dir()
+    except FileNotFoundError as exc:
+        pytest.skip(str(exc))
+    done = run_module("halting_reads", "--network", "grid4x4", "--seconds", "60", "--repeats", "1")
+    assert done.returncode == 0, done.stderr
+    assert "grid4x4: 192 watched lanes, 60 s" in done.stdout
+    for way in ("steps alone", "calls", "subscription", "advance, per_second", "advance, lane_data"):
+        assert f"  {way} " in done.stdout

@@ -38,7 +38,8 @@ def test_the_comparison_drives_the_same_traffic_in_both_envs_and_reports_the_ove
     assert [r["network"] for r in results] == ["grid4x4", "cologne8"]
     for r in results:
         assert r["control_steps"] == 12
-        # one demand, the source file's, and one signal timing: the same arrivals in all four runs
-        assert len(set(r["arrived"].values())) == 1, r["arrived"]
+        # one demand, the source file's, and one signal timing: the same arrivals in all five runs
+        assert len(r["arrived"]) == 5 and len(set(r["arrived"].values())) == 1, r["arrived"]
+        assert set(r["overhead"]) == {"env", "env_per_second", "sumo_rl"}
         assert r["overhead_ratio"] == pytest.approx(r["overhead"]["env"] / r["overhead"]["sumo_rl"])
     assert out.stdout.count("target <= 0.5") == 2

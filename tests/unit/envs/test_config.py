@@ -43,6 +43,7 @@ def test_numpy_scalars_are_accepted_and_stored_as_python_numbers():
         ({"info_metrics": "always"}, "info_metrics", "('end', 'step', 'none')"),
         ({"demand_model": "trips"}, "demand_model", "('od', 'source')"),
         ({"demand_model": "source", "departures": "poisson"}, "departures", "replayed vehicles depart"),
+        ({"halting_counts": "detectors"}, "halting_counts", "('per_second', 'lane_data')"),
     ],
 )
 def test_invalid_values_name_field_and_allowed(kw, field, allowed):
@@ -77,3 +78,13 @@ def test_every_setting_is_documented_where_it_is_defined():
                 if isinstance(field, ast.AnnAssign) and is_doc and doc.value.value.strip():
                     documented.add(field.target.id)
     assert documented == {f.name for f in dataclasses.fields(EnvConfig)}
+
+
+def test_halting_counts_default_to_the_scenarios_own():
+    from sioux_marl.scenario.loader import load_scenario
+
+    sc = load_scenario("paper_example")
+    assert EnvConfig().for_scenario(sc).halting_counts == "per_second"
+    summed = dataclasses.replace(sc, halting_counts="lane_data")
+    assert EnvConfig().for_scenario(summed).halting_counts == "lane_data"
+    assert EnvConfig(halting_counts="per_second").for_scenario(summed).halting_counts == "per_second"

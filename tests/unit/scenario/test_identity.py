@@ -18,7 +18,7 @@ from sioux_marl.scenario.identity import (
     scenario_hash,
     task_choices,
 )
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.loader import assets_root, resolve
 
 LOADED = ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv")
 
@@ -146,3 +146,22 @@ def test_a_demand_model_enters_the_identity_only_where_it_is_not_the_scenarios_o
     with pytest.raises(EnvVersionError, match="demand_model 'source'") as err:
         require_same_task(replayed, "paper_example", "run/checkpoint.pt")
     assert (err.value.field, err.value.value, err.value.allowed) == ("demand_model", "source", None)
+
+
+def test_halting_counts_enter_the_identity_only_where_they_are_not_the_scenarios_own(tmp_path):
+    base = env_identity("paper_example")
+    assert env_identity("paper_example", {"halting_counts": "per_second"}) == base
+    summed = env_identity("paper_example", {"halting_counts": "lane_data"})
+    assert summed == {**base, "halting_counts": "lane_data"} and not same_identity(summed, base)
+    with pytest.raises(EnvVersionError, match="halting_counts 'lane_data'") as err:
+        require_same_task(summed, "paper_example", "run/checkpoint.pt")
+    assert (err.value.field, err.value.value, err.value.allowed) == ("halting_counts", "lane_data", None)
+    # a scenario whose own count is the laneData's: there it is the per-second count that is recorded
+    folder = tmp_path / "summed"
+    shutil.copytree(resolve("paper_example"), folder)
+    spec = json.loads((folder / "scenario.json").read_text())
+    (folder / "scenario.json").write_text(json.dumps({**spec, "halting_counts": "lane_data"}))
+    own = env_identity(folder)
+    assert "halting_counts" not in own and env_identity(folder, {"halting_counts": "lane_data"}) == own
+    assert env_identity(folder, {"halting_counts": "per_second"}) == {**own, "halting_counts": "per_second"}
+    assert env_identity(load_scenario(folder), {"halting_counts": "per_second"})["halting_counts"] == "per_second"

@@ -120,3 +120,15 @@ def test_a_light_whose_links_skip_an_index_is_refused_unless_uncontrolled(scenar
     spec = json.loads((folder / "scenario.json").read_text())
     (folder / "scenario.json").write_text(json.dumps({**spec, "uncontrolled_signals": ["1"]}))
     assert "signal_1" not in load_scenario(folder).signal_ids
+
+
+def test_halting_counts_in_scenario_json(scenario_copy):
+    folder = scenario_copy("paper_example")
+    spec = json.loads((folder / "scenario.json").read_text())
+    assert load_scenario(folder).halting_counts == "per_second"  # absent: the per-second count
+    (folder / "scenario.json").write_text(json.dumps({**spec, "halting_counts": "lane_data"}))
+    assert load_scenario(folder).halting_counts == "lane_data"
+    (folder / "scenario.json").write_text(json.dumps({**spec, "halting_counts": "e2"}))
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(folder)
+    assert err.value.field == "halting_counts" and "'per_second', 'lane_data'" in str(err.value)
