@@ -116,10 +116,11 @@ class _HotCalls:
 def lane_data_xml(lanes: Sequence[str]) -> str:
     """A SUMO additional file with one laneData over the edges of ``lanes`` that sums, per lane, the
     seconds its vehicles spend halting (``waitingTime``, below :data:`HALTING_SPEED_M_S`) from the
-    start, never reset: :meth:`Simulation.start` with ``lane_data=lanes`` reads it. SUMO counts a
-    vehicle on the lane it moved on in a second, where ``getLastStepHaltingNumber`` counts it on the
-    lane the second left it on: the two differ when a vehicle crawling below the threshold crosses a
-    lane's end (3 vehicle-seconds of 97 302 in grid4x4's hour)."""
+    start, never reset: :meth:`Simulation.start` with ``lane_data=lanes`` reads it. SUMO judges a
+    second by the vehicle's speed over it and keeps a vehicle that changed lanes while halting on its
+    old lane until it moves, where ``getLastStepHaltingNumber`` takes the speed and lane after the
+    second: the counts of single lanes differ now and then, their sums over a signal's lanes hardly
+    (``benchmarks.halting_reads``)."""
     edges = " ".join(dict.fromkeys(lane.rsplit("_", 1)[0] for lane in lanes))
     return (
         f'<additional>\n    <laneData id="{LANE_DATA_ID}" file={quoteattr(os.devnull)} edges={quoteattr(edges)} '

@@ -61,8 +61,11 @@ class EnvConfig(Coefficients):
     ``wait`` observation, ``view.halting_seconds``) are counted. ``"per_second"``: the env reads each
     lane's halting vehicles after every simulated second. ``"lane_data"``: SUMO sums them itself in a
     laneData and the env reads the sums once per step, which costs a fraction of the per-second reads
-    on networks with many approach lanes; it counts a vehicle crawling below 0.1 m/s across a lane's
-    end on the lane it left, not the one it reached (3 vehicle-seconds of 97 302 in grid4x4's hour).
+    on networks with many approach lanes. It is not quite the same count: SUMO judges a second by the
+    speed over it and keeps a vehicle that changed lanes while halting on its old lane until it
+    moves. On grid4x4's hour under random phases 2.4 % of lane-steps differ (1.1 % of the
+    vehicle-seconds), while each signal's sum over its lanes agrees to 0.004 %
+    (``python -m benchmarks.halting_reads``).
     ``None``: the scenario's own (``scenario.json``'s ``halting_counts``): ``"per_second"`` for the
     bundled scenarios, ``"lane_data"`` for imports."""
     demand_scale: float = 1.0

@@ -4,32 +4,13 @@ the same traffic of an imported network (RESCO's grid4x4, whose vehicles enter o
 import numpy as np
 import pytest
 
+import benchmarks.halting_reads
 import sioux_marl
 from sioux_marl.scenario.identity import env_identity
 
 
-def halting_record(scenario, halting_counts, backend="auto", seconds=900):
-    """Per control step and approach lane: the halting vehicle-seconds and the queue at its end, and
-    the arrivals, under random phases (drawn from a fixed generator, so both runs set the same)."""
-    env = sioux_marl.parallel_env(
-        scenario, mode="signal", horizon_s=seconds, halting_counts=halting_counts, backend=backend, signal_reward="queue"
-    )
-    env.reset(seed=4)
-    rng = np.random.default_rng(1)
-    seen, queues = [], []
-    view = env._view  # the view a reward reads: what each step hands to the rewards and observations
-
-    def record(halting_seconds, halting, arrived):
-        seen.append(np.array(halting_seconds))
-        queues.append(np.array(halting))
-        return view(halting_seconds, halting, arrived)
-
-    env._view = record
-    while env.agents:
-        env.step({a: int(rng.integers(env.action_space(a).n)) for a in env.agents})
-    arrived = env.episode_metrics()["arrived"]
-    env.close()
-    return np.array(seen), np.array(queues), arrived
+def halting_record(folder, halting_counts, backend="auto", seconds=900):
+    return benchmarks.halting_reads.halting_record(folder, halting_counts, seconds, backend=backend)
 
 
 def _owners(folder):
