@@ -26,8 +26,9 @@ import numpy as np
 import sioux_marl
 from benchmarks.sumo_rl_nets import nets_dir, network_files
 from sioux_marl.envs.signals import LaneWatch
+from sioux_marl.lane_data import lane_data_xml
 from sioux_marl.scenario.importer import import_network
-from sioux_marl.sim import Simulation, lane_data_xml
+from sioux_marl.sim import Simulation
 from sioux_marl.sumo_bin import sumo_command
 
 HALTING = 0x14  # TraCI's LAST_STEP_VEHICLE_HALTING_NUMBER

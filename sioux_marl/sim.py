@@ -9,7 +9,7 @@ Two envs never share one simulation.
 :meth:`Simulation.advance` runs the seconds of one control step, applying the signal settings due
 at each second, and returns the stretch's network counters (:class:`Stretch`), the watched lanes'
 halting vehicle-seconds among them: read after each second (``halting_counts="per_second"``), or
-summed by SUMO itself in a laneData (``"lane_data"``, :func:`lane_data_xml`; one read per stretch,
+summed by SUMO itself in a laneData (``"lane_data"``, :func:`~sioux_marl.lane_data.lane_data_xml`; one read per stretch,
 plus the vehicles inserted halting, which a laneData does not see in their first second). Trip
 averages come from SUMO's tripinfo statistics (``--duration-log.statistics``), so they equal what
 tripinfo output would give.
@@ -23,60 +23,21 @@ from __future__ import annotations
 import contextlib
 import io
 import itertools
-import os
 import subprocess
 import weakref
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import NamedTuple
-from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
 from sioux_marl.due import DueDepartures
 from sioux_marl.errors import ConfigError, SimulationInUseError, SimulationStartError, SumoNotFoundError
+from sioux_marl.lane_data import LaneData
+from sioux_marl.sim_records import Demand, Stretch, TripStats
 from sioux_marl.sumo_bin import sumo_command
 
 BACKENDS = ("auto", "libsumo", "traci")
-LANE_DATA_ID = "sioux_marl_halting"
-HALTING_SPEED_M_S = 0.1  # SUMO's halting threshold: lane.getLastStepHaltingNumber's and laneData's default
 _libsumo_owner: weakref.ref | None = None
 _labels = itertools.count()
-
-
-class Stretch(NamedTuple):
-    """Counters of a run of simulated seconds."""
-
-    departed: int
-    arrived_ids: list[str]
-    vehicle_seconds: int  # running vehicles summed over the seconds
-    teleports: int
-    running: int  # at the end
-    halting_seconds: np.ndarray  # per watched lane: vehicle-seconds halting over the stretch
-    halting: np.ndarray  # per watched lane: halting vehicles after its last second
-    departed_ids: list[str]  # in departure order
-    departed_routes: list[tuple[str, ...]]  # each one's route as it departed (only if asked for)
-
-
-@dataclass(frozen=True)
-class TripStats:
-    """SUMO's own averages over completed trips (the numbers tripinfo output would give)."""
-
-    count: int
-    time_loss_mean: float
-    route_length_mean: float
-    waiting_time_mean: float = 0.0
-
-
-class Demand(NamedTuple):
-    """Sums over the vehicles due by ``time`` (scheduled departure <= ``time``), from which
-    :meth:`sioux_marl.envs.metrics.EpisodeMetrics.summary` derives the backlog and the delay of all trips."""
-
-    scheduled: int  # due by now: departed, or waiting to be inserted
-    scheduled_depart_sum: float  # their scheduled departure times, summed (s)
-    departure_sum: float  # actual departure times of the departed vehicles, summed (s)
-    running_time_loss: float  # SUMO's time loss so far of the departed, not arrived vehicles, summed (s)
-    time: float
 
 
 class _HotCalls:
@@ -111,21 +72,6 @@ class _HotCalls:
         self.set_signal_state = pick("trafficlight_setRedYellowGreenState", api.trafficlight.setRedYellowGreenState)
         self.lane_id = pick("vehicle_getLaneID", api.vehicle.getLaneID)
         self.speed = pick("vehicle_getSpeed", api.vehicle.getSpeed)
-
-
-def lane_data_xml(lanes: Sequence[str]) -> str:
-    """A SUMO additional file with one laneData over the edges of ``lanes`` that sums, per lane, the
-    seconds its vehicles spend halting (``waitingTime``, below :data:`HALTING_SPEED_M_S`) from the
-    start, never reset: :meth:`Simulation.start` with ``lane_data=lanes`` reads it. SUMO judges a
-    second by the vehicle's speed over it and keeps a vehicle that changed lanes while halting on its
-    old lane until it moves, where ``getLastStepHaltingNumber`` takes the speed and lane after the
-    second: the counts of single lanes differ now and then, their sums over a signal's lanes hardly
-    (``benchmarks.halting_reads``)."""
-    edges = " ".join(dict.fromkeys(lane.rsplit("_", 1)[0] for lane in lanes))
-    return (
-        f'<additional>\n    <laneData id="{LANE_DATA_ID}" file={quoteattr(os.devnull)} edges={quoteattr(edges)} '
-        f'speedThreshold="{HALTING_SPEED_M_S}" writeAttributes="waitingTime"/>\n</additional>\n'
-    )
 
 
 class Simulation:
@@ -167,7 +113,7 @@ class Simulation:
         options: Sequence[str] = (),
         lane_data: Sequence[str] | None = None,
     ) -> None:
-        """``lane_data``: the watched lanes, where ``additional`` holds :func:`lane_data_xml` of them,
+        """``lane_data``: the watched lanes, where ``additional`` holds :func:`~sioux_marl.lane_data.lane_data_xml` of them,
         so that :meth:`advance` takes their halting vehicle-seconds from SUMO's sums."""
         if self.running:
             self.close()
@@ -195,7 +141,7 @@ class Simulation:
         self._due = DueDepartures()
         self._loaded_at, self._loaded_seen = float("nan"), 0  # when SUMO's loaded list was last read, and its length then
         self._read_loaded()  # SUMO loads the first vehicles while starting
-        self._lane_data = None if lane_data is None else _LaneData(self.api, self._hot, lane_data)
+        self._lane_data = None if lane_data is None else LaneData(self.api, self._hot, lane_data)
 
     def close(self) -> None:
         """Idempotent: closing a closed simulation does nothing."""
@@ -433,46 +379,6 @@ class Simulation:
 
     def set_signal_state(self, junction: str, state: str) -> None:
         self._hot.set_signal_state(junction, state)
-
-
-class _LaneData:
-    """The watched lanes' halting vehicle-seconds from SUMO's laneData (:func:`lane_data_xml`): its
-    running sums read once per stretch, less the last read, plus the vehicles inserted halting on a
-    watched lane (counted by the per-second reads in their first second, not yet by the laneData)."""
-
-    def __init__(self, api, hot: _HotCalls, lanes: Sequence[str]):
-        values = getattr(api.meandata, "getAttributeValues", None)
-        if values is None:
-            raise SimulationStartError(
-                "halting_counts='lane_data' needs SUMO's meandata.getAttributeValues, which this SUMO lacks: "
-                "upgrade libsumo/eclipse-sumo, or use halting_counts='per_second'"
-            )
-        order = {lane: i for i, lane in enumerate(api.meandata.getIDs(LANE_DATA_ID))}
-        missing = [lane for lane in lanes if lane not in order]
-        if missing:
-            raise SimulationStartError(f"SUMO's laneData {LANE_DATA_ID!r} does not cover the watched lanes {missing[:5]}")
-        self.lanes = tuple(lanes)
-        self._values, self._index = values, np.array([order[lane] for lane in lanes], dtype=int)
-        self._where: dict[str, list[int]] = {}
-        for i, lane in enumerate(self.lanes):
-            self._where.setdefault(lane, []).append(i)
-        self._lane_id, self._speed = hot.lane_id, hot.speed
-        self._sums = np.asarray(values(LANE_DATA_ID, "waitingTime"), dtype=float)[self._index]
-        self._inserted = np.zeros(len(self.lanes))
-
-    def inserted_halting(self, vehicles: Sequence[str]) -> None:
-        where, lane_id, speed = self._where, self._lane_id, self._speed
-        for v in vehicles:
-            at = where.get(lane_id(v))
-            if at is not None and speed(v) < HALTING_SPEED_M_S:
-                self._inserted[at] += 1
-
-    def take(self) -> np.ndarray:
-        """The vehicle-seconds since the last take."""
-        sums = np.asarray(self._values(LANE_DATA_ID, "waitingTime"), dtype=float)[self._index]
-        out = sums - self._sums + self._inserted
-        self._sums, self._inserted = sums, np.zeros(len(self.lanes))
-        return out
 
 
 def install_program(

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sioux_marl.sim import Demand
+from sioux_marl.sim_records import Demand
 
 # The keys of the first release keep their places; later ones are appended.
 METRIC_KEYS = (
@@ -94,7 +94,7 @@ class EpisodeMetrics:
         ``time_loss_mean`` and ``waiting_time_mean`` are SUMO's means over arrived trips; speed is
         distance driven by all vehicles (arrived trips' route lengths plus running vehicles'
         distance so far) over vehicle-seconds, which equals the mean of speeds over running
-        vehicles and seconds. ``demand`` holds the sums over due vehicles (:class:`~sioux_marl.sim.Demand`).
+        vehicles and seconds. ``demand`` holds the sums over due vehicles (:class:`~sioux_marl.sim_records.Demand`).
 
         The all-trips delay sums departDelay + timeLoss over due vehicles without listing the
         backlog: departed ones lose (departure - scheduled departure) + their time loss, waiting ones

@@ -119,9 +119,10 @@ from sioux_marl.envs.signals import LaneWatch, SignalBank, install_programs
 from sioux_marl.envs.tempdir import OwnedTempDir
 from sioux_marl.envs.traffic_view import TrafficView, ViewSource
 from sioux_marl.errors import ConfigError, EpisodeEndedError, InvalidActionError
+from sioux_marl.lane_data import lane_data_xml
 from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import Scenario, agent_kind
-from sioux_marl.sim import Simulation, lane_data_xml
+from sioux_marl.sim import Simulation
 from sioux_marl.version import ENV_ID
 
 RENDER_MODES = ("human", "rgb_array")

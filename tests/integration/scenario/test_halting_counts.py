@@ -64,11 +64,11 @@ def test_lane_data_sums_agree_with_the_per_second_reads(grid, per_second, lane_d
 def test_lane_data_adds_the_vehicles_inserted_halting(grid, per_second, lane_data, monkeypatch):
     """A vehicle inserted at speed 0 halts in its first second, which the reads count and a laneData
     does not: the correction brings the sums to the reads' total, which without it falls short."""
-    from sioux_marl import sim
+    from sioux_marl.lane_data import LaneData
 
     seconds, summed = per_second[0].sum(), lane_data[0].sum()
     added = []
-    original = sim._LaneData.inserted_halting
+    original = LaneData.inserted_halting
 
     def left_out(self, vehicles):
         before = self._inserted.sum()
@@ -76,7 +76,7 @@ def test_lane_data_adds_the_vehicles_inserted_halting(grid, per_second, lane_dat
         added.append(self._inserted.sum() - before)
         self._inserted[:] = 0
 
-    monkeypatch.setattr(sim._LaneData, "inserted_halting", left_out)
+    monkeypatch.setattr(LaneData, "inserted_halting", left_out)
     uncorrected = halting_record(grid, "lane_data")[0].sum()
     assert sum(added) > 0 and summed - uncorrected == sum(added)
     assert abs(seconds - summed) < sum(added) / 3 < abs(seconds - uncorrected)

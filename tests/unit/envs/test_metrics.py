@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from sioux_marl.envs.metrics import METRIC_KEYS, EpisodeMetrics
-from sioux_marl.sim import Demand
+from sioux_marl.sim_records import Demand
 
 # Four vehicles at t = 20 s: (scheduled departure, departure or None, time loss so far, arrived)
 #   A: 0.0, departed 1.0, arrived with time loss 12.5  -> delay 1.0 + 12.5 = 13.5

@@ -2,7 +2,7 @@
 
 import xml.etree.ElementTree as ET
 
-from sioux_marl.sim import HALTING_SPEED_M_S, LANE_DATA_ID, lane_data_xml
+from sioux_marl.lane_data import HALTING_SPEED_M_S, LANE_DATA_ID, lane_data_xml
 
 
 def test_lane_data_covers_each_edge_of_the_lanes_once():
