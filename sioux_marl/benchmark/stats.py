@@ -97,11 +97,33 @@ def summarise(results: Sequence[Mapping[str, float]]) -> dict[str, dict[str, flo
     return out
 
 
+def places(ci: float | None) -> int:
+    """Decimal places that two significant digits of ``ci`` need (0 for ci >= 10 and for no ci)."""
+    if ci is None or not math.isfinite(ci) or ci == 0:
+        return 0
+    return max(0, 1 - math.floor(math.log10(abs(ci))))
+
+
+def number(value: float, ci: float | None) -> str:
+    """``value`` at the digits ``ci`` justifies; four significant digits where there is no spread."""
+    if ci is None or not math.isfinite(ci) or ci == 0:
+        return f"{value:.4g}"
+    return f"{value:.{places(ci)}f}"
+
+
+def fmt(mean: float, ci: float | None) -> str:
+    """``mean ± ci`` with the digits the interval justifies (``0.437 ± 0.051``, ``3476 ± 102``)."""
+    if ci is None or not math.isfinite(ci):
+        return f"{mean:.4g}"
+    return f"{number(mean, ci)} ± {number(ci, ci)}"
+
+
 def format_cell(stat: Mapping[str, float | None] | None) -> str:
-    """One metric's table cell: ``mean ± 95% CI`` (the mean alone without a CI; empty without a value)."""
+    """One metric's table cell: ``mean ± 95% CI`` at the digits the CI justifies (the mean alone
+    without a CI; empty without a value)."""
     if stat is None:
         return ""
-    return f"{stat['mean']:.4g}" + ("" if stat["ci95"] is None else f" ± {stat['ci95']:.3g}")
+    return fmt(stat["mean"], stat["ci95"])
 
 
 def markdown_table(summaries: Mapping[str, Mapping[str, Mapping[str, float | None]]]) -> str:

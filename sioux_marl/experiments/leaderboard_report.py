@@ -25,8 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sioux_marl.benchmark.stats import METRICS
-from sioux_marl.experiments.table2_report import fmt
+from sioux_marl.benchmark.stats import METRICS, fmt
 from sioux_marl.integrations import require
 
 COMPACT = (

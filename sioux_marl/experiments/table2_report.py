@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 import sioux_marl
-from sioux_marl.benchmark.stats import METRICS, summarise, t_quantile_975
+from sioux_marl.benchmark.stats import METRICS, fmt, number, summarise, t_quantile_975
 from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.scenario.identity import env_identity
@@ -54,27 +54,6 @@ TARGETS = (
     ("signal-only control moves more vehicles than routing-only control", "maa2c signal", "maa2c routing", "arrived", 1),
     ("joint control moves more vehicles than max-pressure", "maa2c joint", "max_pressure", "arrived", 1),
 )
-
-
-def places(ci: float | None) -> int:
-    """Decimal places that two significant digits of ``ci`` need (0 for ci >= 10 and for no ci)."""
-    if ci is None or not math.isfinite(ci) or ci == 0:
-        return 0
-    return max(0, 1 - math.floor(math.log10(abs(ci))))
-
-
-def number(value: float, ci: float | None) -> str:
-    """``value`` at the digits ``ci`` justifies; four significant digits where there is no spread."""
-    if ci is None or not math.isfinite(ci) or ci == 0:
-        return f"{value:.4g}"
-    return f"{value:.{places(ci)}f}"
-
-
-def fmt(mean: float, ci: float | None) -> str:
-    """``mean ± ci`` with the digits the interval justifies (``0.437 ± 0.051``, ``3476 ± 102``)."""
-    if ci is None or not math.isfinite(ci):
-        return f"{mean:.4g}"
-    return f"{number(mean, ci)} ± {number(ci, ci)}"
 
 
 def _seed_of(row: dict) -> int:

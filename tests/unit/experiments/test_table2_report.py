@@ -7,9 +7,9 @@ import math
 
 import pytest
 
-from sioux_marl.benchmark.stats import METRICS
+from sioux_marl.benchmark.stats import METRICS, fmt, places
 from sioux_marl.errors import ConfigError
-from sioux_marl.experiments.table2_report import claims, describe, fmt, places, summarise_policy, write_report
+from sioux_marl.experiments.table2_report import claims, describe, summarise_policy, write_report
 
 EVAL = [10_000_000 + i for i in range(4)]
 
