@@ -165,7 +165,7 @@ class Simulation:
         start); ``routes``: read each departing vehicle's route the second it departs (a vehicle may
         be gone by the stretch's end). One tight loop, as it runs every simulated second."""
         hot, alive, get_route, summed = self._hot, self._alive, self.api.vehicle.getRoute, self._lane_data
-        if summed is not None and tuple(lanes) != summed.lanes:
+        if summed is not None and lanes is not summed.lanes and tuple(lanes) != summed.lanes:
             raise ValueError("advance() must watch the lanes that start(lane_data=...) gave SUMO's laneData")
         per_second = summed is None
         inserted_halting = summed.inserted_halting if summed is not None else None
