@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.scenario_json import assets_root
 
 
 def pytest_collection_modifyitems(config, items):

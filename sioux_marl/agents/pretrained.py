@@ -52,7 +52,7 @@ from sioux_marl.agents.networks import ActorCritic
 from sioux_marl.agents.runlock import RunLock
 from sioux_marl.errors import ConfigError, PretrainedError
 from sioux_marl.scenario.identity import env_identity, require_same_task
-from sioux_marl.scenario.loader import assets_root, available_scenarios
+from sioux_marl.scenario.scenario_json import assets_root, available_scenarios
 
 FORMAT = 2  # of about.json and nets/ (1: one policy.pt of stacked tensors); a reader of another format refuses the folder
 NETS, ABOUT = "nets", "about.json"

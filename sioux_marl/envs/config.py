@@ -14,8 +14,8 @@ from sioux_marl.envs.cooperation import REWARD_NORM_BY, Coefficients
 from sioux_marl.envs.demand import DEPARTURE_MODES
 from sioux_marl.envs.signals import SIGNAL_PROGRAMS
 from sioux_marl.errors import ConfigError
-from sioux_marl.scenario.loader import MAX_HORIZON_S, _spec, resolve
 from sioux_marl.scenario.model import HALTING_COUNTS, Scenario
+from sioux_marl.scenario.scenario_json import MAX_HORIZON_S, read_spec, resolve
 from sioux_marl.sim import BACKENDS
 
 MODES = ("joint", "signal", "routing")
@@ -261,4 +261,4 @@ def episode_horizon(scenario: Any, settings: Mapping[str, Any] | None = None) ->
         return int(given)
     if isinstance(scenario, Scenario):
         return scenario.horizon_s
-    return int(_spec(resolve(scenario))["horizon_s"])
+    return int(read_spec(resolve(scenario))["horizon_s"])

@@ -8,7 +8,7 @@ same seed gives the same departures whatever the compliance rate. An OD with veh
 (:mod:`~sioux_marl.scenario.vtypes`) gives its k-th vehicle the type furthest behind its share
 after k vehicles, so the types interleave evenly and draw nothing from the seed. The expected number of
 departures after ``demand_scale`` may not exceed
-:data:`~sioux_marl.scenario.loader.MAX_EPISODE_VEHICLES` (a ConfigError, raised before any
+:data:`~sioux_marl.scenario.od_table.MAX_EPISODE_VEHICLES` (a ConfigError, raised before any
 departure is drawn).
 """
 
@@ -23,8 +23,8 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from sioux_marl.errors import ConfigError
-from sioux_marl.scenario.loader import MAX_EPISODE_VEHICLES, expected_vehicles
 from sioux_marl.scenario.model import OD, Scenario
+from sioux_marl.scenario.od_table import MAX_EPISODE_VEHICLES, expected_vehicles
 from sioux_marl.scenario.vtypes import BUILTIN
 
 DEPARTURE_MODES = ("even", "poisson")

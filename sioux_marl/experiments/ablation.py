@@ -41,7 +41,7 @@ from sioux_marl.errors import ConfigError
 from sioux_marl.experiments import plots
 from sioux_marl.experiments.curves import read_progress
 from sioux_marl.scenario.identity import env_identity, require_same_task, same_task
-from sioux_marl.scenario.loader import resolve
+from sioux_marl.scenario.scenario_json import resolve
 
 
 @dataclass(frozen=True)

@@ -24,8 +24,8 @@ from typing import Any
 
 from sioux_marl.errors import ConfigError, EnvVersionError, ScenarioError
 from sioux_marl.scenario.digest import files_digest
-from sioux_marl.scenario.loader import _spec, resolve, spec_files
 from sioux_marl.scenario.model import HALTING_COUNTS, Scenario
+from sioux_marl.scenario.scenario_json import read_spec, resolve, spec_files
 from sioux_marl.version import ENV_ID, PAPER_CHOICE, SCENARIO_CHOICES, TASK_CHOICES, UNVERSIONED_ENV
 
 
@@ -34,7 +34,7 @@ def loaded_files(folder: str | Path) -> dict[str, Path]:
     root = Path(folder)
     if not (root / "scenario.json").is_file():
         raise ScenarioError(root / "scenario.json", "file not found")
-    spec = _spec(root)
+    spec = read_spec(root)
     names = {"scenario.json", *spec_files(spec)}
     files = {}
     for name in sorted(names):
@@ -64,7 +64,7 @@ def same_task(a: str | Path, b: str | Path) -> bool:
     ours, theirs = loaded_files(a), loaded_files(b)
     if list(ours) != list(theirs):
         return False
-    specs = [{k: v for k, v in _spec(root).items() if k not in PROVENANCE} for root in (a, b)]
+    specs = [{k: v for k, v in read_spec(root).items() if k not in PROVENANCE} for root in (a, b)]
     return specs[0] == specs[1] and all(ours[n].read_bytes() == theirs[n].read_bytes() for n in ours if n != "scenario.json")
 
 
@@ -107,7 +107,7 @@ def env_identity(source: Any, config: Any = None) -> dict[str, Any]:
     if not isinstance(source, (str, Path)):
         raise ConfigError("source", type(source).__name__, "a sioux_marl env, a Scenario, or a bundled scenario name or folder")
     root = resolve(source)
-    spec = _spec(root)
+    spec = read_spec(root)
     own = _scenario_choices(
         config, _scenario_defaults(bool(spec.get("source_routes")), spec.get("halting_counts", HALTING_COUNTS[0]))
     )

@@ -56,11 +56,13 @@ from pathlib import Path
 
 from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.import_report import build_report, demand_report
-from sioux_marl.scenario.loader import FORMAT, MAX_EPISODE_VEHICLES, MAX_HORIZON_S, load_scenario
+from sioux_marl.scenario.loader import load_scenario
 from sioux_marl.scenario.model import natural_key
 from sioux_marl.scenario.net_file import read_network
 from sioux_marl.scenario.od_demand import Window, group_demand, route_sets, type_shares, used_types
+from sioux_marl.scenario.od_table import MAX_EPISODE_VEHICLES
 from sioux_marl.scenario.route_files import read_route_files
+from sioux_marl.scenario.scenario_json import FORMAT, MAX_HORIZON_S
 from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H
 from sioux_marl.scenario.sumocfg import read_sumocfg
 from sioux_marl.scenario.tls_programs import common_transition_s, signal_plans

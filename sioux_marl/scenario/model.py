@@ -44,6 +44,10 @@ class Edge:
     lanes: tuple[str, ...]
 
 
+# SUMO's signal state letters (a phase's state has one per link of its light)
+STATE_CHARS = frozenset("rugGyYoOs")
+
+
 @dataclass(frozen=True)
 class Phase:
     name: str

@@ -21,9 +21,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 from sioux_marl.errors import ScenarioError
-from sioux_marl.scenario.loader import MAX_GREEN_S, MAX_YELLOW_S, STATE_CHARS
-from sioux_marl.scenario.model import natural_key
+from sioux_marl.scenario.model import STATE_CHARS, natural_key
 from sioux_marl.scenario.phases import GREEN
+from sioux_marl.scenario.scenario_json import MAX_GREEN_S, MAX_YELLOW_S
 
 TRANSITION_CHARS = set("yYu")
 

@@ -15,7 +15,7 @@ from sioux_marl.cli import main
 from sioux_marl.envs.sioux_env import ENV_ID
 from sioux_marl.errors import ConfigError, EnvVersionError
 from sioux_marl.scenario.identity import env_identity, scenario_hash
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.scenario_json import assets_root
 
 TINY = Args(mode="joint", horizon_s=50, n_steps=5, total_steps=10, checkpoint_every=1, progress=False, tensorboard=False)
 

@@ -8,7 +8,7 @@ import sumolib
 
 from sioux_marl import load_scenario
 from sioux_marl.scenario.build import build, foe_matrix
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.scenario_json import assets_root
 
 SIGNALIZED = {"4", "6", "8", "9", "10", "11", "12", "14", "15", "16", "17", "18", "19", "20", "21", "22", "24"}
 PRIORITY = {"1", "2", "3", "5", "7", "13", "23"}

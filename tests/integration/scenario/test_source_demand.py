@@ -16,7 +16,7 @@ from sioux_marl.envs.config import EnvConfig
 from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.identity import env_identity, scenario_hash
 from sioux_marl.scenario.importer import import_network
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.scenario_json import assets_root
 from sioux_marl.sim import Simulation
 
 pytestmark = pytest.mark.sumo

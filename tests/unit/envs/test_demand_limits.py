@@ -14,7 +14,7 @@ from sioux_marl import load_scenario
 from sioux_marl.envs.config import MAX_DEMAND_SCALE, EnvConfig
 from sioux_marl.envs.demand import departures
 from sioux_marl.errors import ConfigError
-from sioux_marl.scenario.loader import MAX_EPISODE_VEHICLES
+from sioux_marl.scenario.od_table import MAX_EPISODE_VEHICLES
 
 
 @pytest.fixture(scope="module")

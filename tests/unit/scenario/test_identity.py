@@ -18,7 +18,7 @@ from sioux_marl.scenario.identity import (
     scenario_hash,
     task_choices,
 )
-from sioux_marl.scenario.loader import assets_root, resolve
+from sioux_marl.scenario.scenario_json import assets_root, resolve
 
 LOADED = ("scenario.json", "network.net.xml", "signals.csv", "od.csv", "profiles.csv")
 

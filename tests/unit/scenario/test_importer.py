@@ -17,7 +17,8 @@ from sioux_marl.envs.config import episode_horizon
 from sioux_marl.errors import ConfigError, ScenarioError
 from sioux_marl.scenario.identity import scenario_hash
 from sioux_marl.scenario.importer import import_network
-from sioux_marl.scenario.loader import assets_root, expected_vehicles
+from sioux_marl.scenario.od_table import expected_vehicles
+from sioux_marl.scenario.scenario_json import assets_root
 
 NET = assets_root() / "paper_example" / "network.net.xml"
 T0 = 25_200  # 7:00

@@ -23,8 +23,9 @@ from hypothesis import strategies as st
 
 from sioux_marl import load_scenario
 from sioux_marl.errors import ScenarioError
-from sioux_marl.scenario import loader
-from sioux_marl.scenario.loader import MAX_EPISODE_VEHICLES, MAX_PEAK_FLOW_VEH_H, MAX_PROFILE_RATIO, assets_root
+from sioux_marl.scenario.od_table import MAX_EPISODE_VEHICLES, MAX_PROFILE_RATIO
+from sioux_marl.scenario.scenario_json import VEHICLE_BOUNDS, assets_root
+from sioux_marl.scenario.sources import MAX_PEAK_FLOW_VEH_H
 
 MUTATIONS = 300
 MIN_PER_KIND = 20
@@ -44,7 +45,7 @@ _JSON_FIELDS = [
     "period_s",
     "fixed_time.green_s",
     "fixed_time.yellow_s",
-    *(f"vehicle.{k}" for k in loader.VEHICLE_BOUNDS),
+    *(f"vehicle.{k}" for k in VEHICLE_BOUNDS),
 ]
 _IDS = {"index", "profile", "phase"}
 

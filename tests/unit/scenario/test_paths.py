@@ -3,8 +3,8 @@
 import pytest
 import sumolib
 
-from sioux_marl.scenario.loader import assets_root
 from sioux_marl.scenario.paths import fastest_path, k_fastest, node_repeats, travel_time
+from sioux_marl.scenario.scenario_json import assets_root
 
 
 @pytest.fixture(scope="module")

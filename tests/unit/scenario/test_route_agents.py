@@ -1,7 +1,7 @@
 import csv
 
 from sioux_marl import load_scenario
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.scenario_json import assets_root
 
 
 def table_b2_ra_column():

@@ -6,7 +6,7 @@ import pytest
 import sumolib
 
 from sioux_marl.errors import ScenarioError
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.scenario_json import assets_root
 from sioux_marl.scenario.tls_programs import common_transition_s, is_green, plan_from_phases, signal_plans
 
 # Nguyen's program: green, yellow, all-red, twice

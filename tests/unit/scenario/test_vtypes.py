@@ -8,7 +8,7 @@ import pytest
 from sioux_marl import load_scenario
 from sioux_marl.errors import ScenarioError
 from sioux_marl.scenario.identity import scenario_hash
-from sioux_marl.scenario.loader import assets_root
+from sioux_marl.scenario.scenario_json import assets_root
 
 
 def edit_json(root, **changes):
