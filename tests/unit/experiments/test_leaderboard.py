@@ -196,7 +196,7 @@ def test_register_adds_the_command_to_a_cli(tmp_path, files):
 
 
 def test_a_maa2c_run_without_an_ablation_record_takes_its_speed_and_seed_from_its_run_dir(tmp_path):
-    from sioux_marl.experiments.leaderboard import maa2c_rows
+    from sioux_marl.experiments.leaderboard_rows import maa2c_rows
 
     run = tmp_path / "joint_s2"
     run.mkdir()
@@ -221,7 +221,7 @@ def test_a_maa2c_run_without_an_ablation_record_takes_its_speed_and_seed_from_it
 
 
 def test_maa2c_runs_of_one_mode_and_budget_pool_into_one_row(tmp_path):
-    from sioux_marl.experiments.leaderboard import maa2c_rows
+    from sioux_marl.experiments.leaderboard_rows import maa2c_rows
 
     paths = []
     for seed, arrived in ((1, [2000, 2200]), (0, [2100])):
