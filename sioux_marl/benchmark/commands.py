@@ -22,9 +22,8 @@ from sioux_marl.envs.config import MODES, episode_horizon
 
 def _evaluate(ns: argparse.Namespace) -> int:
     import sioux_marl
-    from sioux_marl.agents.evaluation import MAA2CPolicy, policy_about
     from sioux_marl.benchmark import eval_seeds, evaluate, markdown_table, summarise, write_report
-    from sioux_marl.benchmark.spec import resolve
+    from sioux_marl.benchmark.spec import installed_kinds, parse, policy_kind, resolve
     from sioux_marl.errors import ConfigError
 
     given = [x for x in (ns.run_dir, ns.policy, ns.pretrained) if x is not None]
@@ -33,25 +32,21 @@ def _evaluate(ns: argparse.Namespace) -> int:
             "policy", given or None, "either a run directory DIR or --policy SPEC or --pretrained NAME (one of them)"
         )
     spec = ns.policy or (f"pretrained:{ns.pretrained}" if ns.pretrained else f"maa2c:{ns.run_dir}")
+    kind, target = parse(spec)
+    installed = kind in installed_kinds()  # a kind's policies sample or act greedily; baselines and factories do neither
+    if ns.sampled and not installed:
+        raise ConfigError("sampled", True, f"only for a policy of an installed kind: {', '.join(installed_kinds())}")
     resolved = resolve(spec, mode=ns.mode, greedy=not ns.sampled)
     policy, mode = resolved.policy, resolved.mode
-    trained = isinstance(policy, MAA2CPolicy)
-    if ns.sampled and not trained:
-        raise ConfigError("sampled", True, "only for a MAA2C policy (DIR, --pretrained NAME, or --policy maa2c:DIR)")
-    scenario = ns.scenario or (policy.scenario if trained else "sioux_falls")
+    scenario = ns.scenario or (getattr(policy, "scenario", None) if installed else None) or "sioux_falls"
     settings = resolved.settings | ({} if ns.horizon_s is None else {"horizon_s": ns.horizon_s})
     make_env = partial(sioux_marl.parallel_env, scenario, mode=mode, **settings)
     results = evaluate(policy, make_env, eval_seeds(ns.episodes), workers=ns.workers, progress=not ns.no_progress)
     summary = summarise(results)
-    if trained:
-        (kind, _, target), how = spec.partition(":"), "sampled" if ns.sampled else "greedy"
-        title, label = f"MAA2C ({how}), {mode} control, {scenario}", f"maa2c {mode}"
-        about, out = policy_about(policy, target), Path(target) / "evaluation.json"
-        if kind == "pretrained":  # shipped with the package: no run directory to record or write into
-            title, label = f"MAA2C ({how}), {spec}, {mode} control, {scenario}", spec
-            about = {"policy": spec, **{k: v for k, v in about.items() if k != "run_dir"}}
-            out = Path("evaluations") / f"pretrained_{target}.json"
-        print(f"{ns.episodes} held-out episodes ({how} actions), mean ± 95% CI:\n")
+    if installed:
+        described = policy_kind(kind).describe(policy, target, spec, mode, scenario)
+        title, label, about, out = described.title, described.label, dict(described.about), described.out
+        print(f"{ns.episodes} held-out episodes ({'sampled' if ns.sampled else 'greedy'} actions), mean ± 95% CI:\n")
     else:
         title, label = f"{policy.name} ({spec}), {mode} control, {scenario}", policy.name
         about = {"policy": spec, "scenario": scenario, "mode": mode, "env_config": settings}

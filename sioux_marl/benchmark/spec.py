@@ -22,15 +22,32 @@ policy fixes is an error.
 A factory's policy is checked when it first acts in each episode: an action for an agent the env
 does not have, no action for one of its agents, or one outside the agent's action space raises
 :class:`~sioux_marl.errors.PolicySpecError` naming the agent and the allowed values.
+
+Kinds beyond ``baseline`` come from installed packages, as entry points of the group
+``sioux_marl.policies``: ``maa2c`` and ``pretrained`` are this package's own (its
+``pyproject.toml``), and a package of yours adds ``<kind>:<rest>`` the same way::
+
+    [project.entry-points."sioux_marl.policies"]
+    mine = "my_pkg.specs:KIND"
+
+The object named is a :class:`PolicyKind`: ``grammar`` (what follows the colon, for messages),
+``check(rest)`` (the problem with ``rest`` that is known before anything is loaded, or None),
+``load(rest, greedy)`` (the Policy; it fixes its env with ``mode`` and ``env_config`` and names
+its scenario with ``scenario``) and ``describe(...)`` (how ``sioux-marl evaluate`` titles, labels,
+records and files its report). A kind's policies take ``--sampled``; a factory's do not.
 """
 
 from __future__ import annotations
 
 import importlib
+import importlib.metadata
 import os
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+from typing import Protocol
 
 from sioux_marl.benchmark.policy import Policy
 from sioux_marl.benchmark.registry import BASELINES
@@ -38,8 +55,69 @@ from sioux_marl.envs.config import MODES
 from sioux_marl.errors import PolicySpecError, SiouxMarlError
 
 DEFAULT_MODE = "joint"
-_KINDS = ("baseline", "maa2c", "pretrained")
-_GRAMMAR = "'baseline:<name>', 'maa2c:<run dir>', 'pretrained:<name>' or '<module>:<factory>'"
+ENTRY_POINTS = "sioux_marl.policies"
+
+
+@dataclass(frozen=True)
+class Described:
+    """What ``sioux-marl evaluate`` writes for a kind's policy: the report's title, its row label,
+    what it records about the policy, and the file it goes to unless ``--out`` says otherwise."""
+
+    title: str
+    label: str
+    about: dict
+    out: Path
+
+
+class PolicyKind(Protocol):
+    grammar: str
+
+    def check(self, rest: str) -> str | None:
+        """What is wrong with ``rest``, known before anything is loaded; None when nothing is."""
+
+    def load(self, rest: str, greedy: bool) -> Policy:
+        """The policy ``<kind>:<rest>`` names, acting greedily (argmax) or sampling."""
+
+    def describe(self, policy: Policy, rest: str, spec: str, mode: str, scenario: str) -> Described:
+        """The report of ``policy``, evaluated in ``mode`` on ``scenario``."""
+
+
+@cache
+def _installed() -> dict[str, importlib.metadata.EntryPoint]:
+    found = importlib.metadata.entry_points(group=ENTRY_POINTS)
+    return {ep.name: ep for ep in sorted(found, key=lambda ep: ep.name) if ep.name != "baseline"}
+
+
+def installed_kinds() -> tuple[str, ...]:
+    """The spec kinds installed packages add (entry points ``sioux_marl.policies``), by name."""
+    return tuple(sorted(_installed()))
+
+
+def policy_kind(name: str, spec: str | None = None) -> PolicyKind:
+    """The installed kind ``name``; PolicySpecError (for ``spec``, default ``<name>:``) where none is
+    installed or its entry point is broken."""
+    spec = f"{name}:" if spec is None else spec
+    if name not in _installed():
+        raise PolicySpecError(spec, f"no installed policy kind {name!r}; installed: {list(installed_kinds())}")
+    entry = _installed()[name]
+    try:
+        kind = entry.load()
+    except Exception as exc:  # an entry point runs another package's import
+        raise PolicySpecError(spec, f"its entry point {entry.value!r} fails to load: {type(exc).__name__}: {exc}") from exc
+    lacks = [m for m in ("grammar", "check", "load", "describe") if not hasattr(kind, m)]
+    if lacks:
+        raise PolicySpecError(spec, f"its entry point {entry.value!r} is no PolicyKind: it lacks {lacks}")
+    return kind
+
+
+def _grammar() -> str:
+    kinds = ["'baseline:<name>'"]
+    for name in installed_kinds():
+        try:
+            kinds.append(f"'{name}:{policy_kind(name).grammar}'")
+        except PolicySpecError:
+            kinds.append(f"'{name}:...'")
+    return ", ".join(kinds) + " or '<module>:<factory>'"
 
 
 @dataclass(frozen=True)
@@ -52,27 +130,28 @@ class ResolvedPolicy:
 
 
 def parse(spec: str) -> tuple[str, str]:
-    """``(kind, rest)``: kind ``baseline``, ``maa2c``, ``pretrained`` or ``factory`` (rest then ``module:attr``)."""
+    """``(kind, rest)``: kind ``baseline``, an installed kind (``maa2c``, ``pretrained``, ...) or
+    ``factory`` (rest then ``module:attr``)."""
     head, sep, rest = str(spec).partition(":")
     if not sep or not head or not rest:
-        raise PolicySpecError(spec, f"expected {_GRAMMAR}")
-    if head in _KINDS:
-        if head == "baseline" and rest not in BASELINES:
+        raise PolicySpecError(spec, f"expected {_grammar()}")
+    if head == "baseline":
+        if rest not in BASELINES:
             raise PolicySpecError(spec, f"unknown baseline {rest!r}; allowed: {sorted(BASELINES)}")
-        if head == "pretrained":
-            from sioux_marl.agents.pretrained import available
-
-            if rest not in available():
-                raise PolicySpecError(spec, f"no pretrained policy {rest!r} is shipped; allowed: {sorted(available())}")
+        return head, rest
+    if head in installed_kinds():
+        problem = policy_kind(head, spec).check(rest)
+        if problem is not None:
+            raise PolicySpecError(spec, problem)
         return head, rest
     if not all(part.isidentifier() for part in (*head.split("."), *rest.split("."))):
-        raise PolicySpecError(spec, f"{head!r}:{rest!r} is not a dotted module and attribute name; expected {_GRAMMAR}")
+        raise PolicySpecError(spec, f"{head!r}:{rest!r} is not a dotted module and attribute name; expected {_grammar()}")
     return "factory", f"{head}:{rest}"
 
 
 def resolve(spec: str, mode: str | None = None, greedy: bool = True) -> ResolvedPolicy:
     """The policy ``spec`` names and its env; ``mode`` for a policy that declares none (default
-    joint); ``greedy``: argmax rather than sampled actions, for MAA2C."""
+    joint); ``greedy``: argmax rather than sampled actions, for an installed kind's policy (MAA2C's)."""
     if mode is not None and mode not in MODES:
         raise PolicySpecError(spec, f"mode {mode!r} is invalid; allowed: one of {MODES}")
     kind, rest = parse(spec)
@@ -81,23 +160,23 @@ def resolve(spec: str, mode: str | None = None, greedy: bool = True) -> Resolved
         policy = factory()
         policy.name = rest  # its name in reports: fixed_time and actuated share one class, predefined_route
         resolved = ResolvedPolicy(policy, fixed, dict(settings))
-    elif kind in ("maa2c", "pretrained"):
-        from sioux_marl.agents.maa2c_nets import load_policy
-        from sioux_marl.agents.pretrained import load_pretrained
-
-        policy = (load_policy if kind == "maa2c" else load_pretrained)(rest, greedy=greedy)
-        resolved = ResolvedPolicy(policy, policy.mode, dict(policy.env_config))
-    else:
+    elif kind == "factory":
         return _from_factory(spec, rest, mode)
+    else:
+        policy = policy_kind(kind, spec).load(rest, greedy)
+        declared = getattr(policy, "mode", None)
+        if declared not in MODES:
+            raise PolicySpecError(spec, f"the {kind!r} kind's policy declares mode {declared!r}; allowed: one of {MODES}")
+        resolved = ResolvedPolicy(policy, declared, dict(getattr(policy, "env_config", {})))
     if mode is not None and mode != resolved.mode:
         raise PolicySpecError(spec, f"it runs in mode {resolved.mode!r}, not the {mode!r} asked for; omit the mode")
     return resolved
 
 
 def check(spec: str) -> None:
-    """Fail now, not in a worker later, on a spec that names no policy (a MAA2C run is only parsed:
-    its checkpoint may not be trained yet)."""
-    if parse(spec)[0] != "maa2c":
+    """Fail now, not in a worker later, on a spec that names no policy: a baseline or a factory is
+    made, an installed kind's spec only checked (a MAA2C run's checkpoint may not be trained yet)."""
+    if parse(spec)[0] in ("baseline", "factory"):
         resolve(spec)
 
 

@@ -34,7 +34,7 @@ COMPACT = (
     ("average_delay_all_s", "delay, all trips (s)"),
     ("backlog", "backlog (veh)"),
 )
-FIRST = ("maa2c", "mappo", "ippo")  # the order: the paper's learner, then the CTDE baselines
+FIRST = ("maa2c", "mappo", "ippo")  # the paper's learner first, then the CTDE baselines a reader compares it with
 FULL_BUDGET = 500_000
 
 

@@ -39,7 +39,11 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
         "assert str(s.root).startswith(sys.argv[1]), s.root;"
         "from sioux_marl.agents.pretrained import available, default_root, load_pretrained;"
         "assert str(default_root()).startswith(sys.argv[1]), default_root();"
-        "print(len(s.signals), len(s.route_agents), len(load_pretrained('routing').agents), *available())"
+        "from sioux_marl.benchmark.spec import installed_kinds, resolve;"
+        "r = resolve('pretrained:routing');"  # through the wheel's entry points
+        "assert sys.modules['sioux_marl.agents.spec_kinds'].__file__.startswith(sys.argv[1]);"
+        "print(len(s.signals), len(s.route_agents), len(load_pretrained('routing').agents), r.mode,"
+        "      *installed_kinds(), *available())"
     )
     out = subprocess.run(
         [sys.executable, "-c", code, str(target)],
@@ -49,4 +53,4 @@ def test_wheel_ships_assets_and_loads_from_installed_package(tmp_path):
         cwd=tmp_path,
         env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"},
     )
-    assert out.stdout.split() == ["17", "12", "12", *shipped]
+    assert out.stdout.split() == ["17", "12", "12", "routing", "maa2c", "pretrained", *shipped]

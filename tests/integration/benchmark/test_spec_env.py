@@ -91,7 +91,7 @@ def test_evaluate_a_policy_that_declares_its_env_and_a_baseline(here):
         (["--policy", "spec_env_policies:nope"], ["'spec_env_policies' has no attribute 'nope'"]),
         (["--policy", "spec_env_nowhere:make"], ["no module named 'spec_env_nowhere'"]),
         (["--policy", "baseline:max_pressure", "--mode", "joint"], ["runs in mode 'signal'"]),
-        (["--policy", "baseline:max_pressure", "--sampled"], ["only for a MAA2C policy"]),
+        (["--policy", "baseline:max_pressure", "--sampled"], ["only for a policy of an installed kind: maa2c, pretrained"]),
         (["runs/x", "--policy", "baseline:max_pressure"], ["either a run directory DIR or --policy SPEC"]),
         ([], ["either a run directory DIR or --policy SPEC"]),
     ],

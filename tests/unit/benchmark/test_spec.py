@@ -243,3 +243,70 @@ def test_the_error_survives_pickling():
 def test_the_checked_policy_pickles_for_worker_processes():
     policy = pickle.loads(pickle.dumps(CheckedPolicy(bl.MaxPressurePolicy(), "baseline:x", "signal")))
     assert policy.name == bl.MaxPressurePolicy.name and policy.mode == "signal"
+
+
+class Kind:
+    """A kind another package could install: ``mine:<size>``, a scripted policy in signal mode."""
+
+    grammar = "<size>"
+
+    def check(self, rest):
+        return None if rest.isdigit() else f"{rest!r} is not a size"
+
+    def load(self, rest, greedy):
+        policy = Scripted()
+        policy.mode, policy.env_config, policy.greedy = (
+            ("signal" if rest != "0" else "nowhere"),
+            {"horizon_s": int(rest) * 5},
+            greedy,
+        )
+        return policy
+
+    def describe(self, policy, rest, spec, mode, scenario):
+        raise NotImplementedError  # sioux-marl evaluate's part, not resolve's
+
+
+KIND, NOT_A_KIND = Kind(), object()
+
+
+@pytest.fixture
+def installed(monkeypatch):
+    """The installed kinds with ``mine`` (and two broken entry points) beside the package's own."""
+    from importlib.metadata import EntryPoint
+
+    from sioux_marl.benchmark import spec
+
+    own = spec._installed()
+    extra = {
+        "mine": EntryPoint("mine", f"{__name__}:KIND", spec.ENTRY_POINTS),
+        "broken": EntryPoint("broken", "no_such_module_here:KIND", spec.ENTRY_POINTS),
+        "plain": EntryPoint("plain", f"{__name__}:NOT_A_KIND", spec.ENTRY_POINTS),
+    }
+    monkeypatch.setattr(spec, "_installed", lambda: own | extra)
+    return spec
+
+
+def test_the_package_installs_its_two_kinds():
+    from sioux_marl.agents.spec_kinds import PRETRAINED, RUN
+    from sioux_marl.benchmark.spec import installed_kinds, policy_kind
+
+    assert installed_kinds() == ("maa2c", "pretrained")
+    assert policy_kind("maa2c") is RUN and policy_kind("pretrained") is PRETRAINED
+
+
+def test_an_installed_kind_is_parsed_checked_and_resolved_through_its_entry_point(installed):
+    assert parse("mine:12") == ("mine", "12")
+    raises("mine:twelve", "'twelve' is not a size")
+    got = resolve("mine:12", greedy=False)
+    assert (type(got.policy), got.mode, got.settings, got.policy.greedy) == (Scripted, "signal", {"horizon_s": 60}, False)
+    raises("mine:0", "the 'mine' kind's policy declares mode 'nowhere'")
+    check("mine:3")
+    error = raises("nomodule", "'mine:<size>'")  # the grammar lists every installed kind
+    assert "'broken:...'" in str(error)
+
+
+def test_a_broken_entry_point_is_a_policy_spec_error_naming_it(installed):
+    raises("broken:1", "'no_such_module_here:KIND' fails to load", "ModuleNotFoundError")
+    raises("plain:1", "is no PolicyKind: it lacks ['grammar', 'check', 'load', 'describe']")
+    with pytest.raises(PolicySpecError, match=r"no installed policy kind 'other'; installed: \['broken', 'maa2c', 'mine'"):
+        installed.policy_kind("other")
