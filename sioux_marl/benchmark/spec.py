@@ -117,7 +117,8 @@ def _grammar() -> str:
             kinds.append(f"'{name}:{policy_kind(name).grammar}'")
         except PolicySpecError:
             kinds.append(f"'{name}:...'")
-    return ", ".join(kinds) + " or '<module>:<factory>'"
+    hint = "" if installed_kinds() else " (no installed kinds: sioux_marl runs from a tree without its metadata; pip install it)"
+    return ", ".join(kinds) + " or '<module>:<factory>'" + hint
 
 
 @dataclass(frozen=True)

@@ -310,3 +310,10 @@ def test_a_broken_entry_point_is_a_policy_spec_error_naming_it(installed):
     raises("plain:1", "is no PolicyKind: it lacks ['grammar', 'check', 'load', 'describe']")
     with pytest.raises(PolicySpecError, match=r"no installed policy kind 'other'; installed: \['broken', 'maa2c', 'mine'"):
         installed.policy_kind("other")
+
+
+def test_without_the_package_metadata_the_grammar_says_to_install_it(monkeypatch):
+    from sioux_marl.benchmark import spec
+
+    monkeypatch.setattr(spec, "_installed", dict)
+    raises("maa2c:runs/x", "expected 'baseline:<name>' or '<module>:<factory>' (no installed kinds", "pip install")
