@@ -317,3 +317,23 @@ def test_without_the_package_metadata_the_grammar_says_to_install_it(monkeypatch
 
     monkeypatch.setattr(spec, "_installed", dict)
     raises("maa2c:runs/x", "expected 'baseline:<name>' or '<module>:<factory>' (no installed kinds", "pip install")
+
+
+def test_a_kind_of_an_installed_distribution_is_found_by_its_entry_point(tmp_path, monkeypatch):
+    from sioux_marl.benchmark import spec
+
+    (tmp_path / "my_kinds.py").write_text(f"from {__name__} import Kind\nKIND = Kind()\n")
+    info = tmp_path / "my_kinds-0.1.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: my-kinds\nVersion: 0.1\n")
+    (info / "entry_points.txt").write_text(f"[{spec.ENTRY_POINTS}]\nmine = my_kinds:KIND\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    spec._installed.cache_clear()
+    try:
+        assert spec.installed_kinds() == ("maa2c", "mine", "pretrained")
+        assert resolve("mine:4").settings == {"horizon_s": 20}
+    finally:
+        sys.modules.pop("my_kinds", None)
+        monkeypatch.undo()
+        spec._installed.cache_clear()
+    assert spec.installed_kinds() == ("maa2c", "pretrained")
