@@ -196,15 +196,20 @@ def curves_png(rows: Sequence[dict], path: Path, title: str) -> Path | None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    shown: list[float] = []  # every value drawn: the y range holds the baselines' lines too, with a margin
     for i, row in enumerate(sorted(learners, key=_order)):
         n = min(len(c) for c in row["curves"])
         steps = np.array([s for s, _ in row["curves"][0][:n]])
         ys = np.array([[a for _, a in c[:n]] for c in row["curves"]])
+        shown += [float(ys.min()), float(ys.max())]
         ax.plot(steps, ys.mean(axis=0), color=f"C{i}", label=f"{row['policy']} ({len(ys)} seed{'s' if len(ys) > 1 else ''})")
         if len(ys) > 1:
             ax.fill_between(steps, ys.min(axis=0), ys.max(axis=0), color=f"C{i}", alpha=0.2, linewidth=0)
     for j, row in enumerate(r for r in rows if r["learner"] == "baseline" and r["policy"] in ("fixed_time", "max_pressure")):
         ax.axhline(row["summary"]["arrived"]["mean"], color="k", linestyle=("--", ":")[j % 2], label=row["policy"])
+        shown.append(float(row["summary"]["arrived"]["mean"]))
+    pad = 0.04 * (max(shown) - min(shown) or 1.0)
+    ax.set_ylim(min(shown) - pad, max(shown) + pad)
     ax.set_xlabel("training control steps")
     ax.set_ylabel("arrived per training episode (veh)")
     ax.set_title(title, fontsize=10)
