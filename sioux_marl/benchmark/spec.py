@@ -85,7 +85,8 @@ class PolicyKind(Protocol):
 @cache
 def _installed() -> dict[str, importlib.metadata.EntryPoint]:
     found = importlib.metadata.entry_points(group=ENTRY_POINTS)
-    return {ep.name: ep for ep in sorted(found, key=lambda ep: ep.name) if ep.name != "baseline"}
+    # "baseline" is built in and "factory" is parse's tag for module:factory: neither can be taken
+    return {ep.name: ep for ep in sorted(found, key=lambda ep: ep.name) if ep.name not in ("baseline", "factory")}
 
 
 def installed_kinds() -> tuple[str, ...]:
