@@ -44,6 +44,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.set_defaults(func=_simulate)
     agent_commands.register(sub)  # train
     agent_commands.register_pretrained(sub)  # pretrained list | export
+    agent_commands.register_runs(sub)  # runs
     benchmark_commands.register(sub)  # evaluate
     experiment_commands.register(sub)  # experiment table2 | curves | compliance | demand
     scenario_commands.register(sub)  # scenario import

@@ -203,3 +203,38 @@ def register_pretrained(sub: argparse._SubParsersAction) -> None:
     for parser, func in ((ls, _pretrained_list), (ex, _pretrained_export)):
         parser.add_argument("--root", type=Path, help="folder of policies [the package's assets/pretrained/]")
         parser.set_defaults(func=func)
+
+
+def _runs(ns: argparse.Namespace) -> int:
+    from sioux_marl.agents.runs_status import find_runs, run_status, status_lines
+    from sioux_marl.errors import ConfigError
+
+    statuses, bad = [], 0
+    for run in find_runs(ns.paths):
+        try:
+            statuses.append(run_status(run, window=ns.window))
+        except ConfigError as exc:  # one unreadable run is named, and the others still reported
+            bad += 1
+            print(f"{run}: unusable: {exc}", file=sys.stderr)
+    if ns.json:
+        print(json.dumps(statuses, indent=2))
+    else:
+        print("\n".join(status_lines(statuses, window=ns.window)) if statuses else "no usable run")
+    return 1 if bad else 0
+
+
+def register_runs(sub: argparse._SubParsersAction) -> None:
+    """Add the ``runs`` subcommand (where training runs stand) to the ``sioux-marl`` parser."""
+    from sioux_marl.agents.runs_status import WINDOW
+
+    runs = sub.add_parser(
+        "runs",
+        help="where training runs stand: progress, checkpoint, pace, time left, and what to run next",
+        description="Report training run directories, read only (nothing is written or locked): whether a "
+        "process trains each now, its control steps against total_steps, the episode its checkpoint resumes "
+        "from (checked as --resume checks it), the pace and arrivals of its last episodes, its evaluations.",
+    )
+    runs.add_argument("paths", nargs="+", metavar="PATH", help="a run directory, or a folder of run directories")
+    runs.add_argument("--window", type=integer(1), default=WINDOW, help=f"episodes the pace is taken over [{WINDOW}]")
+    runs.add_argument("--json", action="store_true", help="print every field as JSON")
+    runs.set_defaults(func=_runs)
