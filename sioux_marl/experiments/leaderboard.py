@@ -26,10 +26,13 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
+from sioux_marl.argtypes import integer
 from sioux_marl.benchmark.stats import summarise, write_report
+from sioux_marl.envs.config import MODES
 from sioux_marl.envs.worker import allowed_cpus
-from sioux_marl.errors import ConfigError
+from sioux_marl.errors import ConfigError, SiouxMarlError
 from sioux_marl.experiments.leaderboard_rows import baseline_rows, maa2c_rows, third_party_rows
+from sioux_marl.scenario.scenario_json import resolve
 
 DEFAULT_BASELINES = Path("results/v1/baselines/table2.json")
 DEFAULT_MAA2C = (
@@ -156,23 +159,23 @@ def add_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="leaderboard_command", required=True)
     run = sub.add_parser("run", help="train and evaluate learners, then write the table")
     run.add_argument("--learners", nargs="+", choices=LEARNERS, default=list(LEARNERS))
-    run.add_argument("--seeds", type=int, nargs="+", default=[0])
+    run.add_argument("--seeds", type=integer(0), nargs="+", default=[0])
     run.add_argument(
-        "--total-steps", type=int, default=DEFAULT_BUDGET, help=f"control steps per run [{DEFAULT_BUDGET} = 100 episodes]"
+        "--total-steps", type=integer(1), default=DEFAULT_BUDGET, help=f"control steps per run [{DEFAULT_BUDGET} = 100 episodes]"
     )
-    run.add_argument("--eval-episodes", type=int, default=10, help="held-out episodes per run [10]")
+    run.add_argument("--eval-episodes", type=integer(1), default=10, help="held-out episodes per run [10]")
     run.add_argument("--scenario", default="sioux_falls")
-    run.add_argument("--mode", default="joint")
+    run.add_argument("--mode", choices=MODES, default="joint")
     run.add_argument("--greedy", action="store_true", help="argmax actions in evaluation (default: sampled, as trained)")
-    run.add_argument("--horizon-s", type=int, default=None, help="training episode length (s) [the scenario's]")
-    run.add_argument("--batch-steps", type=int, default=720, help="control steps per training iteration [720]")
+    run.add_argument("--horizon-s", type=integer(1), default=None, help="training episode length (s) [the scenario's]")
+    run.add_argument("--batch-steps", type=integer(1), default=720, help="control steps per training iteration [720]")
     run.add_argument("--runs-dir", type=Path, default=Path("runs/leaderboard"), help="training artefacts [runs/leaderboard]")
     run.add_argument("--out", type=Path, default=Path("results/v1/leaderboard"), help="result files [results/v1/leaderboard]")
     run.add_argument("--redo", action="store_true", help="train again the (learner, seed) whose result file --out holds")
     table = sub.add_parser("table", help="only write the table from result files")
     table.add_argument("--results", type=Path, default=Path("results/v1/leaderboard"), help="third-party result files")
     table.add_argument(
-        "--budget", type=int, default=DEFAULT_BUDGET, help=f"the budget of the one-budget table [{DEFAULT_BUDGET}]"
+        "--budget", type=integer(1), default=DEFAULT_BUDGET, help=f"the budget of the one-budget table [{DEFAULT_BUDGET}]"
     )
     for sp in (run, table):
         sp.add_argument("--md", type=Path, default=Path("results/leaderboard.md"))
@@ -188,6 +191,7 @@ def run_command(ns: argparse.Namespace) -> int:
     from sioux_marl.experiments.third_party import TrainSpec
 
     if ns.leaderboard_command == "run":
+        resolve(ns.scenario)  # an unknown scenario fails here, not inside the first learner's workers
         command = ns.command_line or shlex.join(["sioux-marl", *sys.argv[1:]])
         for seed in ns.seeds:
             for learner in ns.learners:
@@ -217,7 +221,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     ns = p.parse_args(args)
     ns.command_line = shlex.join(["python", "-m", "sioux_marl.experiments.leaderboard", *args])
-    return run_command(ns)
+    try:
+        return run_command(ns)
+    except SiouxMarlError as exc:  # as the sioux-marl command reports it
+        print(f"{p.prog}: error: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

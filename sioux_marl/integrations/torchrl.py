@@ -22,14 +22,18 @@ centralised critic) and the global ``"done"``. Usage::
     data["next", "signal", "observation"].shape   # torch.Size([10, 6, 48])
 
 BenchMARL: ``SiouxMarlTask.PAPER_EXAMPLE.get_task({"horizon_s": 300})`` (or :func:`benchmarl_task`)
-is a BenchMARL task usable with any discrete-action algorithm (MAPPO, IPPO, QMIX...).
+is a BenchMARL task usable with any discrete-action algorithm (MAPPO, IPPO, QMIX...); your own
+scenario folder is ``SiouxMarlTask.FOLDER.get_task({"scenario": "my_city/"})``, or
+``benchmarl_task("my_city/")``.
 """
 
 from __future__ import annotations
 
 from functools import cache, partial
+from pathlib import Path
 from typing import Any
 
+from sioux_marl.errors import ConfigError
 from sioux_marl.integrations import require
 from sioux_marl.integrations.padding import Groups, PaddedParallelEnv
 
@@ -72,10 +76,23 @@ def torchrl_env(
     )
 
 
-def benchmarl_task(scenario: str = "paper_example", **config: Any) -> Any:
-    """A BenchMARL ``TaskClass`` for ``scenario``; ``config`` = env config plus ``mode``/``group_by``."""
+def benchmarl_task(scenario: str | Path = "paper_example", **config: Any) -> Any:
+    """A BenchMARL ``TaskClass`` for ``scenario``; ``config`` = env config plus ``mode``/``group_by``.
+
+    A bundled name gives its own task (``SiouxMarlTask.SIOUX_FALLS``); a scenario folder (one of
+    yours, e.g. from ``sioux-marl scenario import``) gives ``SiouxMarlTask.FOLDER`` with the folder
+    in its config. Anything else is an UnknownScenarioError (a ConfigError for a non-path), raised
+    here rather than inside BenchMARL's workers."""
+    from sioux_marl.scenario.scenario_json import resolve
+
+    if not isinstance(scenario, str | Path):  # BenchMARL keeps the task's config, so it must be plain data
+        raise ConfigError("scenario", scenario, "a bundled scenario name or a scenario folder (str or Path)")
+    folder = resolve(scenario)
+    member = next((name for name, bundled in _TASKS.items() if bundled == scenario), None)
     task_enum = __getattr__("SiouxMarlTask")
-    return task_enum[scenario.upper()].get_task(config)
+    if member is None:
+        return task_enum.FOLDER.get_task({"scenario": str(folder), **config})
+    return task_enum[member].get_task(config)
 
 
 @cache  # built once: every lookup (and pickle) must see the very same classes
@@ -92,7 +109,9 @@ def _build_benchmarl_classes() -> dict[str, type]:
         def get_env_fun(self, num_envs: int, continuous_actions: bool, seed: int | None, device: Any):
             # The env is not vectorised: BenchMARL wraps it in a SerialEnv/ParallelEnv of num_envs.
             cfg = dict(self.config)
-            scenario = cfg.pop("scenario", _TASKS.get(self.name, self.name.lower()))
+            scenario = cfg.pop("scenario", _TASKS.get(self.name))
+            if scenario is None:
+                raise ConfigError("scenario", None, "a scenario folder in FOLDER's config, e.g. {'scenario': 'my_city/'}")
             return partial(torchrl_env, scenario, cfg.pop("mode", "joint"), seed=seed, device=device, **cfg)
 
         def supports_continuous_actions(self) -> bool:
@@ -116,10 +135,12 @@ def _build_benchmarl_classes() -> dict[str, type]:
             return "sioux_marl"
 
     class SiouxMarlTask(Task):
-        """BenchMARL tasks: the bundled scenarios. ``get_task(config)`` needs no YAML file."""
+        """BenchMARL tasks: the bundled scenarios, and ``FOLDER`` for any scenario folder named by
+        its config's ``scenario`` key. ``get_task(config)`` needs no YAML file."""
 
         PAPER_EXAMPLE = None
         SIOUX_FALLS = None
+        FOLDER = None
 
         @staticmethod
         def associated_class():

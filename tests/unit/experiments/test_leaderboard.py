@@ -237,3 +237,14 @@ def test_maa2c_runs_of_one_mode_and_budget_pool_into_one_row(tmp_path):
     (row,) = maa2c_rows(paths)
     assert (row["seeds"], row["training steps/s"], row["episodes"]) == ("0 1", "20.0 / 10.0", 3)
     assert row["summary"]["arrived"]["mean"] == 2100 and row["policy"] == "maa2c (joint_s0, joint_s1)"
+
+
+def test_bad_run_options_are_refused_before_anything_trains(tmp_path, capsys):
+    out = ["--runs-dir", str(tmp_path / "runs"), "--out", str(tmp_path / "out")]
+    for bad in (["--total-steps", "-5"], ["--seeds", "-1"], ["--eval-episodes", "0"], ["--mode", "signa"]):
+        with pytest.raises(SystemExit) as exc:
+            main(["run", "--learners", "mappo", *bad, *out])
+        assert exc.value.code == 2 and bad[0] in capsys.readouterr().err
+    assert main(["run", "--learners", "mappo", "--scenario", "nowhere", *out]) == 2
+    assert "unknown scenario 'nowhere'" in capsys.readouterr().err
+    assert not (tmp_path / "runs").exists() and not (tmp_path / "out").exists()
