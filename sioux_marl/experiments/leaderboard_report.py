@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import re
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -220,6 +221,15 @@ def curves_png(rows: Sequence[dict], path: Path, title: str) -> Path | None:
     return path
 
 
+def file_name(scenario: str, digest: str | None) -> str:
+    """``scenario`` as part of a file name: a bundled name as it is; a folder (a path, which may hold
+    separators) as its last part and the first 8 digits of its content hash."""
+    if re.fullmatch(r"[\w.-]+", scenario):
+        return scenario
+    name = re.sub(r"[^\w.-]+", "_", Path(scenario).name) or "scenario"
+    return f"{name}_{(digest or 'unhashed')[:8]}"
+
+
 def write_report(rows: Sequence[dict], md: Path, budget: int, note: str = "") -> Path:
     """``md`` (one section per env identity, its tables and verdicts), and beside it, per identity,
     ``<md stem>_<env>.csv`` and ``<md stem>_<env>_curves.png``."""
@@ -229,7 +239,8 @@ def write_report(rows: Sequence[dict], md: Path, budget: int, note: str = "") ->
     parts = ["# Leaderboard\n", note] if note else ["# Leaderboard\n"]
     md.parent.mkdir(parents=True, exist_ok=True)
     for (env, scenario, digest, chosen), group in sorted(by_identity.items(), key=lambda kv: str(kv[0])):
-        stem = f"{md.stem}_{env}_{scenario}" + (f"_{hashlib.sha256(chosen.encode()).hexdigest()[:8]}" if chosen else "")
+        stem = f"{md.stem}_{env}_{file_name(scenario, digest)}"
+        stem += f"_{hashlib.sha256(chosen.encode()).hexdigest()[:8]}" if chosen else ""
         recorded = f"scenario_hash {digest[:12] + '…' if digest else 'not recorded'}" + (f"; {chosen}" if chosen else "")
         parts.append(f"## env {env}, scenario {scenario} ({recorded})\n")
         for heading, members in groups(group, budget):

@@ -248,3 +248,18 @@ def test_bad_run_options_are_refused_before_anything_trains(tmp_path, capsys):
     assert main(["run", "--learners", "mappo", "--scenario", "nowhere", *out]) == 2
     assert "unknown scenario 'nowhere'" in capsys.readouterr().err
     assert not (tmp_path / "runs").exists() and not (tmp_path / "out").exists()
+
+
+def test_a_scenario_folder_names_its_files_by_its_last_part_and_hash(tmp_path):
+    from sioux_marl.experiments.leaderboard_report import file_name
+
+    assert file_name("sioux_falls", "a" * 64) == "sioux_falls"
+    assert file_name("/data/cities/my city/", "0123456789" * 6) == "my_city_01234567"
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    folder = {"env": "sioux_marl_v1", "scenario": str(tmp_path / "my city"), "scenario_hash": "c" * 64}
+    third_party(runs / "mappo_s0.json", "mappo", 0, folder, [300, 310], 4.0)
+    md = tmp_path / "out" / "lb.md"
+    assert main(["table", "--results", str(runs), "--md", str(md), "--baselines", str(tmp_path / "none.json")]) == 0
+    assert (md.parent / "lb_sioux_marl_v1_my_city_cccccccc.csv").is_file()
+    assert f"scenario {tmp_path / 'my city'} (" in md.read_text()
