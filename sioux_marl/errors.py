@@ -157,7 +157,7 @@ class NonFiniteStateError(SiouxMarlError, FloatingPointError):
 
 
 class TrainingStopped(SiouxMarlError):
-    """Training was asked to stop (SIGTERM, SIGINT) and did: at the end of the round of episodes it
+    """Training was asked to stop (SIGTERM, SIGINT, its ``time_limit_s``) and did: at the end of the round of episodes it
     was in, with a checkpoint there (``saved``), so ``sioux-marl train --resume run_dir`` continues
     it as if it had never stopped. ``saved`` is False where the env workers died first (a signal sent
     to the whole process group): then the last checkpoint, at ``episode`` (0: none yet), stands.

@@ -44,6 +44,20 @@ def _timeout(text: str) -> float | str:
 _timeout.__name__ = "seconds > 0 or none"
 
 
+def _duration(text: str) -> float:
+    scale = {"s": 1, "m": 60, "h": 3600}.get(text[-1:].lower(), 0) if text else 0
+    try:
+        value = float(text[:-1] if scale else text) * (scale or 1)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a duration (seconds, or a number with s, m or h)") from None
+    if not 0 < value < float("inf"):
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid; allowed: a finite duration > 0")
+    return value
+
+
+_duration.__name__ = "duration"
+
+
 def _env_setting(text: str) -> tuple[str, object]:
     key, sep, value = text.partition("=")
     if not sep or not key:
@@ -72,6 +86,7 @@ _VALUE_OPTIONS = {
     "device": {},
     "step_timeout_s": dict(type=_timeout, metavar="SECONDS|none"),
     "worker_retries": dict(type=integer(0)),
+    "time_limit_s": dict(type=_duration, metavar="SECONDS|90m|2h"),
 }
 _FIELDS = dataclasses.fields(maa2c_args.Args)
 _DOCS = field_docs(maa2c_args.Args)

@@ -72,8 +72,8 @@ def train(args: Args) -> Path:
     """Train MAA2C as ``args`` says (or continue ``args.resume``); returns the run directory.
 
     A fresh run refuses a directory that holds a run unless ``args.overwrite`` (RunDirError); a
-    directory that another process trains, resumes or exports in is refused (RunLockedError). SIGTERM
-    or SIGINT stop it at the end of the current round of episodes with a checkpoint, raising
+    directory that another process trains, resumes or exports in is refused (RunLockedError). SIGTERM,
+    SIGINT or ``args.time_limit_s`` stop it at the end of a round of episodes with a checkpoint, raising
     :class:`~sioux_marl.errors.TrainingStopped` (see :class:`~sioux_marl.agents.stop.StopSignals`). A dead or hung env worker
     restarts it from its last checkpoint, up to ``args.worker_retries`` times (RecoveryWarning each).
     """
@@ -95,8 +95,10 @@ def train(args: Args) -> Path:
         # overwrite acts once, when the run starts: its record says False, so that neither a restart nor
         # a copy of its Args (Args.load) clears the directory again
         overwrite, args = args.overwrite, dataclasses.replace(args, overwrite=False)
+        # the time limit is this call's, not the run's (as overwrite): the run records None
+        time_limit_s, args = args.time_limit_s, dataclasses.replace(args, time_limit_s=None)
         restarts, fresh = Restarts(out, args.worker_retries), not args.resume
-        with StopSignals() as stop:
+        with StopSignals(time_limit_s) as stop:
             while True:
                 try:
                     episode, step = _train_run(args, out, make_env, device, checkpoint, source, fresh, overwrite, stop)
@@ -165,6 +167,7 @@ def _train_run(
         t0 = time.perf_counter() - wall
         try:
             while step < args.total_steps:
+                round_start = time.perf_counter()
                 seeds = [train_seed(args.seed, episode + i) for i in range(args.n_envs)]
                 try:
                     local, stats = run_episode(vec, model, optimizer, args, inputs, rng, beta, seeds)
@@ -182,6 +185,8 @@ def _train_run(
                     arrived=f"{np.mean([m['arrived'] for m in metrics]):.0f}",
                     delay=f"{np.mean([m['average_delay_s'] for m in metrics]):.1f}",
                 )
+                if step < args.total_steps:
+                    stop.after_round(time.perf_counter() - round_start)
                 checkpoint_due = episode // args.checkpoint_every > (episode - args.n_envs) // args.checkpoint_every
                 if step >= args.total_steps or stop.name is not None or checkpoint_due:
                     save_checkpoint(out, args, model, optimizer, rng, episode, step, time.perf_counter() - t0)

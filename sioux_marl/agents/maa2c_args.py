@@ -38,6 +38,7 @@ RESUMABLE = (
     "overwrite",
     "step_timeout_s",
     "worker_retries",
+    "time_limit_s",
 )
 
 
@@ -113,6 +114,12 @@ class Args:
     (or starts over before the first) and goes on, so the finished run is the one an uninterrupted
     run gives; each restart warns (:class:`~sioux_marl.errors.RecoveryWarning`). 0: the first dead
     worker ends the run (:class:`~sioux_marl.errors.EnvWorkerError`)."""
+    time_limit_s: float | None = None
+    """Wall-clock seconds this call may train (a batch job's time limit): it stops with a checkpoint,
+    as on SIGTERM (:class:`~sioux_marl.errors.TrainingStopped`), at the end of the first round of
+    episodes after which another round as long as that one would end past the limit; at least one
+    round is trained. None: no limit. Acts for this call only: the run records None, so a resume
+    has no limit unless given one."""
     tensorboard: bool | None = None
     """Log to ``out/tb/``: True requires tensorboard, None uses it if installed, False never."""
     progress: bool = True
@@ -197,6 +204,11 @@ class Args:
                 for n in ("signal_hidden", "route_hidden")
             ),
             ("horizon_s", self.horizon_s is None or integer(self.horizon_s, 1), "None or an integer >= 1 (s)"),
+            (
+                "time_limit_s",
+                self.time_limit_s is None or real(self.time_limit_s, 0.0, open_lo=True),
+                "None or a finite number > 0 (s)",
+            ),
             (
                 "env",
                 isinstance(self.env, dict) and not {"mode", "horizon_s"} & set(self.env),

@@ -1,11 +1,12 @@
-"""How a training run stops: on request (SIGTERM, SIGINT) at a point it can resume from, or when an
-env worker is lost (the trainer then restarts from its checkpoint)."""
+"""How a training run stops: on request (SIGTERM, SIGINT, or its time limit) at a point it can resume
+from, or when an env worker is lost (the trainer then restarts from its checkpoint)."""
 
 from __future__ import annotations
 
 import os
 import signal
 import threading
+import time
 import warnings
 from pathlib import Path
 from typing import Any
@@ -30,9 +31,17 @@ class StopSignals:
 
     SIGNALS = (signal.SIGTERM, signal.SIGINT)
 
-    def __init__(self) -> None:
+    def __init__(self, time_limit_s: float | None = None) -> None:
         self.name: str | None = None
         self._old: dict[int, Any] = {}
+        self._limit = time_limit_s
+        self._deadline = None if time_limit_s is None else time.monotonic() + time_limit_s
+
+    def after_round(self, round_s: float) -> None:
+        """Asks for a stop where one more round as long as the last (``round_s``) would end past the
+        time limit: a batch scheduler's kill would lose that round, this stop loses nothing."""
+        if self.name is None and self._deadline is not None and time.monotonic() + round_s > self._deadline:
+            self.name = f"time_limit_s ({self._limit:g} s)"
 
     def __enter__(self) -> StopSignals:
         if threading.current_thread() is threading.main_thread():

@@ -25,7 +25,14 @@ from sioux_marl.agents.maa2c import Args, load_policy, train
 from sioux_marl.agents.rundir import kept_rows
 from sioux_marl.cli import main
 from sioux_marl.envs.vector import VectorEnv
-from sioux_marl.errors import AlreadyTrainedWarning, ConfigError, EnvWorkerError, RecoveryWarning, RunDirError
+from sioux_marl.errors import (
+    AlreadyTrainedWarning,
+    ConfigError,
+    EnvWorkerError,
+    RecoveryWarning,
+    RunDirError,
+    TrainingStopped,
+)
 
 TINY_NETS = dict(signal_hidden=(8, 8, 8, 8), route_hidden=(8, 8, 8, 8), lstm_size=8)
 # 10 episodes of 10 control steps, checkpoints at episodes 2, 4, ... 10; one thread, as a resume is
@@ -240,6 +247,16 @@ def test_a_stop_signal_checkpoints_at_the_rounds_end_and_the_resume_equals_the_w
     _, err = proc.communicate(timeout=180)
     assert proc.returncode == 0, err
     assert_same_run(run, whole_two if two else whole)
+
+
+def test_the_time_limit_stops_with_a_checkpoint_the_run_records_none_and_the_resume_equals_the_whole_run(whole, tmp_path):
+    run = tmp_path / "run"
+    with pytest.raises(TrainingStopped, match=r"stopped by time_limit_s \(1e-06 s\) at the end of its round") as caught:
+        train(replace(TINY, out=str(run), time_limit_s=1e-6))  # at least one round is trained
+    assert (caught.value.episode, read_checkpoint(run)["episode"], len(rows(run))) == (1, 1, 1)
+    assert Args.load(run).time_limit_s is None and read_checkpoint(run)["args"]["time_limit_s"] is None
+    assert main(["train", "--resume", str(run), "--time-limit-s", "1h"]) == 0
+    assert_same_run(run, whole)
 
 
 def test_a_second_stop_signal_stops_at_once_without_a_traceback(driver, tmp_path):
