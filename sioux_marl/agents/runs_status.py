@@ -8,15 +8,17 @@ whether a process trains it now (the holder of its ``run.lock``, read from ``/pr
 else the pid the lock file names, if that process lives); how far it is (control steps against
 ``total_steps``, episodes logged); the episode its checkpoint holds, checked as ``--resume`` checks
 it (checksum, contents, env version; a bad newest checkpoint with a good previous one reports the
-previous one), so "stopped" means "resumes from there"; the pace of its last episodes and the time
-left at that pace; the mean arrivals of those episodes; and the evaluation files beside it. Nothing
-in the directories is written or locked, so it is safe beside the runs it reports.
+previous one; read again where a run in training is replacing it), so "stopped" means "resumes
+from there"; the pace of its last episodes and the time left at that pace; the mean arrivals of
+those episodes; and the evaluation files beside it. Nothing in the directories is written or
+locked, so it is safe beside the runs it reports.
 """
 
 from __future__ import annotations
 
 import csv
 import os
+import time
 import warnings
 from pathlib import Path
 from typing import Any
@@ -62,7 +64,7 @@ def run_status(run_dir: str | Path, window: int = WINDOW) -> dict[str, Any]:
         "holder_pid": holder_pid(run_dir),
         "evaluations": sorted(p.name for p in run_dir.glob("eval*.json")),
     }
-    status.update(_checkpoint(run_dir))
+    status.update(_checkpoint(run_dir, training=status["holder_pid"] is not None))
     recent = rows[-(window + 1) :]
     if len(recent) >= 2:
         seconds = float(recent[-1]["wall_s"]) - float(recent[0]["wall_s"])
@@ -119,7 +121,19 @@ def _progress(run_dir: Path) -> list[dict[str, str]]:
         return [row for row in csv.DictReader(f) if row.get("wall_s")]  # a kill may leave half a last row
 
 
-def _checkpoint(run_dir: Path) -> dict[str, Any]:
+def _checkpoint(run_dir: Path, training: bool) -> dict[str, Any]:
+    # A run in training may be replacing its checkpoint while it is read (the new sum is written just
+    # before the new file is renamed in): what looks unusable then is read again before it is said.
+    for attempt in range(3 if training else 1):
+        if attempt:
+            time.sleep(0.5)
+        found = _read_checkpoint(run_dir)
+        if found["checkpoint_episode"] is not None and not found["checkpoint"].startswith("the newest"):
+            break
+    return found
+
+
+def _read_checkpoint(run_dir: Path) -> dict[str, Any]:
     if not any((run_dir / name).is_file() for name in (CHECKPOINT, PREVIOUS)):  # e.g. a finished run's small files
         return {"checkpoint_episode": None, "checkpoint": "none"}
     with warnings.catch_warnings(record=True) as caught:

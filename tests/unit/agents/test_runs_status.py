@@ -135,3 +135,22 @@ def test_the_cli_reports_every_usable_run_and_names_the_unusable_one(tmp_path, c
     assert main(["runs", str(tmp_path / "runs" / "good"), "--window", "2"]) == 0
     assert "arrived (last 2)" in capsys.readouterr().out
     assert main(["runs", str(tmp_path / "nowhere")]) == 2
+
+
+def test_a_checkpoint_being_replaced_under_a_run_in_training_is_read_again(tmp_path, monkeypatch):
+    run = make_run(tmp_path / "r", episodes=5, checkpoints=(2, 4))
+    reads = []
+
+    def racing(run_dir):  # the first read lands between the new sum and the new file's rename
+        reads.append(run_dir)
+        if len(reads) == 1:
+            return {"checkpoint_episode": 2, "checkpoint": "the newest is unusable, checkpoint.prev.pt at episode 2"}
+        return real(run_dir)
+
+    real = runs_status._read_checkpoint
+    monkeypatch.setattr(runs_status, "_read_checkpoint", racing)
+    monkeypatch.setattr(runs_status.time, "sleep", lambda s: None)
+    with RunLock(run):
+        assert run_status(run)["checkpoint"] == "checkpoint.pt at episode 4" and len(reads) == 2
+    reads.clear()
+    assert run_status(run)["checkpoint"].startswith("the newest") and len(reads) == 1  # stopped: as it is
