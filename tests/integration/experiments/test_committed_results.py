@@ -1,6 +1,7 @@
 """The committed tables are what the current code writes from the committed result files: the
-leaderboard (Markdown and CSV) and Table 2 at the full budget (Markdown, episodes and JSON but the
-command line), rebuilt by the commands ``results/README.md`` gives, into a temporary folder. A
+leaderboard (Markdown and CSV), Table 2 at the full budget (Markdown, episodes and JSON but the
+command line) and the training curves' CSVs (Figs. 8-10), rebuilt by the commands
+``results/README.md`` gives, into a temporary folder. A
 table edited by hand, or one left behind when a result file or the code that formats it changed,
 fails here. Nothing is simulated."""
 
@@ -41,3 +42,12 @@ def test_table2_is_rebuilt_exactly(tmp_path, capsys, seeds, how):
         assert (tmp_path / name).read_text() == (committed / name).read_text(), f"{committed.name}/{name} differs"
     mine, theirs = (json.loads((folder / "table2.json").read_text()) for folder in (tmp_path, committed))
     assert {**mine, "command": None} == {**theirs, "command": None}
+
+
+def test_the_training_curves_are_rebuilt_exactly(tmp_path, capsys):
+    assert cli(["experiment", "curves", "--runs-dir", "results/v1/runs", "--out", str(tmp_path)]) == 0
+    capsys.readouterr()
+    committed = sorted((RESULTS / "v1" / "figures").glob("*.csv"))
+    assert [p.name for p in committed] == sorted(p.name for p in tmp_path.glob("*.csv"))
+    for path in committed:
+        assert (tmp_path / path.name).read_text() == path.read_text(), f"figures/{path.name} differs"
