@@ -29,33 +29,24 @@ from sioux_marl.envs.config import MODES
 _NO_LIMIT = "none"  # what --step-timeout-s none parses to: None would read as "not given"
 
 
-def _timeout(text: str) -> float | str:
-    if text.lower() == "none":
-        return _NO_LIMIT
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not 0 < value < float("inf"):
-        raise argparse.ArgumentTypeError(f"{value} is invalid; allowed: a finite number > 0 (s), or none")
-    return value
-
-
-_timeout.__name__ = "seconds > 0 or none"
-
-
-def _duration(text: str) -> float:
+def _duration(text: str, or_none: bool = False) -> float:
+    allowed = "a finite duration > 0: seconds, or a number with s, m or h" + (", or none" if or_none else "")
     scale = {"s": 1, "m": 60, "h": 3600}.get(text[-1:].lower(), 0) if text else 0
     try:
         value = float(text[:-1] if scale else text) * (scale or 1)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a duration (seconds, or a number with s, m or h)") from None
+        raise argparse.ArgumentTypeError(f"{text!r} is not a duration; allowed: {allowed}") from None
     if not 0 < value < float("inf"):
-        raise argparse.ArgumentTypeError(f"{text!r} is invalid; allowed: a finite duration > 0")
+        raise argparse.ArgumentTypeError(f"{text!r} is invalid; allowed: {allowed}")
     return value
 
 
+def _timeout(text: str) -> float | str:
+    return _NO_LIMIT if text.lower() == "none" else _duration(text, or_none=True)
+
+
 _duration.__name__ = "duration"
+_timeout.__name__ = "duration or none"
 
 
 def _env_setting(text: str) -> tuple[str, object]:

@@ -430,7 +430,12 @@ def test_a_stopped_worker_is_taken_as_hung_after_the_step_timeout_and_killed():
 
 @pytest.mark.parametrize(
     "argv, timeout, retries",
-    [([], 300.0, 3), (["--step-timeout-s", "none"], None, 3), (["--step-timeout-s", "2.5", "--worker-retries", "0"], 2.5, 0)],
+    [
+        ([], 300.0, 3),
+        (["--step-timeout-s", "none"], None, 3),
+        (["--step-timeout-s", "2.5", "--worker-retries", "0"], 2.5, 0),
+        (["--step-timeout-s", "2m"], 120.0, 3),
+    ],
 )
 def test_cli_step_timeout_and_retries_reach_the_args(monkeypatch, argv, timeout, retries):
     seen = []
@@ -440,7 +445,11 @@ def test_cli_step_timeout_and_retries_reach_the_args(monkeypatch, argv, timeout,
 
 
 @pytest.mark.parametrize(
-    "value, message", [("0", "0.0 is invalid; allowed: a finite number > 0 (s), or none"), ("soon", "'soon' is not a number")]
+    "value, message",
+    [
+        ("0", "'0' is invalid; allowed: a finite duration > 0: seconds, or a number with s, m or h, or none"),
+        ("soon", "'soon' is not a duration"),
+    ],
 )
 def test_cli_bad_step_timeout_is_a_clear_error(capsys, value, message):
     with pytest.raises(SystemExit) as caught:
