@@ -67,12 +67,12 @@ def run_status(run_dir: str | Path, window: int = WINDOW) -> dict[str, Any]:
     status.update(_checkpoint(run_dir, training=status["holder_pid"] is not None))
     recent = rows[-(window + 1) :]
     if len(recent) >= 2:
-        seconds = float(recent[-1]["wall_s"]) - float(recent[0]["wall_s"])
-        steps = int(recent[-1]["global_step"]) - int(recent[0]["global_step"])
+        seconds = recent[-1]["wall_s"] - recent[0]["wall_s"]
+        steps = recent[-1]["global_step"] - recent[0]["global_step"]
         status["s_per_episode"] = seconds / (len(recent) - 1)
         status["steps_per_s"] = steps / seconds if seconds > 0 else None
     if rows:
-        status["arrived_recent"] = sum(float(r["arrived"]) for r in rows[-window:]) / len(rows[-window:])
+        status["arrived_recent"] = sum(r["arrived"] for r in rows[-window:]) / len(rows[-window:])
     finished = step >= args.total_steps
     if status.get("steps_per_s") and not finished:
         status["left_s"] = (args.total_steps - step) / status["steps_per_s"]
@@ -113,12 +113,17 @@ def _live_pid(lock: Path) -> int | None:
     return pid
 
 
-def _progress(run_dir: Path) -> list[dict[str, str]]:
+def _progress(run_dir: Path) -> list[dict[str, float]]:
+    """The columns read here of each complete row of the run's log, as numbers."""
     path = run_dir / PROGRESS
     if not path.is_file():
         return []
     with path.open(newline="") as f:
-        return [row for row in csv.DictReader(f) if row.get("wall_s")]  # a kill may leave half a last row
+        rows = [row for row in csv.DictReader(f) if row.get("wall_s")]  # a kill may leave half a last row
+    try:
+        return [{key: float(row[key]) for key in ("global_step", "arrived", "wall_s")} for row in rows]
+    except (KeyError, TypeError, ValueError):
+        raise RunDirError(path, "is not a training log: a row lacks a number in global_step, arrived or wall_s") from None
 
 
 def _checkpoint(run_dir: Path, training: bool) -> dict[str, Any]:
@@ -128,23 +133,24 @@ def _checkpoint(run_dir: Path, training: bool) -> dict[str, Any]:
         if attempt:
             time.sleep(0.5)
         found = _read_checkpoint(run_dir)
-        if found["checkpoint_episode"] is not None and not found["checkpoint"].startswith("the newest"):
+        if found["checkpoint_episode"] is not None and not found["checkpoint_fallback"]:
             break
     return found
 
 
 def _read_checkpoint(run_dir: Path) -> dict[str, Any]:
     if not any((run_dir / name).is_file() for name in (CHECKPOINT, PREVIOUS)):  # e.g. a finished run's small files
-        return {"checkpoint_episode": None, "checkpoint": "none"}
+        return {"checkpoint_episode": None, "checkpoint": "none", "checkpoint_fallback": False}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RecoveryWarning)
         try:
             state, path = load_checkpoint(run_dir)
         except ConfigError as exc:
             why = exc.problem if isinstance(exc, RunDirError) else str(exc)
-            return {"checkpoint_episode": None, "checkpoint": why}
-    note = "the newest is unusable, " if any(issubclass(w.category, RecoveryWarning) for w in caught) else ""
-    return {"checkpoint_episode": state["episode"], "checkpoint": f"{note}{path.name} at episode {state['episode']}"}
+            return {"checkpoint_episode": None, "checkpoint": why, "checkpoint_fallback": False}
+    fallback = any(issubclass(w.category, RecoveryWarning) for w in caught)
+    said = f"{'the newest is unusable, ' if fallback else ''}{path.name} at episode {state['episode']}"
+    return {"checkpoint_episode": state["episode"], "checkpoint": said, "checkpoint_fallback": fallback}
 
 
 def _duration(seconds: float | None) -> str:
@@ -179,7 +185,7 @@ def status_lines(statuses: list[dict[str, Any]], window: int = WINDOW) -> list[s
     widths = [max(len(row[i]) for row in table) for i in range(len(header))]
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip() for row in table]
     for s in statuses:
-        if s["checkpoint"] != "none" and (s["checkpoint_episode"] is None or s["checkpoint"].startswith("the newest")):
+        if s["checkpoint"] != "none" and (s["checkpoint_episode"] is None or s["checkpoint_fallback"]):
             lines.append(f"{s['run']}: checkpoint: {s['checkpoint']}")
         if s["state"] == "stopped":
             lines.append(f"resume: sioux-marl train --resume {s['run']}")

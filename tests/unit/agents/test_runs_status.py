@@ -144,7 +144,7 @@ def test_a_checkpoint_being_replaced_under_a_run_in_training_is_read_again(tmp_p
     def racing(run_dir):  # the first read lands between the new sum and the new file's rename
         reads.append(run_dir)
         if len(reads) == 1:
-            return {"checkpoint_episode": 2, "checkpoint": "the newest is unusable, checkpoint.prev.pt at episode 2"}
+            return {"checkpoint_episode": 2, "checkpoint": "the newest is unusable, ...", "checkpoint_fallback": True}
         return real(run_dir)
 
     real = runs_status._read_checkpoint
@@ -153,4 +153,11 @@ def test_a_checkpoint_being_replaced_under_a_run_in_training_is_read_again(tmp_p
     with RunLock(run):
         assert run_status(run)["checkpoint"] == "checkpoint.pt at episode 4" and len(reads) == 2
     reads.clear()
-    assert run_status(run)["checkpoint"].startswith("the newest") and len(reads) == 1  # stopped: as it is
+    assert run_status(run)["checkpoint_fallback"] and len(reads) == 1  # stopped: as it is
+
+
+def test_a_log_that_is_no_training_log_is_named(tmp_path):
+    run = make_run(tmp_path / "r", episodes=2)
+    (run / "progress.csv").write_text("episode,global_step,arrived,wall_s\n0,720,many,5.0\n")
+    with pytest.raises(RunDirError, match="progress.csv: is not a training log"):
+        run_status(run)
