@@ -31,7 +31,7 @@ def test_the_leaderboard_is_rebuilt_exactly(tmp_path, capsys):
         assert (tmp_path / name).read_text() == (RESULTS / name).read_text(), f"results/{name} is not what the code writes"
 
 
-@pytest.mark.parametrize("seeds, how", [("0", "sampled"), ("0", "greedy"), ("01", "sampled"), ("01", "greedy")])
+@pytest.mark.parametrize("seeds, how", [(s, how) for s in ("0", "01", "012") for how in ("sampled", "greedy")])
 def test_table2_is_rebuilt_exactly(tmp_path, capsys, seeds, how):
     committed = RESULTS / "v1" / f"table2_s{seeds}_{how}"
     argv = ["experiment", "table2", "--runs-dir", "results/v1/runs", "--seeds", *seeds, "--out", str(tmp_path)]
