@@ -219,6 +219,13 @@ def test_side_by_side_reports_each_episodes_ratio_to_a_run_alone(tmp_path):
     for run, ratios in zip(result["together_s"], result["ratio"]):
         assert ratios == pytest.approx([t / a for t, a in zip(run, result["alone_s"])])
     assert "episode 1: alone" in out.stdout
+    report = json.loads((tmp_path / "r.json").read_text())
+    assert report["command"].startswith("python -m benchmarks.side_by_side --scenario paper_example")
+    raw = report["raw_sumo"]
+    assert len(raw["alone_s"]) == 2 and len(raw["together_s"]) == 2 and all(t > 0 for t in raw["alone_s"])
+    for run, ratios in zip(raw["together_s"], raw["ratio"]):
+        assert ratios == pytest.approx([t / a for t, a in zip(run, raw["alone_s"])])
+    assert "raw libsumo, no learner" in out.stdout
 
 
 def test_env_step_versions_times_each_version_with_its_own_package(tmp_path):
