@@ -52,6 +52,10 @@ def _episode_seconds(run: Path) -> list[float]:
     return [b - a for a, b in zip([0.0, *walls], walls)]
 
 
+def _against_alone(base: list[float], each: list[list[float]]) -> dict:
+    return {"alone_s": base, "together_s": each, "ratio": [[t / a for t, a in zip(run, base)] for run in each]}
+
+
 def _wait(procs: list[subprocess.Popen]) -> None:
     for p in procs:
         _, err = p.communicate()
@@ -66,12 +70,7 @@ def measure(args: argparse.Namespace, threads: int, root: Path) -> dict:
     _wait([_train(run, s, args, threads) for s, run in enumerate(together)])
     base = _episode_seconds(alone)
     each = [_episode_seconds(run) for run in together]
-    return {
-        "torch_threads": threads,
-        "alone_s": base,
-        "together_s": each,
-        "ratio": [[t / a for t, a in zip(run, base)] for run in each],
-    }
+    return {"torch_threads": threads, **_against_alone(base, each)}
 
 
 _barrier = None  # each raw-SUMO worker's, set by its pool's initializer
@@ -103,7 +102,7 @@ def _raw_at_once(args: argparse.Namespace, n: int) -> list[list[float]]:
 def measure_raw(args: argparse.Namespace) -> dict:
     (base,) = _raw_at_once(args, 1)
     each = _raw_at_once(args, args.runs)
-    return {"alone_s": base, "together_s": each, "ratio": [[t / a for t, a in zip(run, base)] for run in each]}
+    return _against_alone(base, each)
 
 
 def _print(title: str, r: dict) -> None:
