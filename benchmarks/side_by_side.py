@@ -35,11 +35,15 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from benchmarks.plans import action_plan
-from sioux_marl.envs.config import MODES
+from sioux_marl.envs.config import MODES, EnvConfig
+
+
+def _episode_steps(args: argparse.Namespace) -> int:
+    return EnvConfig(mode=args.mode, horizon_s=args.horizon_s).num_steps
 
 
 def _train(out: Path, seed: int, args: argparse.Namespace, threads: int) -> subprocess.Popen:
-    steps = args.episodes * args.horizon_s // 5
+    steps = args.episodes * _episode_steps(args)
     cmd = [sys.executable, "-m", "sioux_marl.cli", "train", "--scenario", args.scenario, "--mode", args.mode]
     cmd += ["--seed", str(seed), "--total-steps", str(steps), "--n-envs", "1", "--torch-threads", str(threads)]
     cmd += ["--horizon-s", str(args.horizon_s), "--no-progress", "--no-tensorboard", "--out", str(out)]
@@ -94,7 +98,7 @@ def _raw_episodes(scenario: str, mode: str, steps: int, episodes: int) -> list[f
 def _raw_at_once(args: argparse.Namespace, n: int) -> list[list[float]]:
     ctx = multiprocessing.get_context("spawn")  # libsumo: one simulation per process, none inherited
     barrier = ctx.Barrier(n)
-    job = (args.scenario, args.mode, args.horizon_s // 5, args.episodes)
+    job = (args.scenario, args.mode, _episode_steps(args), args.episodes)
     with ProcessPoolExecutor(n, mp_context=ctx, initializer=_keep_barrier, initargs=(barrier,)) as pool:
         return list(pool.map(_raw_episodes, *([j] * n for j in job)))
 
